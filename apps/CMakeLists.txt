@@ -1,0 +1,16 @@
+# Each program needs some libraries; a partial build (ORRERY_LIBS) simply skips the others.
+function(orrery_app_if dir)
+    foreach(lib IN LISTS ARGN)
+        if(NOT lib IN_LIST ORRERY_ENABLED_LIBS)
+            message(STATUS "apps/${dir}: skipped (needs ${lib})")
+            return()
+        endif()
+    endforeach()
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+        add_subdirectory(${dir})
+    endif()
+endfunction()
+
+orrery_app_if(generator geometry)
+orrery_app_if(glinfo render)
+orrery_app_if(engine scene render postfx)

@@ -1,0 +1,44 @@
+# Dependency closure of the requested libraries, and the helper each library uses to declare itself.
+
+set(_orrery_deps_geometry "")
+set(_orrery_deps_scene "geometry")
+set(_orrery_deps_render "geometry")
+set(_orrery_deps_postfx "render;geometry")
+
+function(orrery_resolve_libraries requested out_var)
+    set(result "")
+    foreach(lib IN LISTS requested)
+        if(NOT DEFINED _orrery_deps_${lib})
+            message(FATAL_ERROR "ORRERY_LIBS: unknown library '${lib}' (known: geometry scene render postfx)")
+        endif()
+        list(APPEND result ${lib} ${_orrery_deps_${lib}})
+    endforeach()
+    # Keep the canonical order so subdirectories are added after their dependencies.
+    set(ordered "")
+    foreach(lib IN ITEMS geometry scene render postfx)
+        if(lib IN_LIST result)
+            list(APPEND ordered ${lib})
+        endif()
+    endforeach()
+    set(${out_var} "${ordered}" PARENT_SCOPE)
+endfunction()
+
+# orrery_add_library(NAME SOURCES ...): static library orrery_<NAME>, alias orrery::<NAME>,
+# public headers in libs/<NAME>/include, warnings on.
+function(orrery_add_library name)
+    cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+    add_library(orrery_${name} STATIC ${ARG_SOURCES})
+    add_library(orrery::${name} ALIAS orrery_${name})
+    target_include_directories(orrery_${name} PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    target_compile_features(orrery_${name} PUBLIC cxx_std_20)
+    target_link_libraries(orrery_${name} PRIVATE orrery::warnings)
+endfunction()
+
+function(orrery_library_enabled name out_var)
+    if(name IN_LIST ORRERY_ENABLED_LIBS)
+        set(${out_var} TRUE PARENT_SCOPE)
+    else()
+        set(${out_var} FALSE PARENT_SCOPE)
+    endif()
+endfunction()

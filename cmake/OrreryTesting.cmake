@@ -1,0 +1,43 @@
+# Test and benchmark helpers shared by tests/<lib>/ and benchmarks/<lib>/.
+
+# Where the course's reference data lives (scenes, screenshots, textures, teapot.patch).
+# Tests read it from here and skip with a message when it is absent; it is never copied.
+set(ORRERY_CONFORMANCE_DIR "${CMAKE_SOURCE_DIR}/../shared/conformance" CACHE PATH
+    "Folder of the official course scenes (reference data, not part of the repository)")
+
+# orrery_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
+# One doctest executable, its test cases discovered into ctest.
+function(orrery_add_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+    find_package(doctest REQUIRED)
+    include(doctest)
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} doctest::doctest orrery::warnings)
+    target_compile_definitions(${name} PRIVATE
+        ORRERY_CONFORMANCE_DIR="${ORRERY_CONFORMANCE_DIR}"
+        ORRERY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+        ORRERY_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${name}-output")
+    file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/${name}-output")
+    set(labels ${ARG_LABELS})
+    if(NOT labels)
+        set(labels cpu)
+    endif()
+    doctest_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}"
+        WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+endfunction()
+
+# orrery_add_benchmark(NAME SOURCES ... LIBS ... [LABELS ...])
+# One Google Benchmark executable, plus a ctest entry (label 'benchmark' and LABELS) that runs every
+# case once with a tiny minimum time so benchmarks cannot rot. Full runs: scripts/bench.sh.
+function(orrery_add_benchmark name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+    find_package(benchmark REQUIRED)
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark orrery::warnings)
+    target_compile_definitions(${name} PRIVATE
+        ORRERY_CONFORMANCE_DIR="${ORRERY_CONFORMANCE_DIR}"
+        ORRERY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/benchmarks")
+    add_test(NAME "${name}: smoke" COMMAND ${name} --benchmark_min_time=0.0001)
+    set_tests_properties("${name}: smoke" PROPERTIES LABELS "benchmark;${ARG_LABELS}")
+endfunction()

@@ -1,0 +1,10 @@
+foreach(lib IN LISTS ORRERY_ENABLED_LIBS)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt")
+        add_subdirectory(${lib})
+    endif()
+endforeach()
+# Apps and build-system checks (need the programs or the whole tree).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt" AND ORRERY_BUILD_APPS)
+    add_subdirectory(apps)
+endif()
+add_subdirectory(build)

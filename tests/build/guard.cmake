@@ -1,0 +1,15 @@
+# Injected with CMAKE_PROJECT_TOP_LEVEL_INCLUDES by the geometry-only build test: any attempt to find
+# a GL, windowing, image or XML dependency (or the glad generator) stops the configuration.
+set(_orrery_forbidden OpenGL glfw3 tinyxml2 PkgConfig imgui stb OSMesa fmt CLI11)
+macro(find_package _name)
+    if("${_name}" IN_LIST _orrery_forbidden)
+        message(FATAL_ERROR "geometry-only build looked for a forbidden package: ${_name}")
+    endif()
+    _find_package(${ARGV})
+endmacro()
+macro(find_program _var)
+    if("${ARGV}" MATCHES "glad|glslang")
+        message(FATAL_ERROR "geometry-only build looked for a forbidden package: ${ARGV}")
+    endif()
+    _find_program(${ARGV})
+endmacro()
