@@ -13,4 +13,5 @@ endfunction()
 
 orrery_app_if(generator geometry)
 orrery_app_if(glinfo render)
-orrery_app_if(engine scene render postfx)
+# The engine grows with the libraries: scene for --check/--inspect, render and postfx for pictures.
+orrery_app_if(engine scene)
