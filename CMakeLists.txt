@@ -36,6 +36,7 @@ endforeach()
 if(ORRERY_BUILD_APPS)
     add_subdirectory(apps)
 endif()
+include(OrreryConformance) # after apps: stages the course scenes with generated models
 
 if(ORRERY_BUILD_TESTS)
     enable_testing()

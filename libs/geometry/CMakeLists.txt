@@ -1,4 +1,11 @@
 # orrery::geometry: meshes and the generators. Depends on GLM only: no GL, no XML.
 orrery_add_library(geometry SOURCES
-    src/mesh.cpp)
+    src/mesh.cpp
+    src/detail.cpp
+    src/text.cpp
+    src/flat.cpp
+    src/round.cpp
+    src/bezier.cpp
+    src/model_3d.cpp
+    src/model_obj.cpp)
 target_link_libraries(orrery_geometry PUBLIC glm::glm)

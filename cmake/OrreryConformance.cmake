@@ -1,0 +1,69 @@
+# Stages the course's conformance data for the scene and render tests:
+#   ${CMAKE_BINARY_DIR}/conformance/{phase1,phase2,phase3,phase4,patches}
+# holding copies of the official XMLs, screenshots, textures and notes (build tree only, never the
+# repository) plus, in every phase folder, the model files the scenes name, made by the generator
+# with the commands of MANIFEST.md. Target `orrery_conformance_data` (part of ALL) does the work;
+# ORRERY_STAGED_CONFORMANCE_DIR names the folder, or is empty when nothing can be staged (no
+# reference data, or no generator in this configuration).
+
+set(ORRERY_STAGED_CONFORMANCE_DIR "" CACHE INTERNAL "Staged conformance scenes with their models")
+if(NOT IS_DIRECTORY "${ORRERY_CONFORMANCE_DIR}" OR NOT TARGET generator)
+    message(STATUS "Conformance data: not staged (needs ORRERY_CONFORMANCE_DIR and the generator)")
+    return()
+endif()
+
+set(_stage "${CMAKE_BINARY_DIR}/conformance")
+set(_outputs "")
+
+# The official files, copied as they are.
+foreach(_dir IN ITEMS phase1 phase2 phase3 phase4 patches)
+    file(GLOB _files LIST_DIRECTORIES false "${ORRERY_CONFORMANCE_DIR}/${_dir}/*")
+    foreach(_file IN LISTS _files)
+        get_filename_component(_name "${_file}" NAME)
+        if(_name MATCHES "\\.mp4$") # the expected animation: no test reads it
+            continue()
+        endif()
+        add_custom_command(OUTPUT "${_stage}/${_dir}/${_name}"
+            COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_file}" "${_stage}/${_dir}/${_name}"
+            DEPENDS "${_file}"
+            COMMENT "Staging conformance ${_dir}/${_name}" VERBATIM)
+        list(APPEND _outputs "${_stage}/${_dir}/${_name}")
+    endforeach()
+endforeach()
+
+# The model files (MANIFEST.md, "Model files referenced and the generator command for each").
+set(_teapot "${ORRERY_CONFORMANCE_DIR}/patches/teapot.patch")
+# One entry per model: file name and generator arguments, separated by '|'.
+set(_models
+    "plane_2_3.3d|plane|2|3"
+    "box_2_3.3d|box|2|3"
+    "sphere_1_10_10.3d|sphere|1|10|10"
+    "sphere_1_8_8.3d|sphere|1|8|8"
+    "cone_1_2_4_3.3d|cone|1|2|4|3"
+    "bezier_10.3d|patch|${_teapot}|10")
+file(MAKE_DIRECTORY "${_stage}/models")
+foreach(_entry IN LISTS _models)
+    string(REPLACE "|" ";" _parts "${_entry}")
+    list(GET _parts 0 _name)
+    list(SUBLIST _parts 1 -1 _args)
+    set(_depends generator)
+    if(_name STREQUAL "bezier_10.3d")
+        list(APPEND _depends "${_teapot}")
+    endif()
+    add_custom_command(OUTPUT "${_stage}/models/${_name}"
+        COMMAND generator ${_args} "${_stage}/models/${_name}"
+        DEPENDS ${_depends}
+        COMMENT "Generating conformance model ${_name}" VERBATIM)
+    foreach(_dir IN ITEMS phase1 phase2 phase3 phase4)
+        add_custom_command(OUTPUT "${_stage}/${_dir}/${_name}"
+            COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_stage}/models/${_name}"
+                    "${_stage}/${_dir}/${_name}"
+            DEPENDS "${_stage}/models/${_name}" VERBATIM)
+        list(APPEND _outputs "${_stage}/${_dir}/${_name}")
+    endforeach()
+endforeach()
+
+add_custom_target(orrery_conformance_data ALL DEPENDS ${_outputs})
+set(ORRERY_STAGED_CONFORMANCE_DIR "${_stage}" CACHE INTERNAL
+    "Staged conformance scenes with their models")
+message(STATUS "Conformance data: staged into ${_stage}")

@@ -1,0 +1,117 @@
+// plane() and box(): axis-aligned grids.
+#include <orrery/geometry/primitives.hpp>
+
+#include "detail.hpp"
+
+namespace orrery::geometry {
+
+namespace {
+
+// One axis-aligned face: the position component each grid axis drives, and its sign.
+struct Face {
+    int u_axis;
+    float u_sign;
+    int v_axis;
+    float v_sign;
+    int n_axis;
+    float n_sign;
+};
+
+// u x v = n for every face, so the generic grid winding is counter-clockwise from outside.
+constexpr Face box_faces[6] = {
+    {2, -1.0f, 1, 1.0f, 0, 1.0f},  // +X: u = -Z, v = +Y
+    {2, 1.0f, 1, 1.0f, 0, -1.0f},  // -X: u = +Z, v = +Y
+    {0, 1.0f, 2, -1.0f, 1, 1.0f},  // +Y: u = +X, v = -Z
+    {0, 1.0f, 2, 1.0f, 1, -1.0f},  // -Y: u = +X, v = +Z
+    {0, 1.0f, 1, 1.0f, 2, 1.0f},   // +Z: u = +X, v = +Y
+    {0, -1.0f, 1, 1.0f, 2, -1.0f}, // -Z: u = -X, v = +Y
+};
+
+// Writes the (d+1)^2 vertices of one face starting at `first`. `steps` is symmetric, so
+// sign * steps[k] is steps[k] or exactly steps[d - k]: shared edges coincide bit for bit.
+void write_face(MeshData& out, std::size_t first, const Face& f, float offset,
+                const std::vector<float>& steps, std::uint32_t d) {
+    glm::vec3* pos = out.positions.data() + first;
+    glm::vec3* nrm = out.normals.data() + first;
+    glm::vec2* uv = out.uvs.data() + first;
+    glm::vec3 normal(0.0f);
+    normal[f.n_axis] = f.n_sign;
+    const float inv = 1.0f / static_cast<float>(d);
+    for (std::uint32_t j = 0; j <= d; ++j) {
+        const float pv = f.v_sign > 0 ? steps[j] : steps[d - j];
+        const float tv = static_cast<float>(j) * inv;
+        for (std::uint32_t i = 0; i <= d; ++i) {
+            glm::vec3 p;
+            p[f.n_axis] = offset;
+            p[f.u_axis] = f.u_sign > 0 ? steps[i] : steps[d - i];
+            p[f.v_axis] = pv;
+            *pos++ = p;
+            *nrm++ = normal;
+            *uv++ = glm::vec2(static_cast<float>(i) * inv, tv);
+        }
+    }
+    if (!out.tangents.empty()) {
+        glm::vec4 t(0.0f, 0.0f, 0.0f, 1.0f);
+        t[f.u_axis] = f.u_sign;
+        std::fill_n(out.tangents.begin() + static_cast<std::ptrdiff_t>(first),
+                    (std::size_t{d} + 1) * (std::size_t{d} + 1), t);
+    }
+}
+
+} // namespace
+
+MeshSizes plane_sizes(std::uint32_t divisions) {
+    const std::uint64_t d = divisions;
+    return {(d + 1) * (d + 1), 6 * d * d};
+}
+
+MeshSizes box_sizes(std::uint32_t divisions) {
+    const std::uint64_t d = divisions;
+    return {6 * (d + 1) * (d + 1), 36 * d * d};
+}
+
+void plane_into(MeshData& out, float length, std::uint32_t divisions, Tangents tangents) {
+    detail::require_positive("plane", "length", length);
+    detail::require_at_least("plane", "divisions", divisions, 1);
+    const MeshSizes sizes = plane_sizes(divisions);
+    detail::require_representable("plane", sizes);
+    detail::resize(out, sizes, tangents);
+    std::vector<float> steps;
+    detail::symmetric_steps(steps, length, divisions);
+    // The +Y face of a box, moved to y = 0.
+    write_face(out, 0, Face{0, 1.0f, 2, -1.0f, 1, 1.0f}, 0.0f, steps, divisions);
+    detail::grid_indices(out.indices.data(), 0, divisions, divisions);
+}
+
+void box_into(MeshData& out, float length, std::uint32_t divisions, Tangents tangents) {
+    detail::require_positive("box", "length", length);
+    detail::require_at_least("box", "divisions", divisions, 1);
+    const MeshSizes sizes = box_sizes(divisions);
+    detail::require_representable("box", sizes);
+    detail::resize(out, sizes, tangents);
+    std::vector<float> steps;
+    detail::symmetric_steps(steps, length, divisions);
+    const std::uint32_t per_face = (divisions + 1) * (divisions + 1);
+    std::uint32_t* idx = out.indices.data();
+    for (std::uint32_t f = 0; f < 6; ++f) {
+        const Face& face = box_faces[f];
+        // steps[d] is exactly +length/2 and steps[0] exactly -length/2.
+        const float offset = face.n_sign > 0 ? steps[divisions] : steps[0];
+        write_face(out, std::size_t{f} * per_face, face, offset, steps, divisions);
+        idx = detail::grid_indices(idx, f * per_face, divisions, divisions);
+    }
+}
+
+MeshData plane(float length, std::uint32_t divisions, Tangents tangents) {
+    MeshData out;
+    plane_into(out, length, divisions, tangents);
+    return out;
+}
+
+MeshData box(float length, std::uint32_t divisions, Tangents tangents) {
+    MeshData out;
+    box_into(out, length, divisions, tangents);
+    return out;
+}
+
+} // namespace orrery::geometry

@@ -1,0 +1,111 @@
+#include "text.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
+namespace orrery::geometry::text {
+
+namespace {
+
+std::string errno_text(int err) {
+    return std::error_code(err, std::generic_category()).message();
+}
+
+long process_id() {
+#if defined(__unix__) || defined(__APPLE__)
+    return static_cast<long>(::getpid());
+#else
+    return 0;
+#endif
+}
+
+} // namespace
+
+Status read_file(const std::filesystem::path& path, std::string& out) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        return Error{path.string(), 0, "is a directory, not a file"};
+    }
+    // One fread of the whole file: the parsers then work on memory (no stream per token).
+    std::FILE* f = std::fopen(path.string().c_str(), "rb");
+    if (f == nullptr) {
+        return Error{path.string(), 0, "cannot open: " + errno_text(errno)};
+    }
+    out.clear();
+    char buffer[1 << 16];
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec) {
+        out.reserve(static_cast<std::size_t>(size));
+    }
+    for (;;) {
+        const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
+        out.append(buffer, n);
+        if (n < sizeof buffer) {
+            break;
+        }
+    }
+    const bool failed = std::ferror(f) != 0;
+    std::fclose(f);
+    if (failed) {
+        return Error{path.string(), 0, "read error"};
+    }
+    return Ok{};
+}
+
+Status write_file_atomic(const std::filesystem::path& path, std::string_view bytes) {
+    static std::atomic<unsigned> counter{0};
+    std::filesystem::path temp = path;
+    temp += ".tmp-" + std::to_string(process_id()) + "-" + std::to_string(counter++);
+    std::FILE* f = std::fopen(temp.string().c_str(), "wb");
+    if (f == nullptr) {
+        return Error{path.string(), 0, "cannot write: " + errno_text(errno)};
+    }
+    const std::size_t written = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), f);
+    const bool ok_write = written == bytes.size() && std::fflush(f) == 0;
+    const int write_errno = ok_write ? 0 : errno;
+    const bool ok_close = std::fclose(f) == 0;
+    std::error_code ec;
+    if (!ok_write || !ok_close) {
+        std::filesystem::remove(temp, ec);
+        return Error{path.string(), 0,
+                     "cannot write: " + errno_text(write_errno != 0 ? write_errno : errno)};
+    }
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(temp, ignored);
+        return Error{path.string(), 0, "cannot write: " + ec.message()};
+    }
+    return Ok{};
+}
+
+std::string quote(std::string_view token) {
+    if (token.empty()) {
+        return "end of line";
+    }
+    std::string out = "'";
+    const std::size_t limit = 24;
+    for (std::size_t i = 0; i < token.size() && i < limit; ++i) {
+        const auto c = static_cast<unsigned char>(token[i]);
+        if (c < 0x20 || c == 0x7f) {
+            out += '?';
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    if (token.size() > limit) {
+        out += "...";
+    }
+    out += "'";
+    return out;
+}
+
+} // namespace orrery::geometry::text

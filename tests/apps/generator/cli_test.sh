@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# Usage: cli_test.sh GENERATOR WORKDIR [CONFORMANCE_DIR]
+# Runs the generator on good and bad command lines and checks exit status, stderr and files.
+set -u
+gen=$1
+work=$2
+conformance=${3:-}
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+
+fail() {
+    echo "FAIL: $*"
+    failures=$((failures + 1))
+}
+
+# good NAME EXPECTED_FIRST_LINE ARGS...: exit 0, empty stderr, the file exists with that header.
+good() {
+    local out=$1 header=$2
+    shift 2
+    rm -f "$out"
+    "$gen" "$@" >stdout.txt 2>stderr.txt
+    local rc=$?
+    [ $rc -eq 0 ] || fail "$* exited $rc: $(cat stderr.txt)"
+    [ -s stderr.txt ] && fail "$* wrote to stderr: $(cat stderr.txt)"
+    [ -f "$out" ] || fail "$* did not write $out"
+    [ -f "$out" ] && [ "$(head -n 1 "$out" | tr -d '\r')" = "$header" ] ||
+        fail "$* wrote $out with first line '$(head -n 1 "$out" 2>/dev/null)', expected '$header'"
+}
+
+# bad OUT EXPECTED_SUBSTRING ARGS...: exit 2, one stderr line `generator: error: ...` holding
+# the substring, nothing on stdout, OUT not created and no temporary left in the folder.
+bad() {
+    local out=$1 expect=$2
+    shift 2
+    rm -f "$out"
+    local before
+    before=$(ls -A | grep -v -e '^stdout.txt$' -e '^stderr.txt$' | sort)
+    "$gen" "$@" >stdout.txt 2>stderr.txt
+    local rc=$?
+    [ $rc -eq 2 ] || fail "'$*' exited $rc, expected 2"
+    [ "$(wc -l <stderr.txt)" -eq 1 ] || fail "'$*' wrote $(wc -l <stderr.txt) stderr lines: $(cat stderr.txt)"
+    grep -q '^generator: error: ' stderr.txt || fail "'$*' stderr lacks 'generator: error:': $(cat stderr.txt)"
+    grep -qF -- "$expect" stderr.txt || fail "'$*' stderr lacks '$expect': $(cat stderr.txt)"
+    [ -s stdout.txt ] && fail "'$*' wrote to stdout"
+    [ -n "$out" ] && [ -e "$out" ] && fail "'$*' left $out behind"
+    local after
+    after=$(ls -A | grep -v -e '^stdout.txt$' -e '^stderr.txt$' | sort)
+    [ "$before" = "$after" ] || fail "'$*' changed the folder: '$before' -> '$after'"
+}
+
+# The course's command lines (MANIFEST.md).
+good plane_2_3.3d "orrery-3d 1" plane 2 3 plane_2_3.3d
+good box_2_3.3d "orrery-3d 1" box 2 3 box_2_3.3d
+good sphere_1_10_10.3d "orrery-3d 1" sphere 1 10 10 sphere_1_10_10.3d
+good cone_1_2_4_3.3d "orrery-3d 1" cone 1 2 4 3 cone_1_2_4_3.3d
+good cylinder.3d "orrery-3d 1" cylinder 1 2 8 2 cylinder.3d
+good torus.3d "orrery-3d 1" torus 0.5 1.5 8 6 torus.3d
+good torus.obj "# orrery geometry: 63 vertices, 96 triangles" torus 0.5 1.5 8 6 torus.obj
+good tangents.3d "orrery-3d 1" sphere 1 4 3 tangents.3d --tangents
+grep -q '^layout position normal uv tangent$' tangents.3d || fail "--tangents did not store tangents"
+grep -q '^vertices 119$' sphere_1_10_10.3d || fail "sphere 1 10 10 should have 119 vertices"
+grep -q '^triangles 180$' sphere_1_10_10.3d || fail "sphere 1 10 10 should have 180 triangles"
+
+# Help: exit 0 on stdout, for all and per primitive.
+"$gen" --help >help.txt 2>&1 || fail "--help exited $?"
+grep -q 'generator sphere RADIUS SLICES STACKS OUT' help.txt || fail "--help lacks the sphere line"
+"$gen" sphere --help >help.txt 2>&1 || fail "sphere --help exited $?"
+grep -q 'usage: generator sphere RADIUS SLICES STACKS OUT' help.txt || fail "sphere --help: $(cat help.txt)"
+rm -f help.txt
+
+# Bad input.
+bad "" "missing PRIMITIVE"
+bad x.3d "unknown primitive 'pyramid'" pyramid 1 2 x.3d
+bad x.3d "sphere: expected 4 arguments, got 3" sphere 1 10 x.3d
+bad x.3d "sphere: expected 4 arguments, got 5" sphere 1 10 10 10 x.3d
+bad x.3d "sphere RADIUS must be a number, got 'one'" sphere one 10 10 x.3d
+bad x.3d "sphere RADIUS must be > 0, got '0'" sphere 0 10 10 x.3d
+bad x.3d "sphere RADIUS must be > 0, got '-1'" sphere -1 10 10 x.3d
+bad x.3d "sphere RADIUS must be finite, got 'nan'" sphere nan 10 10 x.3d
+bad x.3d "sphere RADIUS must be finite, got 'inf'" sphere inf 10 10 x.3d
+bad x.3d "sphere SLICES must be >= 3, got 2" sphere 1 2 10 x.3d
+bad x.3d "sphere SLICES must be a whole number, got '3.5'" sphere 1 3.5 10 x.3d
+bad x.3d "sphere STACKS must be >= 2, got 1" sphere 1 10 1 x.3d
+bad x.3d "cone STACKS must be >= 1, got 0" cone 1 2 4 0 x.3d
+bad x.3d "plane DIVISIONS must be >= 1, got 0" plane 2 0 x.3d
+bad x.3d "box LENGTH must be a number, got '2x'" box 2x 3 x.3d
+bad x.3d "torus OUTER must be > INNER" torus 2 1 8 8 x.3d
+bad x.3d "cylinder SLICES is too large" cylinder 1 1 99999999999 2 x.3d
+bad x.3d "mesh too large" sphere 1 100000 100000 x.3d
+bad x.3d "mesh too large" box 1 60000 x.3d
+bad x.3d "unknown option '--fast'" sphere 1 4 4 x.3d --fast
+bad x.3d "missing.patch: cannot open" patch missing.patch 10 x.3d
+printf '1\n0, 1, 2\n' >broken.patch
+bad x.3d "broken.patch:2: patch 1: expected 16 comma-separated values, got 3" patch broken.patch 10 x.3d
+bad "" "no_such_dir/x.3d: cannot write" sphere 1 4 4 no_such_dir/x.3d
+mkdir -p adir
+bad "" "adir: cannot write" sphere 1 4 4 adir
+rm -rf adir broken.patch
+# An existing file survives a failed run untouched.
+echo keep >keep.3d
+bad "" "sphere SLICES must be >= 3" sphere 1 2 4 keep.3d
+[ "$(cat keep.3d)" = keep ] || fail "a failed run changed an existing output file"
+
+if [ -n "$conformance" ] && [ -f "$conformance/patches/teapot.patch" ]; then
+    good bezier_10.3d "orrery-3d 1" patch "$conformance/patches/teapot.patch" 10 bezier_10.3d
+    grep -q '^triangles 6400$' bezier_10.3d || fail "teapot at level 10 should have 6400 triangles"
+else
+    echo "SKIP: teapot.patch not found under '$conformance' (ORRERY_CONFORMANCE_DIR)"
+fi
+
+if [ $failures -ne 0 ]; then
+    echo "$failures failure(s)"
+    exit 1
+fi
+echo "generator command line: all checks passed"
