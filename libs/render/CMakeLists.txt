@@ -1,13 +1,30 @@
 # orrery::render: OpenGL 4.5 core rendering. Depends on geometry, GLM, glad (generated), stb, OSMesa.
 include(OrreryGlad)
+include(OrreryShaders)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 orrery_add_library(render SOURCES
+    src/buffer.cpp
+    src/color.cpp
+    src/framebuffer.cpp
+    src/gl_object.cpp
     src/headless_context.cpp
     src/image.cpp
-    src/test_pattern.cpp)
+    src/mesh.cpp
+    src/renderer.cpp
+    src/shader.cpp
+    src/test_pattern.cpp
+    src/texture_array.cpp)
 target_link_libraries(orrery_render
     PUBLIC orrery::geometry glm::glm orrery::glad
     PRIVATE PkgConfig::OSMESA PkgConfig::STB)
+
+# Shaders are files under shaders/, embedded into the library (see cmake/OrreryShaders.cmake).
+orrery_embed_shaders(TARGET orrery_render
+    NAMESPACE orrery::render::detail FUNCTION render_shader_library LIBRARY_NAME render
+    DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+    FILES mesh.vert mesh.geom mesh.frag normals.vert normals.geom color.frag lines.vert lines.frag
+          fullscreen.vert resolve.frag
+    VARIANTS UNLIT "MAX_LIGHTS=8")

@@ -1,0 +1,136 @@
+#version 450 core
+// Blinn-Phong in view space for point, directional and spot lights, plus a global ambient term,
+// the material's emissive colour and texture modulation. Writes linear (HDR) colour.
+// Variant UNLIT: every fragment is u_UnlitColor (the wireframe view).
+
+layout(location = 0) in vec3 g_Position;
+layout(location = 1) in vec3 g_Normal;
+layout(location = 2) in vec2 g_TexCoord;
+layout(location = 3) flat in int g_Object;
+
+layout(location = 0) out vec4 o_Color;
+
+#ifdef UNLIT
+
+uniform vec3 u_UnlitColor;
+
+void main() { o_Color = vec4(u_UnlitColor, 1.0); }
+
+#else
+
+#ifndef MAX_LIGHTS
+#define MAX_LIGHTS 16
+#endif
+
+// Per object, 4 texels: (diffuse, shininess), (ambient, texture layer or -1), (specular, 0),
+// (emissive, 0).
+layout(binding = 1) uniform samplerBuffer u_Materials;
+layout(binding = 2) uniform sampler2DArray u_Textures;
+
+// Everything in view space; colours linear. std140, mirrored by LightBlock in renderer.cpp.
+struct PointLight {
+    vec4 position;    // xyz
+    vec4 ambient;     // rgb
+    vec4 diffuse;     // rgb
+    vec4 specular;    // rgb
+    vec4 attenuation; // constant, linear, quadratic
+};
+struct DirectionalLight {
+    vec4 direction; // xyz, unit, towards the light
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+};
+struct SpotLight {
+    vec4 position;    // xyz
+    vec4 direction;   // xyz, unit, the way the cone points
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    vec4 attenuation; // constant, linear, quadratic
+    vec4 cutoff;      // cos(inner), cos(outer)
+};
+
+layout(std140, binding = 0) uniform Lights {
+    ivec4 u_LightCounts; // points, directionals, spots
+    vec4 u_GlobalAmbient;
+    PointLight u_PointLights[MAX_LIGHTS];
+    DirectionalLight u_DirectionalLights[MAX_LIGHTS];
+    SpotLight u_SpotLights[MAX_LIGHTS];
+};
+
+struct Material {
+    vec3 diffuse;
+    vec3 ambient;
+    vec3 specular;
+    vec3 emissive;
+    float shininess;
+    float layer;
+};
+
+// Diffuse plus specular for a unit direction to the light; no specular where the surface faces
+// away from the light (as fixed-function GL). pow(x, 0) is 1 there, also as fixed-function GL.
+vec3 diffuse_specular(vec3 n, vec3 l, vec3 v, vec3 light_diffuse, vec3 light_specular,
+                      Material m) {
+    float n_dot_l = dot(n, l);
+    if (n_dot_l <= 0.0) {
+        return vec3(0.0);
+    }
+    vec3 h = normalize(l + v);
+    float s = m.shininess > 0.0 ? pow(max(dot(n, h), 0.0), m.shininess) : 1.0;
+    return n_dot_l * light_diffuse * m.diffuse + s * light_specular * m.specular;
+}
+
+float attenuation(vec4 k, float d) { return 1.0 / (k.x + k.y * d + k.z * d * d); }
+
+void main() {
+    int base = g_Object * 4;
+    vec4 t0 = texelFetch(u_Materials, base);
+    vec4 t1 = texelFetch(u_Materials, base + 1);
+    Material m = Material(t0.rgb, t1.rgb, texelFetch(u_Materials, base + 2).rgb,
+                          texelFetch(u_Materials, base + 3).rgb, t0.w, t1.w);
+
+    vec3 n = normalize(g_Normal);
+    vec3 v = normalize(-g_Position);
+    vec3 color = u_GlobalAmbient.rgb * m.ambient;
+
+    for (int i = 0; i < u_LightCounts.x; ++i) {
+        PointLight light = u_PointLights[i];
+        vec3 to_light = light.position.xyz - g_Position;
+        float d = length(to_light);
+        vec3 l = to_light / d;
+        color += (light.ambient.rgb * m.ambient +
+                  diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m)) *
+                 attenuation(light.attenuation, d);
+    }
+    for (int i = 0; i < u_LightCounts.y; ++i) {
+        DirectionalLight light = u_DirectionalLights[i];
+        color += light.ambient.rgb * m.ambient +
+                 diffuse_specular(n, light.direction.xyz, v, light.diffuse.rgb,
+                                  light.specular.rgb, m);
+    }
+    for (int i = 0; i < u_LightCounts.z; ++i) {
+        SpotLight light = u_SpotLights[i];
+        vec3 to_light = light.position.xyz - g_Position;
+        float d = length(to_light);
+        vec3 l = to_light / d;
+        // Cosine between the cone axis and the direction from the light to the fragment.
+        float theta = dot(-l, light.direction.xyz);
+        float inner = light.cutoff.x;
+        float outer = light.cutoff.y;
+        float intensity = inner > outer ? clamp((theta - outer) / (inner - outer), 0.0, 1.0)
+                                        : (theta >= outer ? 1.0 : 0.0);
+        // The light's ambient term ignores the cone, so a spot never leaves total darkness.
+        color += (light.ambient.rgb * m.ambient +
+                  intensity * diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m)) *
+                 attenuation(light.attenuation, d);
+    }
+
+    color += m.emissive;
+    if (m.layer >= 0.0) {
+        color *= texture(u_Textures, vec3(g_TexCoord, m.layer)).rgb;
+    }
+    o_Color = vec4(color, 1.0);
+}
+
+#endif

@@ -1,0 +1,156 @@
+#include <orrery/render/framebuffer.hpp>
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace orrery::render {
+
+namespace {
+
+GLenum internal_format(ColorFormat format) {
+    switch (format) {
+    case ColorFormat::Rgba8:
+        return GL_RGBA8;
+    case ColorFormat::Srgb8Alpha8:
+        return GL_SRGB8_ALPHA8;
+    case ColorFormat::Rgba16F:
+        return GL_RGBA16F;
+    case ColorFormat::Rgba32F:
+        return GL_RGBA32F;
+    }
+    return GL_RGBA8;
+}
+
+std::string status_name(GLenum status) {
+    switch (status) {
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT:
+        return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
+        return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
+    case GL_FRAMEBUFFER_UNSUPPORTED:
+        return "GL_FRAMEBUFFER_UNSUPPORTED";
+    default:
+        return "status " + std::to_string(status);
+    }
+}
+
+} // namespace
+
+Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    if (desc.width < 1 || desc.height < 1 || desc.width > max_size || desc.height > max_size) {
+        throw PreconditionError("render::RenderTarget::create(): expected a size in [1, " +
+                                std::to_string(max_size) + "], got " + std::to_string(desc.width) +
+                                "x" + std::to_string(desc.height));
+    }
+    if (desc.colors.empty() || desc.colors.size() > 8) {
+        throw PreconditionError(
+            "render::RenderTarget::create(): expected 1 to 8 colour attachments, got " +
+            std::to_string(desc.colors.size()));
+    }
+    RenderTarget target;
+    target.width_ = desc.width;
+    target.height_ = desc.height;
+    target.formats_ = desc.colors;
+    target.framebuffer_ = GlFramebuffer::create(desc.label);
+    std::vector<GLenum> draw_buffers;
+    for (std::size_t i = 0; i < desc.colors.size(); ++i) {
+        GlTexture texture =
+            GlTexture::create(desc.label + " colour " + std::to_string(i), GL_TEXTURE_2D);
+        glTextureStorage2D(texture.id(), 1, internal_format(desc.colors[i]), desc.width,
+                           desc.height);
+        const GLint filter = desc.linear_filter ? GL_LINEAR : GL_NEAREST;
+        glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, filter);
+        glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, filter);
+        glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        const auto attachment = static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i);
+        glNamedFramebufferTexture(target.framebuffer_.id(), attachment, texture.id(), 0);
+        draw_buffers.push_back(attachment);
+        target.colors_.push_back(std::move(texture));
+    }
+    glNamedFramebufferDrawBuffers(target.framebuffer_.id(),
+                                  static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
+    if (desc.depth) {
+        target.depth_ = GlRenderbuffer::create(desc.label + " depth");
+        glNamedRenderbufferStorage(target.depth_.id(), GL_DEPTH_COMPONENT24, desc.width,
+                                   desc.height);
+        glNamedFramebufferRenderbuffer(target.framebuffer_.id(), GL_DEPTH_ATTACHMENT,
+                                       GL_RENDERBUFFER, target.depth_.id());
+    }
+    const GLenum status = glCheckNamedFramebufferStatus(target.framebuffer_.id(), GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        return Error{"", 0, desc.label + ": framebuffer incomplete (" + status_name(status) + ")"};
+    }
+    return target;
+}
+
+unsigned RenderTarget::color_texture(std::size_t index) const {
+    if (index >= colors_.size()) {
+        throw PreconditionError("render::RenderTarget::color_texture(): index " +
+                                std::to_string(index) + " >= " + std::to_string(colors_.size()));
+    }
+    return colors_[index].id();
+}
+
+ColorFormat RenderTarget::color_format(std::size_t index) const {
+    if (index >= formats_.size()) {
+        throw PreconditionError("render::RenderTarget::color_format(): index " +
+                                std::to_string(index) + " >= " + std::to_string(formats_.size()));
+    }
+    return formats_[index];
+}
+
+void RenderTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, width_, height_);
+}
+
+void RenderTarget::clear(glm::vec4 color) const {
+    for (std::size_t i = 0; i < colors_.size(); ++i) {
+        glClearNamedFramebufferfv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), &color.x);
+    }
+    if (depth_) {
+        const float one = 1.0f;
+        glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &one);
+    }
+}
+
+std::vector<glm::vec4> RenderTarget::read_float(std::size_t index) const {
+    const unsigned texture = color_texture(index);
+    const auto w = static_cast<std::size_t>(width_);
+    const auto h = static_cast<std::size_t>(height_);
+    std::vector<glm::vec4> bottom_up(w * h);
+    glFinish();
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bottom_up.size() * 16),
+                      bottom_up.data());
+    std::vector<glm::vec4> out(w * h);
+    for (std::size_t y = 0; y < h; ++y) {
+        std::copy_n(bottom_up.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * w), w,
+                    out.begin() + static_cast<std::ptrdiff_t>(y * w));
+    }
+    return out;
+}
+
+Image RenderTarget::read_rgba8(std::size_t index) const {
+    const std::vector<glm::vec4> pixels = read_float(index);
+    Image image(width_, height_);
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+        for (int c = 0; c < 4; ++c) {
+            const float v = std::clamp(pixels[i][c], 0.0f, 1.0f);
+            image.rgba[i * 4 + static_cast<std::size_t>(c)] =
+                static_cast<std::uint8_t>(std::lround(v * 255.0f));
+        }
+    }
+    return image;
+}
+
+void bind_default_framebuffer(int width, int height) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+}
+
+} // namespace orrery::render
