@@ -35,6 +35,8 @@ endforeach()
 
 if(ORRERY_BUILD_APPS)
     add_subdirectory(apps)
+    # The demo scene, built from the programs above into build/<preset>/scenes/.
+    add_subdirectory(scenes)
 endif()
 include(OrreryConformance) # after apps: stages the course scenes with generated models
 

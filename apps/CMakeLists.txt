@@ -15,3 +15,8 @@ orrery_app_if(generator geometry)
 orrery_app_if(glinfo render)
 # The engine grows with the libraries: scene for --check/--inspect, render and postfx for pictures.
 orrery_app_if(engine scene)
+orrery_app_if(demo-assets render)
+# The engine's window mode and its pure, testable parts (cameras): apps/engine/interactive.cmake.
+if("geometry" IN_LIST ORRERY_ENABLED_LIBS)
+    include(engine/interactive.cmake)
+endif()

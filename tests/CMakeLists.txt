@@ -8,3 +8,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt" AND ORRERY_BUILD_APP
     add_subdirectory(apps)
 endif()
 add_subdirectory(build)
+# The programs' own logic: cameras, reload, demo assets, the window (label window, under Xvfb).
+if(ORRERY_BUILD_APPS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt")
+    add_subdirectory(app)
+endif()
