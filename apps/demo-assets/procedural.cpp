@@ -250,13 +250,15 @@ const std::map<std::string, Recipe, std::less<>>& recipes() {
              return gradient({{0.3f, rgb(150, 175, 200)}, {0.8f, rgb(235, 245, 255)}},
                              fbm(s.p * 5.0f, 5, 180u));
          }},
-        // Saturn's ring is a flattened torus; its texture varies only along the tube (v), which on
-        // a flattened torus runs across the ring from the inner to the outer edge and back.
+        // Saturn's ring is a flattened torus. Its v runs around the tube from the outer equator
+        // (v = 0) over the top to the inner one (v = 1/2) and back, so the distance across the
+        // ring is (1 + cos 2 pi v) / 2: 1 at the outer edge, 0 at the inner. Image row q = 1 - v.
         {"saturn_ring",
          [](const Surface& s) {
-             const float r = 0.5f + 0.5f * std::sin(s.latitude);
-             const float bands = 0.5f + 0.5f * std::sin(r * 60.0f) * std::sin(r * 23.0f);
-             const float gap = glm::smoothstep(0.02f, 0.0f, std::abs(r - 0.62f));
+             const float q = 0.5f - s.latitude / pi;
+             const float across = 0.5f + 0.5f * std::cos(2.0f * pi * q);
+             const float bands = 0.5f + 0.5f * std::sin(across * 60.0f) * std::sin(across * 23.0f);
+             const float gap = 1.0f - glm::smoothstep(0.0f, 0.03f, std::abs(across - 0.7f));
              const glm::vec3 c =
                  gradient({{0.0f, rgb(150, 130, 100)}, {1.0f, rgb(230, 210, 170)}}, bands);
              return glm::mix(c, rgb(30, 25, 20), gap);
