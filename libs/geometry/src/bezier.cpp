@@ -119,21 +119,20 @@ Result<PatchSet> parse_patches(std::string_view content, const std::string& file
     if (auto err = read_count(lines, file, "patch count", patch_count)) {
         return *err;
     }
-    // Each patch line has at least 16 digits and 15 commas: a larger count cannot be in the file.
-    if (patch_count > lines.remaining_bytes() / 31 + 1) {
-        return at(file, lines.line(),
-                  "patch count " + std::to_string(patch_count) + " is more than the file holds");
-    }
-    set.patches.resize(static_cast<std::size_t>(patch_count));
-    std::vector<int> patch_lines(set.patches.size());
-    for (std::size_t p = 0; p < set.patches.size(); ++p) {
+    // Memory grows with what the file really holds (a patch line needs at least 32 bytes), so a
+    // huge count in a short file ends in an error at the line where the file runs out.
+    set.patches.reserve(static_cast<std::size_t>(
+        std::min<std::uint64_t>(patch_count, lines.remaining_bytes() / 32 + 1)));
+    std::vector<int> patch_lines;
+    for (std::uint64_t p = 0; p < patch_count; ++p) {
         const auto line = lines.next();
         if (!line) {
             return at(file, lines.line() + 1,
                       "unexpected end of file, expected patch " + std::to_string(p + 1) + " of " +
                           std::to_string(patch_count));
         }
-        patch_lines[p] = lines.line();
+        patch_lines.push_back(lines.line());
+        set.patches.emplace_back();
         std::array<std::string_view, 16> fields;
         std::size_t n = 0;
         if (auto err = split_fields(*line, fields, n)) {
@@ -149,34 +148,30 @@ Result<PatchSet> parse_patches(std::string_view content, const std::string& file
                           "patch " + std::to_string(p + 1) + ": index " + std::to_string(index) +
                               " is too large");
             }
-            set.patches[p][k] = static_cast<std::uint32_t>(index);
+            set.patches.back()[k] = static_cast<std::uint32_t>(index);
         }
     }
     std::uint64_t point_count = 0;
     if (auto err = read_count(lines, file, "control point count", point_count)) {
         return *err;
     }
-    if (point_count > lines.remaining_bytes() / 5 + 1) { // "0,0,0" is the shortest point
-        return at(file, lines.line(),
-                  "control point count " + std::to_string(point_count) +
-                      " is more than the file holds");
-    }
-    set.points.resize(static_cast<std::size_t>(point_count));
-    for (std::size_t i = 0; i < set.points.size(); ++i) {
+    set.points.reserve(static_cast<std::size_t>(
+        std::min<std::uint64_t>(point_count, lines.remaining_bytes() / 6 + 1)));
+    for (std::uint64_t i = 0; i < point_count; ++i) {
         const auto line = lines.next();
         if (!line) {
             return at(file, lines.line() + 1,
                       "unexpected end of file, expected control point " + std::to_string(i + 1) +
                           " of " + std::to_string(point_count));
         }
+        glm::vec3& point = set.points.emplace_back();
         std::array<std::string_view, 3> fields;
         std::size_t n = 0;
         if (auto err = split_fields(*line, fields, n)) {
             return at(file, lines.line(), "control point " + std::to_string(i + 1) + ": " + *err);
         }
         for (int c = 0; c < 3; ++c) {
-            if (auto err =
-                    text::parse_float(fields[static_cast<std::size_t>(c)], set.points[i][c])) {
+            if (auto err = text::parse_float(fields[static_cast<std::size_t>(c)], point[c])) {
                 return at(file, lines.line(),
                           "control point " + std::to_string(i + 1) + ": " + *err);
             }

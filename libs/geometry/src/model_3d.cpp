@@ -183,7 +183,6 @@ Result<MeshData> parse_3d(std::string_view content, const std::string& file) {
     if (auto err = header_count(lines, file, "vertices", vertex_count)) {
         return *err;
     }
-    const int vertex_line = lines.line();
     if (auto err = header_count(lines, file, "triangles", triangle_count)) {
         return *err;
     }
@@ -204,33 +203,24 @@ Result<MeshData> parse_3d(std::string_view content, const std::string& file) {
                           text::quote(layout));
         }
     }
-    // Refuse counts the file cannot hold before allocating anything: a vertex line has at least
-    // 8 (12) one-character numbers and their separators, a triangle line 3 and 2.
-    const std::uint64_t bytes = lines.remaining_bytes();
-    const std::uint64_t min_vertex = tangents ? 24 : 16;
-    if (vertex_count > bytes / min_vertex + 1) {
-        return at(file, vertex_line,
-                  "vertex count " + std::to_string(vertex_count) + " is more than the " +
-                      std::to_string(bytes) + " remaining bytes can hold");
-    }
-    if (triangle_count > 0 && triangle_count * 6 > bytes + 1) {
-        return at(file, triangle_line,
-                  "triangle count " + std::to_string(triangle_count) + " is more than the " +
-                      std::to_string(bytes) + " remaining bytes can hold");
-    }
     if (triangle_count * 3 > std::numeric_limits<std::uint32_t>::max()) {
         return at(file, triangle_line,
                   "triangle count " + std::to_string(triangle_count) +
                       " needs more than 4294967295 indices");
     }
 
+    // Memory follows what the file really holds: a vertex line needs at least 16 (24) bytes and
+    // a triangle line 6, so a huge count in a short file ends in an error where the file runs
+    // out, without allocating for the count first.
     MeshData mesh;
     const auto n = static_cast<std::size_t>(vertex_count);
-    mesh.positions.resize(n);
-    mesh.normals.resize(n);
-    mesh.uvs.resize(n);
+    const auto reserve = static_cast<std::size_t>(
+        std::min<std::uint64_t>(vertex_count, lines.remaining_bytes() / (tangents ? 24 : 16) + 1));
+    mesh.positions.reserve(reserve);
+    mesh.normals.reserve(reserve);
+    mesh.uvs.reserve(reserve);
     if (tangents) {
-        mesh.tangents.resize(n);
+        mesh.tangents.reserve(reserve);
     }
     const int per_vertex = tangents ? 12 : 8;
     for (std::size_t i = 0; i < n; ++i) {
@@ -244,14 +234,15 @@ Result<MeshData> parse_3d(std::string_view content, const std::string& file) {
         if (auto err = floats_from(*line, v, per_vertex)) {
             return at(file, lines.line(), "vertex " + std::to_string(i + 1) + ": " + *err);
         }
-        mesh.positions[i] = glm::vec3(v[0], v[1], v[2]);
-        mesh.normals[i] = glm::vec3(v[3], v[4], v[5]);
-        mesh.uvs[i] = glm::vec2(v[6], v[7]);
+        mesh.positions.emplace_back(v[0], v[1], v[2]);
+        mesh.normals.emplace_back(v[3], v[4], v[5]);
+        mesh.uvs.emplace_back(v[6], v[7]);
         if (tangents) {
-            mesh.tangents[i] = glm::vec4(v[8], v[9], v[10], v[11]);
+            mesh.tangents.emplace_back(v[8], v[9], v[10], v[11]);
         }
     }
-    mesh.indices.resize(static_cast<std::size_t>(triangle_count) * 3);
+    mesh.indices.reserve(3 * static_cast<std::size_t>(std::min<std::uint64_t>(
+                                 triangle_count, lines.remaining_bytes() / 6 + 1)));
     for (std::size_t k = 0; k < triangle_count; ++k) {
         const auto line = lines.next();
         if (!line) {
@@ -276,7 +267,7 @@ Result<MeshData> parse_3d(std::string_view content, const std::string& file) {
                           "triangle " + std::to_string(k + 1) + ": index " + std::to_string(index) +
                               " is out of range (" + std::to_string(vertex_count) + " vertices)");
             }
-            mesh.indices[3 * k + static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(index);
+            mesh.indices.push_back(static_cast<std::uint32_t>(index));
         }
         if (!text::trim(rest).empty()) {
             return at(file, lines.line(),

@@ -208,6 +208,22 @@ Result<MeshData> parse_obj(std::string_view content, const std::string& file) {
             }
         }
     }
+    // An "aligned" file, every corner i/i/i over equally long v, vt and vn lists (what
+    // format_obj writes), keeps its vertex order and unused vertices: an exact round trip.
+    bool aligned = !vertex_corner.empty() && v.size() == vt.size() && v.size() == vn.size();
+    for (std::size_t i = 0; aligned && i < vertex_corner.size(); ++i) {
+        const Corner& c = vertex_corner[i];
+        aligned = c.vt == c.v && c.vn == c.v;
+    }
+    if (aligned) {
+        for (std::uint32_t& index : mesh.indices) {
+            index = static_cast<std::uint32_t>(vertex_corner[index].v);
+        }
+        mesh.positions = std::move(v);
+        mesh.uvs = std::move(vt);
+        mesh.normals = std::move(vn);
+        return mesh;
+    }
     // Corners without a normal: area-weighted face normals summed per position.
     bool missing = false;
     for (const Corner& c : vertex_corner) {

@@ -62,6 +62,18 @@ Status read_file(const std::filesystem::path& path, std::string& out) {
 
 Status write_file_atomic(const std::filesystem::path& path, std::string_view bytes) {
     static std::atomic<unsigned> counter{0};
+    {
+        // Replacing a device, a pipe or a directory by renaming a plain file over it would be
+        // a surprise (think /dev/null): only regular files are replaced.
+        std::error_code ec;
+        const auto status = std::filesystem::status(path, ec);
+        if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+            return Error{path.string(), 0,
+                         std::filesystem::is_directory(status)
+                             ? "is a directory, cannot write a file there"
+                             : "is not a regular file, refusing to replace it"};
+        }
+    }
     std::filesystem::path temp = path;
     temp += ".tmp-" + std::to_string(process_id()) + "-" + std::to_string(counter++);
     std::FILE* f = std::fopen(temp.string().c_str(), "wb");

@@ -94,7 +94,7 @@ printf '1\n0, 1, 2\n' >broken.patch
 bad x.3d "broken.patch:2: patch 1: expected 16 comma-separated values, got 3" patch broken.patch 10 x.3d
 bad "" "no_such_dir/x.3d: cannot write" sphere 1 4 4 no_such_dir/x.3d
 mkdir -p adir
-bad "" "adir: cannot write" sphere 1 4 4 adir
+bad "" "adir: is a directory" sphere 1 4 4 adir
 rm -rf adir broken.patch
 # An existing file survives a failed run untouched.
 echo keep >keep.3d
