@@ -1,0 +1,22 @@
+# orrery::scene: the XML scene dialect, the scene graph and its animation. Depends on geometry and
+# GLM (public), tinyxml2 (private: it never appears in a public header). No GL.
+find_package(tinyxml2 CONFIG QUIET)
+if(TARGET tinyxml2::tinyxml2)
+    set(_orrery_tinyxml2 tinyxml2::tinyxml2)
+else()
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+    set(_orrery_tinyxml2 PkgConfig::TINYXML2)
+endif()
+
+orrery_add_library(scene SOURCES
+    src/curve.cpp
+    src/evaluate.cpp
+    src/parse_groups.cpp
+    src/parse_world.cpp
+    src/paths.cpp
+    src/text.cpp
+    src/transform.cpp)
+target_link_libraries(orrery_scene
+    PUBLIC orrery::geometry glm::glm
+    PRIVATE ${_orrery_tinyxml2})

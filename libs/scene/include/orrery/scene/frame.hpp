@@ -1,0 +1,67 @@
+#pragma once
+// A scene evaluated at one instant: everything a renderer needs to draw it, flattened.
+// evaluate() is pure: the frame at time t depends on the scene and t alone.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <orrery/scene/scene.hpp>
+
+namespace orrery::scene {
+
+/// The camera at time t. OpenGL clip conventions (right-handed eye space looking down −Z, depth
+/// in [−1, 1]): view = lookAt(position, look_at, up), projection = perspective(fov, w/h, near,
+/// far).
+struct CameraFrame {
+    glm::vec3 position{0.0F};
+    glm::mat4 view{1.0F};
+    glm::mat4 projection{1.0F};
+};
+
+/// One model to draw.
+struct Draw {
+    std::uint32_t model = 0;              ///< index into Scene::models
+    std::optional<std::uint32_t> texture; ///< index into Scene::textures
+    glm::mat4 world{1.0F};                ///< object → world
+    Material material;
+    std::uint32_t node = 0;     ///< index into Scene::nodes of the group that holds the model
+    std::uint32_t instance = 0; ///< index into Scene::instances (its line, for messages)
+};
+
+/// The world-space samples of one timed translate's loop (draw as a closed line loop).
+struct CurvePath {
+    std::uint32_t node = 0;  ///< the group whose <transform> holds the curve
+    std::uint32_t first = 0; ///< Frame::curve_points[first, first + count)
+    std::uint32_t count = 0;
+};
+
+/// A scene at one instant.
+struct Frame {
+    double time = 0.0;
+    CameraFrame camera;
+    bool lit = false;                  ///< Scene::lit: false means draw without lighting
+    glm::vec3 global_ambient{1.0F};    ///< the course's GL_LIGHT_MODEL_AMBIENT (white)
+    std::vector<Light> lights;         ///< world space (the dialect has no light transforms)
+    std::vector<Draw> draws;           ///< pre-order, then document order within a group
+    std::vector<glm::mat4> node_world; ///< world matrix of every Scene::nodes entry
+    std::vector<CurvePath> curves;     ///< one per timed translate, in document order
+    std::vector<glm::vec3> curve_points;
+};
+
+struct EvaluateOptions {
+    bool curves = true;                ///< fill Frame::curves and Frame::curve_points
+    std::uint32_t curve_samples = 100; ///< points per loop, evenly spaced in the lap parameter
+};
+
+/// The scene at time t (seconds).
+[[nodiscard]] Frame evaluate(const Scene& scene, double t, const EvaluateOptions& options = {});
+
+/// As evaluate(), writing into `out` and reusing its buffers (no allocation once they are big
+/// enough): for render loops and benchmarks.
+void evaluate_into(const Scene& scene, double t, Frame& out, const EvaluateOptions& options = {});
+
+} // namespace orrery::scene

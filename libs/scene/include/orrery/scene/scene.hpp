@@ -1,0 +1,156 @@
+#pragma once
+// The scene value: what an XML scene file says, validated, with every path resolved. Loading it
+// touches the file system only to read the XML and to check that each referenced model and texture
+// file exists; model contents are read by load_models() (models.hpp). The dialect, its defaults
+// and its path rule are documented in docs/scene-format.md.
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include <orrery/geometry/result.hpp>
+#include <orrery/scene/transform.hpp>
+
+namespace orrery::scene {
+
+/// `<window width height/>`, in pixels. Default 512×512 when the element is absent.
+struct Window {
+    int width = 512;
+    int height = 512;
+    friend bool operator==(const Window&, const Window&) = default;
+};
+
+/// `<camera>`: gluLookAt and gluPerspective semantics. The vertical field of view is in degrees;
+/// aspect = window width / height.
+struct Camera {
+    glm::vec3 position{0.0F};
+    glm::vec3 look_at{0.0F};
+    glm::vec3 up{0.0F, 1.0F, 0.0F}; ///< as written (not normalised); never parallel to the view
+    float fov_degrees = 60.0F;      ///< in (0, 180)
+    float z_near = 1.0F;            ///< > 0
+    float z_far = 1000.0F;          ///< > z_near
+    friend bool operator==(const Camera&, const Camera&) = default;
+};
+
+enum class LightType { point, directional, spot };
+
+/// A `<light>`, in world space. Colours are linear RGB in [0, 1] (the XML's 0–255 divided by 255).
+struct Light {
+    LightType type = LightType::point;
+    glm::vec3 position{0.0F};    ///< point and spot lights
+    glm::vec3 direction{0.0F};   ///< unit length. directional: TOWARDS the light; spot: where the
+                                 ///< cone points. Zero for point lights.
+    float cutoff_degrees = 0.0F; ///< spot: half-angle of full intensity, in (0, 90]
+    float outer_cutoff_degrees = 0.0F; ///< spot: half-angle where light reaches 0, in
+                                       ///< [cutoff, 90]; equal to cutoff = hard edge
+    glm::vec3 diffuse{1.0F};
+    glm::vec3 specular{1.0F};
+    glm::vec3 ambient{0.0F};
+    float constant = 1.0F; ///< attenuation 1 / (constant + linear·d + quadratic·d²); point, spot
+    float linear = 0.0F;
+    float quadratic = 0.0F;
+    int line = 0; ///< line of the <light> element
+    friend bool operator==(const Light&, const Light&) = default;
+};
+
+/// A model's `<color>`: linear RGB in [0, 1] (0–255 / 255) and the Phong exponent in [0, 128].
+/// The defaults are the course's, used per missing child of <color>.
+struct Material {
+    glm::vec3 diffuse{200.0F / 255.0F};
+    glm::vec3 ambient{50.0F / 255.0F};
+    glm::vec3 specular{0.0F};
+    glm::vec3 emissive{0.0F};
+    float shininess = 0.0F;
+    friend bool operator==(const Material&, const Material&) = default;
+};
+
+/// One entry of the model or texture table: a distinct file, loaded once however often used.
+struct FileEntry {
+    std::filesystem::path path; ///< resolved: scene folder / written path, lexically normal
+    std::string file;           ///< as first written in the XML (after `\` → `/`)
+    int line = 0;               ///< line of the first element that names it
+    friend bool operator==(const FileEntry&, const FileEntry&) = default;
+};
+
+/// A `<model>` inside a group's `<models>`.
+struct ModelInstance {
+    std::uint32_t model = 0;              ///< index into Scene::models
+    std::optional<std::uint32_t> texture; ///< index into Scene::textures
+    Material material;
+    int line = 0;
+    friend bool operator==(const ModelInstance&, const ModelInstance&) = default;
+};
+
+inline constexpr std::uint32_t no_parent = std::numeric_limits<std::uint32_t>::max();
+
+/// A `<group>`. Nodes are stored in pre-order (document order, parents before children), so a
+/// single forward pass over Scene::nodes visits every parent before its children.
+struct Node {
+    std::uint32_t parent = no_parent; ///< index into Scene::nodes; no_parent for the top group
+    std::uint32_t first_op = 0;       ///< this group's <transform>: Scene::ops[first_op, +op_count)
+    std::uint32_t op_count = 0;
+    std::uint32_t first_instance = 0; ///< its <models>: Scene::instances[first_instance, +count)
+    std::uint32_t instance_count = 0;
+    std::uint32_t depth = 0; ///< 0 for the top-level group
+    int line = 0;
+    friend bool operator==(const Node&, const Node&) = default;
+};
+
+/// A whole scene file.
+struct Scene {
+    std::filesystem::path source; ///< the XML file as given to the loader
+    Window window;
+    Camera camera;
+    bool lit = false; ///< the file has a <lights> element; without one the scene is unlit
+    std::vector<Light> lights;
+    std::vector<Node> nodes; ///< pre-order; nodes[0] is the top-level group
+    std::vector<TransformOp> ops;
+    std::vector<ModelInstance> instances;
+    std::vector<FileEntry> models;
+    std::vector<FileEntry> textures;
+
+    [[nodiscard]] std::span<const TransformOp> ops_of(const Node& node) const {
+        return std::span<const TransformOp>(ops).subspan(node.first_op, node.op_count);
+    }
+    [[nodiscard]] std::span<const ModelInstance> instances_of(const Node& node) const {
+        return std::span<const ModelInstance>(instances).subspan(node.first_instance,
+                                                                 node.instance_count);
+    }
+    friend bool operator==(const Scene&, const Scene&) = default;
+};
+
+/// Every problem a scene file has, in document order, and the scene when there is none.
+struct LoadReport {
+    std::optional<Scene> scene; ///< set exactly when errors is empty
+    std::vector<Error> errors;  ///< each names the file and, where there is one, the line
+    [[nodiscard]] bool ok() const noexcept { return errors.empty(); }
+};
+
+/// Reads and validates the scene at `xml`. On failure the Error is the first problem found.
+[[nodiscard]] Result<Scene> load_scene(const std::filesystem::path& xml);
+
+/// As load_scene(), but keeps going after a problem where that makes sense and reports all.
+[[nodiscard]] LoadReport load_scene_report(const std::filesystem::path& xml);
+
+/// Parses scene text that claims to come from `source`: errors name `source`, and relative file
+/// paths resolve against its folder (the referenced files must exist).
+[[nodiscard]] LoadReport parse_scene(std::string_view xml_text,
+                                     const std::filesystem::path& source);
+
+/// The path rule for `file` attributes: `\` is read as `/`; the path must be relative, non-empty
+/// and stay inside `scene_folder` (`..` may not climb above it; checked lexically). Returns
+/// scene_folder / path, lexically normal, or an Error with an empty file and line 0.
+[[nodiscard]] Result<std::filesystem::path>
+resolve_scene_path(std::string_view written, const std::filesystem::path& scene_folder);
+
+/// Levenshtein distance between two strings (ASCII case-insensitive): for the did-you-mean hints.
+[[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b);
+
+} // namespace orrery::scene

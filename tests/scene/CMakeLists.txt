@@ -1,0 +1,6 @@
+# The scene library's tests (label cpu): the dialect, the maths, the official scenes, bad input.
+orrery_add_test(scene_tests
+    SOURCES main.cpp test_curve.cpp test_transform.cpp test_parse.cpp test_conformance.cpp
+            test_bad_scenes.cpp
+    LIBS orrery::scene
+    LABELS cpu)

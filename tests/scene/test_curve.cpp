@@ -1,0 +1,162 @@
+// Catmull-Rom loops and the align frame: the maths the course's timed translate relies on.
+#include <orrery/scene/curve.hpp>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <doctest/doctest.h>
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <orrery/geometry/result.hpp>
+#include <orrery/scene/transform.hpp>
+
+using namespace orrery::scene;
+
+namespace {
+
+// test_3_1's loop, and an irregular one so symmetric coincidences cannot hide mistakes.
+const std::vector<glm::vec3> course_loop = {{0, 0, 4}, {4, 0, 0}, {0, 0, -4}, {-4, 10, 0}};
+const std::vector<glm::vec3> odd_loop = {{0, 0, 0}, {3, 1, -2}, {5, -1, 1}, {2, 4, 6}, {-3, 2, 1}};
+
+bool near(glm::vec3 a, glm::vec3 b, float tol = 1e-5F) {
+    return glm::length(a - b) <= tol;
+}
+
+} // namespace
+
+TEST_CASE("catmull-rom: the segment matrix interpolates P1 at u=0 and P2 at u=1") {
+    const glm::vec3 p0{-1, 2, 0}, p1{0, 0, 0}, p2{1, 1, 1}, p3{3, -2, 5};
+    CHECK(near(catmull_rom_point(p0, p1, p2, p3, 0.0F), p1));
+    CHECK(near(catmull_rom_point(p0, p1, p2, p3, 1.0F), p2));
+    // Tension 1/2: the tangent at P1 is (P2 - P0) / 2, at P2 it is (P3 - P1) / 2.
+    CHECK(near(catmull_rom_derivative(p0, p1, p2, p3, 0.0F), 0.5F * (p2 - p0)));
+    CHECK(near(catmull_rom_derivative(p0, p1, p2, p3, 1.0F), 0.5F * (p3 - p1)));
+    // The middle point of the course matrix: (-P0 + 9 P1 + 9 P2 - P3) / 16.
+    CHECK(
+        near(catmull_rom_point(p0, p1, p2, p3, 0.5F), (-p0 + 9.0F * p1 + 9.0F * p2 - p3) / 16.0F));
+}
+
+TEST_CASE("catmull-rom: the derivative is the derivative of the point") {
+    const glm::vec3 p0{-1, 2, 0}, p1{0, 0, 0}, p2{1, 1, 1}, p3{3, -2, 5};
+    for (float u = 0.05F; u < 1.0F; u += 0.1F) {
+        const float h = 1e-3F;
+        const glm::vec3 numeric =
+            (catmull_rom_point(p0, p1, p2, p3, u + h) - catmull_rom_point(p0, p1, p2, p3, u - h)) /
+            (2.0F * h);
+        CHECK(near(catmull_rom_derivative(p0, p1, p2, p3, u), numeric, 1e-2F));
+    }
+}
+
+TEST_CASE("catmull-rom loop: passes through every control point at laps k/N") {
+    for (const auto* loop : {&course_loop, &odd_loop}) {
+        const std::size_t n = loop->size();
+        for (std::size_t k = 0; k < n; ++k) {
+            const double laps = static_cast<double>(k) / static_cast<double>(n);
+            CAPTURE(k);
+            CHECK(near(catmull_rom_loop(*loop, laps).position, (*loop)[k]));
+            CHECK(near(catmull_rom_loop(*loop, laps + 3.0).position, (*loop)[k])); // later laps
+            CHECK(near(catmull_rom_loop(*loop, laps - 2.0).position, (*loop)[k])); // negative
+        }
+    }
+}
+
+TEST_CASE("catmull-rom loop: C1 across every segment boundary, the closing one included") {
+    for (const auto* loop : {&course_loop, &odd_loop}) {
+        const auto& p = *loop;
+        const std::size_t n = p.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            // End of segment i against the start of segment i+1 (mod n: i = n-1 closes the loop).
+            const std::size_t j = (i + 1) % n;
+            const glm::vec3 end_pos =
+                catmull_rom_point(p[(i + n - 1) % n], p[i], p[(i + 1) % n], p[(i + 2) % n], 1.0F);
+            const glm::vec3 end_der = catmull_rom_derivative(p[(i + n - 1) % n], p[i],
+                                                             p[(i + 1) % n], p[(i + 2) % n], 1.0F);
+            const glm::vec3 start_pos =
+                catmull_rom_point(p[(j + n - 1) % n], p[j], p[(j + 1) % n], p[(j + 2) % n], 0.0F);
+            const glm::vec3 start_der = catmull_rom_derivative(
+                p[(j + n - 1) % n], p[j], p[(j + 1) % n], p[(j + 2) % n], 0.0F);
+            CAPTURE(i);
+            CHECK(near(end_pos, start_pos));
+            CHECK(near(end_der, start_der));
+            // And through the public loop function, from both sides of the boundary.
+            const double at = static_cast<double>(i + 1) / static_cast<double>(n);
+            const double eps = 1e-7;
+            CHECK(near(catmull_rom_loop(p, at - eps).position,
+                       catmull_rom_loop(p, at + eps).position, 1e-4F));
+            CHECK(near(catmull_rom_loop(p, at - eps).derivative,
+                       catmull_rom_loop(p, at + eps).derivative, 1e-4F));
+        }
+    }
+}
+
+TEST_CASE("catmull-rom loop: the period of a timed translate is exactly its time") {
+    CurveTranslate curve{10.0, true, course_loop};
+    for (double t : {0.0, 0.7, 2.5, 3.3, 9.99}) {
+        const glm::mat4 a = op_matrix(curve, t);
+        const glm::mat4 b = op_matrix(curve, t + 10.0);
+        const glm::mat4 c = op_matrix(curve, t + 10.0 * 7);
+        for (int col = 0; col < 4; ++col) {
+            CHECK(near(glm::vec3(a[col]), glm::vec3(b[col]), 1e-4F));
+            CHECK(near(glm::vec3(a[col]), glm::vec3(c[col]), 1e-4F));
+        }
+    }
+    // One lap is exactly `time`: a quarter of the way round a 4-point loop sits on P1.
+    CHECK(near(glm::vec3(op_matrix(curve, 2.5)[3]), course_loop[1]));
+    const LoopLocation end = loop_location(4, 1.0);
+    CHECK(end.segment == 0);
+    CHECK(end.u == 0.0F);
+}
+
+TEST_CASE("catmull-rom loop: location stays in range, also for awkward inputs") {
+    for (double laps : {0.0, 0.999999999999, -1e-17, 1e9 + 0.3, -3.75}) {
+        const LoopLocation at = loop_location(4, laps);
+        CAPTURE(laps);
+        CHECK(at.segment < 4);
+        CHECK(at.u >= 0.0F);
+        CHECK(at.u < 1.0F);
+    }
+    CHECK(loop_location(4, 0.625).segment == 2);
+    CHECK(loop_location(4, 0.625).u == doctest::Approx(0.5));
+    CHECK(loop_location(4, -0.125).segment == 3); // -1/8 lap = 7/8 lap
+}
+
+TEST_CASE("catmull-rom loop: fewer than 4 points is a precondition error") {
+    const std::vector<glm::vec3> three = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    CHECK_THROWS_AS((void)catmull_rom_loop(three, 0.5), orrery::PreconditionError);
+}
+
+TEST_CASE("align frame: orthonormal, right-handed, X along the tangent, Y near world up") {
+    for (const glm::vec3 tangent :
+         {glm::vec3(1, 0, 0), glm::vec3(0, 0, -3), glm::vec3(1, 2, 3), glm::vec3(-4, -0.5F, 2)}) {
+        const glm::mat3 b = align_basis(tangent);
+        CAPTURE(tangent.x);
+        CHECK(near(b[0], glm::normalize(tangent)));
+        CHECK(glm::dot(b[0], b[1]) == doctest::Approx(0.0).epsilon(1e-6));
+        CHECK(glm::dot(b[0], b[2]) == doctest::Approx(0.0).epsilon(1e-6));
+        CHECK(glm::dot(b[1], b[2]) == doctest::Approx(0.0).epsilon(1e-6));
+        for (int i = 0; i < 3; ++i) {
+            CHECK(glm::length(b[i]) == doctest::Approx(1.0));
+        }
+        CHECK(glm::determinant(b) == doctest::Approx(1.0));
+        // The course's convention: Y is the reference up projected off the tangent (so Y·up > 0).
+        CHECK(glm::dot(b[1], align_reference_up) > 0.0F);
+    }
+    // A horizontal tangent keeps the model upright: Y = world up exactly.
+    CHECK(near(align_basis({0, 0, 1})[1], {0, 1, 0}));
+}
+
+TEST_CASE("align frame: defined fallback when the tangent is parallel to up, identity at zero") {
+    for (const glm::vec3 tangent : {glm::vec3(0, 1, 0), glm::vec3(0, -2, 0)}) {
+        const glm::mat3 b = align_basis(tangent);
+        CHECK(near(b[0], glm::normalize(tangent)));
+        CHECK(glm::determinant(b) == doctest::Approx(1.0));
+        CHECK(near(b[2], glm::normalize(glm::cross(b[0], align_fallback_up))));
+    }
+    const glm::mat3 zero = align_basis({0, 0, 0});
+    CHECK(near(zero[0], {1, 0, 0}));
+    CHECK(near(zero[1], {0, 1, 0}));
+    CHECK(near(zero[2], {0, 0, 1}));
+}
