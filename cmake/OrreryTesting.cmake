@@ -10,7 +10,7 @@ set(ORRERY_CONFORMANCE_DIR "${CMAKE_SOURCE_DIR}/../shared/conformance" CACHE PAT
 function(orrery_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
     find_package(doctest REQUIRED)
-    include(doctest)
+    include("${doctest_DIR}/doctest.cmake") # doctestConfig.cmake adds its module path only once
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} doctest::doctest orrery::warnings)
     target_compile_definitions(${name} PRIVATE

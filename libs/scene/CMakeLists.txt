@@ -12,6 +12,7 @@ endif()
 orrery_add_library(scene SOURCES
     src/curve.cpp
     src/evaluate.cpp
+    src/models.cpp
     src/parse_groups.cpp
     src/parse_world.cpp
     src/paths.cpp
