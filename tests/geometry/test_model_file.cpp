@@ -29,6 +29,14 @@ fs::path scratch(const std::string& name) {
     return dir;
 }
 
+// "m<k><ext>", built by appending (g++ 12 warns falsely on "m" + std::string at -O2 and up).
+std::string numbered(std::size_t k, const char* ext) {
+    std::string name = "m";
+    name += std::to_string(k);
+    name += ext;
+    return name;
+}
+
 std::size_t entries(const fs::path& dir) {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
 }
@@ -112,7 +120,7 @@ TEST_CASE(".3d: write then read is bit-exact for every primitive, tangents and t
     }
     for (std::size_t k = 0; k < meshes.size(); ++k) {
         INFO("mesh " << k);
-        const fs::path path = dir / ("m" + std::to_string(k) + ".3d");
+        const fs::path path = dir / numbered(k, ".3d");
         const auto written = geo::write_model(meshes[k], path);
         REQUIRE_MESSAGE(written.ok(), (written.ok() ? "" : written.error().describe()));
         const auto read = geo::read_model(path);
@@ -141,7 +149,7 @@ TEST_CASE("OBJ: write then read gives the same mesh (tangents are not stored)") 
                                                geo::torus(1, 2, 5, 4), awkward_mesh()};
     for (std::size_t k = 0; k < meshes.size(); ++k) {
         INFO("mesh " << k);
-        const fs::path path = dir / ("m" + std::to_string(k) + ".OBJ"); // any case
+        const fs::path path = dir / numbered(k, ".OBJ"); // any case
         REQUIRE(geo::write_model(meshes[k], path).ok());
         const std::string text = slurp(path);
         CHECK(text.find("\nv ") != std::string::npos);

@@ -36,19 +36,27 @@ void write_face(MeshData& out, std::size_t first, const Face& f, float offset,
     glm::vec2* uv = out.uvs.data() + first;
     glm::vec3 normal(0.0f);
     normal[f.n_axis] = f.n_sign;
+    // Axis vectors with one +-1 component: each position component gets exactly one non-zero
+    // term, so sign * steps[k] stays exact (and equal to steps[d - k]) while the loop is plain
+    // multiply-adds the compiler can vectorise.
+    glm::vec3 u_dir(0.0f);
+    glm::vec3 v_dir(0.0f);
+    u_dir[f.u_axis] = f.u_sign;
+    v_dir[f.v_axis] = f.v_sign;
+    glm::vec3 centre(0.0f);
+    centre[f.n_axis] = offset;
     const float inv = 1.0f / static_cast<float>(d);
     for (std::uint32_t j = 0; j <= d; ++j) {
-        const float pv = f.v_sign > 0 ? steps[j] : steps[d - j];
+        const glm::vec3 row = centre + v_dir * steps[j];
         const float tv = static_cast<float>(j) * inv;
         for (std::uint32_t i = 0; i <= d; ++i) {
-            glm::vec3 p;
-            p[f.n_axis] = offset;
-            p[f.u_axis] = f.u_sign > 0 ? steps[i] : steps[d - i];
-            p[f.v_axis] = pv;
-            *pos++ = p;
-            *nrm++ = normal;
-            *uv++ = glm::vec2(static_cast<float>(i) * inv, tv);
+            pos[i] = row + u_dir * steps[i];
+            nrm[i] = normal;
+            uv[i] = glm::vec2(static_cast<float>(i) * inv, tv);
         }
+        pos += d + 1;
+        nrm += d + 1;
+        uv += d + 1;
     }
     if (!out.tangents.empty()) {
         glm::vec4 t(0.0f, 0.0f, 0.0f, 1.0f);

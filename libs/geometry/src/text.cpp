@@ -39,17 +39,23 @@ Status read_file(const std::filesystem::path& path, std::string& out) {
     if (f == nullptr) {
         return Error{path.string(), 0, "cannot open: " + errno_text(errno)};
     }
+    // Read straight into the string at its final size, then keep reading in case the file grew.
     out.clear();
-    char buffer[1 << 16];
     const auto size = std::filesystem::file_size(path, ec);
-    if (!ec) {
-        out.reserve(static_cast<std::size_t>(size));
+    std::size_t have = 0;
+    if (!ec && size > 0) {
+        out.resize(static_cast<std::size_t>(size));
+        have = std::fread(out.data(), 1, out.size(), f);
+        out.resize(have);
     }
-    for (;;) {
-        const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
-        out.append(buffer, n);
-        if (n < sizeof buffer) {
-            break;
+    if (have == static_cast<std::size_t>(size)) {
+        char buffer[1 << 14];
+        for (;;) {
+            const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
+            out.append(buffer, n);
+            if (n < sizeof buffer) {
+                break;
+            }
         }
     }
     const bool failed = std::ferror(f) != 0;
