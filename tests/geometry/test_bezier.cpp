@@ -73,6 +73,28 @@ geo::PatchSet bumpy_patch() {
     return set;
 }
 
+// Whether the ray origin + t dir, t > 0, crosses triangle (a, b, c) (Moller-Trumbore).
+bool ray_hits(const glm::dvec3& origin, const glm::dvec3& dir, const glm::dvec3& a,
+              const glm::dvec3& b, const glm::dvec3& c) {
+    const glm::dvec3 e1 = b - a, e2 = c - a;
+    const glm::dvec3 p = glm::cross(dir, e2);
+    const double det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-14) {
+        return false;
+    }
+    const glm::dvec3 s = origin - a;
+    const double u = glm::dot(s, p) / det;
+    if (u < 0 || u > 1) {
+        return false;
+    }
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(dir, q) / det;
+    if (v < 0 || u + v > 1) {
+        return false;
+    }
+    return glm::dot(e2, q) / det > 1e-9;
+}
+
 } // namespace
 
 TEST_CASE("patch evaluation equals an independent de Casteljau evaluation") {
@@ -187,6 +209,39 @@ TEST_CASE("teapot at level 10: 6400 triangles, unit outward normals, finite ever
     }
     CHECK(m.normals[top].y > 0.999f);
     CHECK(m.normals[bottom].y < -0.999f);
+}
+
+TEST_CASE("every teapot patch faces outward: a ray along its normal leaves the teapot") {
+    geo::PatchSet teapot;
+    if (!load_teapot(teapot)) {
+        return;
+    }
+    const geo::MeshData m = geo::tessellate(teapot, 10);
+    // From a point inside each patch, step off the surface along the normal and count crossings of
+    // the whole teapot: an outward normal leaves through an even number of surfaces (usually none),
+    // an inward one would cross the far side of the body once more.
+    for (std::size_t p = 0; p < teapot.patches.size(); ++p) {
+        INFO("patch " << p);
+        // Off the tessellation grid lines, so the ray does not graze shared triangle edges.
+        const glm::dvec3 n = geo::patch_normal(teapot, p, 0.43, 0.57);
+        const glm::dvec3 origin = geo::evaluate_patch(teapot, p, 0.43, 0.57).position + 1e-4 * n;
+        int crossings = 0;
+        for (std::size_t k = 0; k < m.indices.size(); k += 3) {
+            crossings += ray_hits(origin, n, glm::dvec3(m.positions[m.indices[k]]),
+                                  glm::dvec3(m.positions[m.indices[k + 1]]),
+                                  glm::dvec3(m.positions[m.indices[k + 2]]))
+                             ? 1
+                             : 0;
+        }
+        CHECK(crossings % 2 == 0);
+    }
+}
+
+TEST_CASE("Bezier tangents follow +u with a right-handed frame") {
+    const geo::MeshData m = geo::tessellate(bumpy_patch(), 6, geo::Tangents::yes);
+    CHECK(check_attributes(m).empty());
+    const std::string frame = check_tangent_frame(m);
+    CHECK_MESSAGE(frame.empty(), frame);
 }
 
 TEST_CASE("teapot normals agree with finite differences except at documented degenerate points") {

@@ -380,11 +380,16 @@ TEST_CASE("broken preconditions throw PreconditionError naming the function and 
     CHECK_THROWS_WITH_AS((void)geo::sphere(1.0f, 3, 1),
                          "geometry::sphere(): expected stacks >= 2, got 1", PreconditionError);
     CHECK_THROWS_WITH_AS((void)geo::sphere(0.0f, 3, 2),
-                         "geometry::sphere(): expected finite radius > 0, got 0.000000",
+                         "geometry::sphere(): expected finite radius > 0, got 0",
                          PreconditionError);
-    CHECK_THROWS_AS((void)geo::sphere(nan, 3, 2), PreconditionError);
+    CHECK_THROWS_WITH_AS((void)geo::sphere(nan, 3, 2),
+                         "geometry::sphere(): expected finite radius > 0, got nan",
+                         PreconditionError);
     CHECK_THROWS_AS((void)geo::sphere(inf, 3, 2), PreconditionError);
     CHECK_THROWS_AS((void)geo::sphere(-1.0f, 3, 2), PreconditionError);
+    CHECK_THROWS_WITH_AS((void)geo::cone(1.0f, -0.5f, 3, 2),
+                         "geometry::cone(): expected finite height > 0, got -0.5",
+                         PreconditionError);
     CHECK_THROWS_WITH_AS((void)geo::plane(1.0f, 0),
                          "geometry::plane(): expected divisions >= 1, got 0", PreconditionError);
     CHECK_THROWS_AS((void)geo::plane(nan, 1), PreconditionError);
@@ -397,8 +402,7 @@ TEST_CASE("broken preconditions throw PreconditionError naming the function and 
     CHECK_THROWS_AS((void)geo::cylinder(inf, 1.0f, 3, 1), PreconditionError);
     CHECK_THROWS_AS((void)geo::cylinder(1.0f, 1.0f, 3, 0), PreconditionError);
     CHECK_THROWS_WITH_AS((void)geo::torus(2.0f, 1.0f, 3, 3),
-                         "geometry::torus(): expected outer_radius > inner_radius, got 1.000000 "
-                         "<= 2.000000",
+                         "geometry::torus(): expected outer_radius > inner_radius, got 1 <= 2",
                          PreconditionError);
     CHECK_THROWS_AS((void)geo::torus(0.0f, 1.0f, 3, 3), PreconditionError);
     CHECK_THROWS_AS((void)geo::torus(1.0f, 2.0f, 3, 2), PreconditionError);

@@ -1,8 +1,15 @@
 #include "detail.hpp"
 
+#include <charconv>
 #include <numbers>
 
 namespace orrery::geometry::detail {
+
+std::string show(float value) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+    return std::string(text, end);
+}
 
 void fail(const char* function, const std::string& what) {
     throw PreconditionError(std::string("geometry::") + function + "(): " + what);
@@ -10,8 +17,7 @@ void fail(const char* function, const std::string& what) {
 
 void require_positive(const char* function, const char* name, float value) {
     if (!std::isfinite(value) || !(value > 0.0f)) {
-        fail(function,
-             std::string("expected finite ") + name + " > 0, got " + std::to_string(value));
+        fail(function, std::string("expected finite ") + name + " > 0, got " + show(value));
     }
 }
 

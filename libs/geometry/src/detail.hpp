@@ -12,6 +12,9 @@
 
 namespace orrery::geometry::detail {
 
+/// The shortest text that reads back as `value` ("2", "0.1", "nan"), for messages.
+std::string show(float value);
+
 [[noreturn]] void fail(const char* function, const std::string& what);
 
 /// `value` must be finite and > 0.

@@ -223,8 +223,7 @@ void torus_into(MeshData& out, float inner_radius, float outer_radius, std::uint
     detail::require_positive("torus", "outer_radius", outer_radius);
     if (!(outer_radius > inner_radius)) {
         detail::fail("torus", "expected outer_radius > inner_radius, got " +
-                                  std::to_string(outer_radius) +
-                                  " <= " + std::to_string(inner_radius));
+                                  detail::show(outer_radius) + " <= " + detail::show(inner_radius));
     }
     detail::require_at_least("torus", "slices", slices, 3);
     detail::require_at_least("torus", "stacks", stacks, 3);
