@@ -104,6 +104,12 @@ bad "" "sphere SLICES must be >= 3" sphere 1 2 4 keep.3d
 if [ -n "$conformance" ] && [ -f "$conformance/patches/teapot.patch" ]; then
     good bezier_10.3d "orrery-3d 1" patch "$conformance/patches/teapot.patch" 10 bezier_10.3d
     grep -q '^triangles 6400$' bezier_10.3d || fail "teapot at level 10 should have 6400 triangles"
+    good bezier_2.3d "orrery-3d 1" bezier "$conformance/patches/teapot.patch" 2 bezier_2.3d
+    bad x.3d "patch LEVEL must be >= 1, got 0" patch "$conformance/patches/teapot.patch" 0 x.3d
+    # A patch file cut short names the line where it ends.
+    head -c 2000 "$conformance/patches/teapot.patch" >cut.patch
+    bad x.3d "cut.patch:" patch cut.patch 10 x.3d
+    rm -f cut.patch
 else
     echo "SKIP: teapot.patch not found under '$conformance' (ORRERY_CONFORMANCE_DIR)"
 fi
