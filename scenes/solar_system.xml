@@ -22,8 +22,8 @@
 <world>
     <window width="1280" height="720" />
     <camera>
-        <position x="0" y="42" z="88" />
-        <lookAt x="0" y="-6" z="0" />
+        <position x="0" y="24" z="64" />
+        <lookAt x="0" y="0" z="6" />
         <up x="0" y="1" z="0" />
         <projection fov="50" near="0.5" far="600" />
     </camera>
@@ -35,7 +35,7 @@
         <group>
             <transform>
                 <rotate time="50" x="0" y="1" z="0" />
-                <scale x="4" y="4" z="4" />
+                <scale x="5" y="5" z="5" />
             </transform>
             <models>
                 <model file="sphere.3d">
@@ -54,18 +54,18 @@
         <group>
             <transform>
                 <translate time="8" align="false">
-                    <point x="6" y="0" z="0" />
-                    <point x="4.499" y="0" z="-4.41" />
-                    <point x="0.964" y="0" z="-6.941" />
-                    <point x="-2.962" y="0" z="-7.208" />
-                    <point x="-6.211" y="0" z="-5.718" />
-                    <point x="-8.29" y="0" z="-3.121" />
-                    <point x="-9" y="0" z="0" />
-                    <point x="-8.29" y="0" z="3.121" />
-                    <point x="-6.211" y="0" z="5.718" />
-                    <point x="-2.962" y="0" z="7.208" />
-                    <point x="0.964" y="0" z="6.941" />
-                    <point x="4.499" y="0" z="4.41" />
+                    <point x="7.2" y="0" z="0" />
+                    <point x="5.399" y="0" z="-5.292" />
+                    <point x="1.156" y="0" z="-8.329" />
+                    <point x="-3.554" y="0" z="-8.649" />
+                    <point x="-7.454" y="0" z="-6.861" />
+                    <point x="-9.948" y="0" z="-3.745" />
+                    <point x="-10.8" y="0" z="0" />
+                    <point x="-9.948" y="0" z="3.745" />
+                    <point x="-7.454" y="0" z="6.861" />
+                    <point x="-3.554" y="0" z="8.649" />
+                    <point x="1.156" y="0" z="8.329" />
+                    <point x="5.399" y="0" z="5.292" />
                 </translate>
             </transform>
             <group>
@@ -74,14 +74,14 @@
                 <group>
                     <transform>
                         <rotate time="30" x="0" y="1" z="0" />
-                        <scale x="0.35" y="0.35" z="0.35" />
+                        <scale x="0.5" y="0.5" z="0.5" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="mercury.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -95,18 +95,18 @@
         <group>
             <transform>
                 <translate time="14" align="false">
-                    <point x="-7.895" y="0.098" z="-7.04" />
-                    <point x="-10.361" y="0.031" z="-2.249" />
-                    <point x="-10.128" y="-0.044" z="3.128" />
-                    <point x="-7.254" y="-0.107" z="7.689" />
-                    <point x="-2.476" y="-0.143" z="10.227" />
-                    <point x="2.958" y="-0.14" z="10.042" />
-                    <point x="7.589" y="-0.1" z="7.144" />
-                    <point x="10.141" y="-0.032" z="2.293" />
-                    <point x="9.899" y="0.045" z="-3.189" />
-                    <point x="6.93" y="0.109" z="-7.794" />
-                    <point x="2.066" y="0.143" z="-10.272" />
-                    <point x="-3.359" y="0.139" z="-9.982" />
+                    <point x="-9.398" y="0.117" z="-8.38" />
+                    <point x="-12.335" y="0.037" z="-2.677" />
+                    <point x="-12.057" y="-0.052" z="3.724" />
+                    <point x="-8.636" y="-0.128" z="9.154" />
+                    <point x="-2.948" y="-0.17" z="12.175" />
+                    <point x="3.521" y="-0.167" z="11.955" />
+                    <point x="9.034" y="-0.119" z="8.505" />
+                    <point x="12.073" y="-0.038" z="2.73" />
+                    <point x="11.784" y="0.053" z="-3.796" />
+                    <point x="8.25" y="0.13" z="-9.278" />
+                    <point x="2.459" y="0.171" z="-12.228" />
+                    <point x="-3.999" y="0.166" z="-11.883" />
                 </translate>
             </transform>
             <group>
@@ -116,14 +116,14 @@
                 <group>
                     <transform>
                         <rotate time="60" x="0" y="-1" z="0" />
-                        <scale x="0.8" y="0.8" z="0.8" />
+                        <scale x="1.1" y="1.1" z="1.1" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="venus.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -137,18 +137,18 @@
         <group>
             <transform>
                 <translate time="20" align="false">
-                    <point x="0.665" y="-0.39" z="13.96" />
-                    <point x="7.562" y="-0.324" z="11.591" />
-                    <point x="12.359" y="-0.168" z="6.019" />
-                    <point x="13.664" y="0.035" z="-1.248" />
-                    <point x="11.092" y="0.228" z="-8.162" />
-                    <point x="5.4" y="0.357" z="-12.788" />
-                    <point x="-1.781" y="0.389" z="-13.911" />
-                    <point x="-8.498" y="0.316" z="-11.328" />
-                    <point x="-13.018" y="0.162" z="-5.804" />
-                    <point x="-14.228" y="-0.033" z="1.199" />
-                    <point x="-11.836" y="-0.221" z="7.898" />
-                    <point x="-6.42" y="-0.351" z="12.574" />
+                    <point x="0.784" y="-0.46" z="16.453" />
+                    <point x="8.912" y="-0.382" z="13.66" />
+                    <point x="14.565" y="-0.198" z="7.093" />
+                    <point x="16.104" y="0.041" z="-1.471" />
+                    <point x="13.072" y="0.269" z="-9.619" />
+                    <point x="6.365" y="0.421" z="-15.072" />
+                    <point x="-2.099" y="0.458" z="-16.395" />
+                    <point x="-10.015" y="0.373" z="-13.351" />
+                    <point x="-15.343" y="0.191" z="-6.841" />
+                    <point x="-16.769" y="-0.039" z="1.413" />
+                    <point x="-13.95" y="-0.26" z="9.309" />
+                    <point x="-7.567" y="-0.414" z="14.82" />
                 </translate>
             </transform>
             <group>
@@ -158,14 +158,14 @@
                 <group>
                     <transform>
                         <rotate time="4" x="0" y="1" z="0" />
-                        <scale x="0.85" y="0.85" z="0.85" />
+                        <scale x="1.2" y="1.2" z="1.2" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="earth.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -177,15 +177,15 @@
                 <group>
                     <transform>
                         <rotate time="5" x="0.026" y="1" z="0" />
-                        <translate x="1.7" y="0" z="0" />
-                        <scale x="0.23" y="0.23" z="0.23" />
+                        <translate x="2.3" y="0" z="0" />
+                        <scale x="0.33" y="0.33" z="0.33" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="moon.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -199,18 +199,18 @@
         <group>
             <transform>
                 <translate time="30" align="false">
-                    <point x="8.226" y="0.628" z="-14.994" />
-                    <point x="-0.89" y="0.75" z="-17.896" />
-                    <point x="-9.823" y="0.668" z="-15.943" />
-                    <point x="-16.445" y="0.426" z="-10.159" />
-                    <point x="-19.491" y="0.09" z="-2.14" />
-                    <point x="-18.458" y="-0.265" z="6.331" />
-                    <point x="-13.511" y="-0.564" z="13.446" />
-                    <point x="-5.519" y="-0.733" z="17.486" />
-                    <point x="3.825" y="-0.716" z="17.072" />
-                    <point x="11.996" y="-0.491" z="11.715" />
-                    <point x="16.195" y="-0.107" z="2.559" />
-                    <point x="14.736" y="0.313" z="-7.478" />
+                    <point x="9.597" y="0.733" z="-17.493" />
+                    <point x="-1.038" y="0.875" z="-20.879" />
+                    <point x="-11.461" y="0.78" z="-18.6" />
+                    <point x="-19.186" y="0.497" z="-11.852" />
+                    <point x="-22.74" y="0.105" z="-2.496" />
+                    <point x="-21.534" y="-0.31" z="7.386" />
+                    <point x="-15.763" y="-0.657" z="15.687" />
+                    <point x="-6.439" y="-0.855" z="20.4" />
+                    <point x="4.462" y="-0.835" z="19.917" />
+                    <point x="13.995" y="-0.573" z="13.668" />
+                    <point x="18.895" y="-0.125" z="2.985" />
+                    <point x="17.192" y="0.366" z="-8.724" />
                 </translate>
             </transform>
             <group>
@@ -220,14 +220,14 @@
                 <group>
                     <transform>
                         <rotate time="4.2" x="0" y="1" z="0" />
-                        <scale x="0.5" y="0.5" z="0.5" />
+                        <scale x="0.8" y="0.8" z="0.8" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="mars.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -239,15 +239,15 @@
                 <group>
                     <transform>
                         <rotate time="2" x="0" y="1" z="0" />
-                        <translate x="0.8" y="0" z="0" />
-                        <scale x="0.08" y="0.08" z="0.08" />
+                        <translate x="1.25" y="0" z="0" />
+                        <scale x="0.12" y="0.12" z="0.12" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="phobos.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -259,15 +259,15 @@
                 <group>
                     <transform>
                         <rotate time="4" x="0.021" y="1" z="0" />
-                        <translate x="1.2" y="0" z="0" />
-                        <scale x="0.06" y="0.06" z="0.06" />
+                        <translate x="1.7" y="0" z="0" />
+                        <scale x="0.09" y="0.09" z="0.09" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="deimos.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -290,18 +290,18 @@
         <group>
             <transform>
                 <translate time="60" align="false">
-                    <point x="-34.192" y="-0.305" z="5.462" />
-                    <point x="-27.563" y="-1.139" z="20.376" />
-                    <point x="-14.339" y="-1.698" z="30.377" />
-                    <point x="2.479" y="-1.825" z="32.649" />
-                    <point x="18.56" y="-1.454" z="26.014" />
-                    <point x="29.159" y="-0.659" z="11.791" />
-                    <point x="30.792" y="0.337" z="-6.028" />
-                    <point x="22.895" y="1.23" z="-21.996" />
-                    <point x="8.127" y="1.757" z="-31.43" />
-                    <point x="-8.974" y="1.794" z="-32.087" />
-                    <point x="-23.797" y="1.364" z="-24.396" />
-                    <point x="-32.845" y="0.6" z="-10.733" />
+                    <point x="-38.337" y="-0.342" z="6.124" />
+                    <point x="-30.904" y="-1.277" z="22.845" />
+                    <point x="-16.077" y="-1.904" z="34.059" />
+                    <point x="2.78" y="-2.047" z="36.606" />
+                    <point x="20.81" y="-1.631" z="29.167" />
+                    <point x="32.693" y="-0.739" z="13.22" />
+                    <point x="34.524" y="0.378" z="-6.759" />
+                    <point x="25.67" y="1.379" z="-24.662" />
+                    <point x="9.112" y="1.97" z="-35.24" />
+                    <point x="-10.062" y="2.011" z="-35.976" />
+                    <point x="-26.682" y="1.529" z="-27.353" />
+                    <point x="-36.827" y="0.673" z="-12.034" />
                 </translate>
             </transform>
             <group>
@@ -311,14 +311,14 @@
                 <group>
                     <transform>
                         <rotate time="2" x="0" y="1" z="0" />
-                        <scale x="2.4" y="2.4" z="2.4" />
+                        <scale x="3.4" y="3.4" z="3.4" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="jupiter.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -330,15 +330,15 @@
                 <group>
                     <transform>
                         <rotate time="3" x="0" y="1" z="0" />
-                        <translate x="3.4" y="0" z="0" />
-                        <scale x="0.2" y="0.2" z="0.2" />
+                        <translate x="4.7" y="0" z="0" />
+                        <scale x="0.28" y="0.28" z="0.28" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="io.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -350,15 +350,15 @@
                 <group>
                     <transform>
                         <rotate time="6" x="0.007" y="1" z="0" />
-                        <translate x="4.2" y="0" z="0" />
-                        <scale x="0.18" y="0.18" z="0.18" />
+                        <translate x="5.7" y="0" z="0" />
+                        <scale x="0.25" y="0.25" z="0.25" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="europa.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -370,15 +370,15 @@
                 <group>
                     <transform>
                         <rotate time="12" x="0.003" y="1" z="0" />
-                        <translate x="5.2" y="0" z="0" />
-                        <scale x="0.28" y="0.28" z="0.28" />
+                        <translate x="7" y="0" z="0" />
+                        <scale x="0.4" y="0.4" z="0.4" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="ganymede.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -390,15 +390,15 @@
                 <group>
                     <transform>
                         <rotate time="25" x="0.005" y="1" z="0" />
-                        <translate x="6.4" y="0" z="0" />
-                        <scale x="0.26" y="0.26" z="0.26" />
+                        <translate x="8.4" y="0" z="0" />
+                        <scale x="0.36" y="0.36" z="0.36" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="callisto.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -412,18 +412,18 @@
         <group>
             <transform>
                 <translate time="90" align="false">
-                    <point x="34.249" y="-1.717" z="24.556" />
-                    <point x="41.755" y="-0.139" z="1.982" />
-                    <point x="36.312" y="1.483" z="-21.202" />
-                    <point x="19.787" y="2.655" z="-37.972" />
-                    <point x="-2.509" y="3.065" z="-43.837" />
-                    <point x="-24.212" y="2.654" z="-37.958" />
-                    <point x="-39.92" y="1.578" z="-22.57" />
-                    <point x="-46.163" y="0.125" z="-1.794" />
-                    <point x="-41.656" y="-1.357" z="19.403" />
-                    <point x="-27.32" y="-2.517" z="35.991" />
-                    <point x="-6.275" y="-3.052" z="43.649" />
-                    <point x="16.354" y="-2.78" z="39.75" />
+                    <point x="37.362" y="-1.873" z="26.789" />
+                    <point x="45.551" y="-0.151" z="2.162" />
+                    <point x="39.613" y="1.617" z="-23.129" />
+                    <point x="21.586" y="2.897" z="-41.424" />
+                    <point x="-2.737" y="3.344" z="-47.822" />
+                    <point x="-26.413" y="2.896" z="-41.408" />
+                    <point x="-43.55" y="1.722" z="-24.622" />
+                    <point x="-50.36" y="0.137" z="-1.957" />
+                    <point x="-45.443" y="-1.48" z="21.167" />
+                    <point x="-29.804" y="-2.746" z="39.263" />
+                    <point x="-6.846" y="-3.33" z="47.618" />
+                    <point x="17.84" y="-3.032" z="43.364" />
                 </translate>
             </transform>
             <group>
@@ -433,14 +433,14 @@
                 <group>
                     <transform>
                         <rotate time="2.2" x="0" y="1" z="0" />
-                        <scale x="2.0" y="2.0" z="2.0" />
+                        <scale x="2.9" y="2.9" z="2.9" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="saturn.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -448,10 +448,10 @@
                         </model>
                     </models>
                 </group>
-                <!-- The ring: a torus between radii 1.25 and 2.3, flattened to a disc. -->
+                <!-- The ring: a torus between radii 1.25 and 2.3, flattened to a disc and scaled with the planet. -->
                 <group>
                     <transform>
-                        <scale x="1.05" y="0.02" z="1.05" />
+                        <scale x="3.045" y="0.02" z="3.045" />
                     </transform>
                     <models>
                         <model file="ring.3d">
@@ -470,15 +470,15 @@
                 <group>
                     <transform>
                         <rotate time="16" x="0.005" y="1" z="0" />
-                        <translate x="5" y="0" z="0" />
-                        <scale x="0.27" y="0.27" z="0.27" />
+                        <translate x="8.2" y="0" z="0" />
+                        <scale x="0.38" y="0.38" z="0.38" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="titan.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -492,18 +492,18 @@
         <group>
             <transform>
                 <translate time="130" align="false">
-                    <point x="-19.184" y="4.298" z="-51.178" />
-                    <point x="-42.193" y="3.078" z="-36.653" />
-                    <point x="-55.039" y="1.111" z="-13.229" />
-                    <point x="-55.018" y="-1.117" z="13.307" />
-                    <point x="-42.136" y="-3.083" z="36.713" />
-                    <point x="-19.103" y="-4.3" z="51.204" />
-                    <point x="8.754" y="-4.41" z="52.52" />
-                    <point x="34.092" y="-3.303" z="39.338" />
-                    <point x="49.277" y="-1.224" z="14.571" />
-                    <point x="49.253" y="1.231" z="-14.657" />
-                    <point x="34.027" y="3.308" z="-39.398" />
-                    <point x="8.669" y="4.412" z="-52.539" />
+                    <point x="-20.25" y="4.536" z="-54.021" />
+                    <point x="-44.537" y="3.249" z="-38.69" />
+                    <point x="-58.096" y="1.173" z="-13.963" />
+                    <point x="-58.075" y="-1.18" z="14.047" />
+                    <point x="-44.477" y="-3.254" z="38.753" />
+                    <point x="-20.165" y="-4.539" z="54.048" />
+                    <point x="9.24" y="-4.655" z="55.438" />
+                    <point x="35.986" y="-3.487" z="41.524" />
+                    <point x="52.015" y="-1.292" z="15.381" />
+                    <point x="51.989" y="1.299" z="-15.472" />
+                    <point x="35.918" y="3.492" z="-41.587" />
+                    <point x="9.151" y="4.657" z="-55.457" />
                 </translate>
             </transform>
             <group>
@@ -513,14 +513,14 @@
                 <group>
                     <transform>
                         <rotate time="3" x="0" y="1" z="0" />
-                        <scale x="1.3" y="1.3" z="1.3" />
+                        <scale x="2.0" y="2.0" z="2.0" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="uranus.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -534,18 +534,18 @@
         <group>
             <transform>
                 <translate time="170" align="false">
-                    <point x="-30.161" y="-5.43" z="55.382" />
-                    <point x="1.547" y="-6.144" z="62.659" />
-                    <point x="32.818" y="-5.209" z="53.13" />
-                    <point x="55.143" y="-2.859" z="29.157" />
-                    <point x="62.306" y="0.277" z="-2.821" />
-                    <point x="52.288" y="3.336" z="-34.022" />
-                    <point x="27.909" y="5.48" z="-55.894" />
-                    <point x="-4.065" y="6.138" z="-62.603" />
-                    <point x="-34.973" y="5.154" z="-52.562" />
-                    <point x="-56.671" y="2.809" z="-28.644" />
-                    <point x="-63.569" y="-0.271" z="2.765" />
-                    <point x="-53.912" y="-3.28" z="33.453" />
+                    <point x="-31.119" y="-5.603" z="57.14" />
+                    <point x="1.596" y="-6.339" z="64.648" />
+                    <point x="33.86" y="-5.375" z="54.817" />
+                    <point x="56.894" y="-2.95" z="30.082" />
+                    <point x="64.284" y="0.285" z="-2.911" />
+                    <point x="53.947" y="3.442" z="-35.102" />
+                    <point x="28.795" y="5.654" z="-57.669" />
+                    <point x="-4.194" y="6.333" z="-64.59" />
+                    <point x="-36.083" y="5.317" z="-54.23" />
+                    <point x="-58.47" y="2.898" z="-29.553" />
+                    <point x="-65.587" y="-0.28" z="2.853" />
+                    <point x="-55.624" y="-3.384" z="34.515" />
                 </translate>
             </transform>
             <group>
@@ -555,14 +555,14 @@
                 <group>
                     <transform>
                         <rotate time="3" x="0" y="1" z="0" />
-                        <scale x="1.25" y="1.25" z="1.25" />
+                        <scale x="1.9" y="1.9" z="1.9" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="neptune.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -574,15 +574,15 @@
                 <group>
                     <transform>
                         <rotate time="6" x="0.342" y="-0.94" z="0" />
-                        <translate x="2.3" y="0" z="0" />
-                        <scale x="0.2" y="0.2" z="0.2" />
+                        <translate x="3.3" y="0" z="0" />
+                        <scale x="0.3" y="0.3" z="0.3" />
                     </transform>
                     <models>
                         <model file="sphere.3d">
                             <texture file="triton.png" />
                             <color>
                                 <diffuse R="230" G="230" B="230" />
-                                <ambient R="40" G="40" B="40" />
+                                <ambient R="64" G="64" B="64" />
                                 <specular R="30" G="30" B="30" />
                                 <emissive R="0" G="0" B="0" />
                                 <shininess value="16" />
@@ -597,33 +597,33 @@
         <group>
             <transform>
                 <translate time="45" align="true">
-                    <point x="10.8" y="0" z="0" />
-                    <point x="1.696" y="3.553" z="-16.715" />
-                    <point x="-11.069" y="4.916" z="-23.129" />
-                    <point x="-22.032" y="5.324" z="-25.05" />
-                    <point x="-31.173" y="5.271" z="-24.799" />
-                    <point x="-38.772" y="4.951" z="-23.292" />
-                    <point x="-45.049" y="4.459" z="-20.98" />
-                    <point x="-50.162" y="3.852" z="-18.12" />
-                    <point x="-54.224" y="3.162" z="-14.878" />
-                    <point x="-57.313" y="2.416" z="-11.366" />
-                    <point x="-59.484" y="1.631" z="-7.672" />
-                    <point x="-60.773" y="0.821" z="-3.864" />
-                    <point x="-61.2" y="0" z="0" />
-                    <point x="-60.773" y="-0.821" z="3.864" />
-                    <point x="-59.484" y="-1.631" z="7.672" />
-                    <point x="-57.313" y="-2.416" z="11.366" />
-                    <point x="-54.224" y="-3.162" z="14.878" />
-                    <point x="-50.162" y="-3.852" z="18.12" />
-                    <point x="-45.049" y="-4.459" z="20.98" />
-                    <point x="-38.772" y="-4.951" z="23.292" />
-                    <point x="-31.173" y="-5.271" z="24.799" />
-                    <point x="-22.032" y="-5.324" z="25.05" />
-                    <point x="-11.069" y="-4.916" z="23.129" />
-                    <point x="1.696" y="-3.553" z="16.715" />
+                    <point x="11.4" y="0" z="0" />
+                    <point x="1.79" y="3.75" z="-17.644" />
+                    <point x="-11.684" y="5.189" z="-24.414" />
+                    <point x="-23.256" y="5.62" z="-26.441" />
+                    <point x="-32.905" y="5.564" z="-26.176" />
+                    <point x="-40.926" y="5.226" z="-24.586" />
+                    <point x="-47.552" y="4.707" z="-22.145" />
+                    <point x="-52.949" y="4.066" z="-19.127" />
+                    <point x="-57.236" y="3.338" z="-15.704" />
+                    <point x="-60.497" y="2.55" z="-11.998" />
+                    <point x="-62.788" y="1.721" z="-8.098" />
+                    <point x="-64.149" y="0.867" z="-4.078" />
+                    <point x="-64.6" y="0" z="0" />
+                    <point x="-64.149" y="-0.867" z="4.078" />
+                    <point x="-62.788" y="-1.721" z="8.098" />
+                    <point x="-60.497" y="-2.55" z="11.998" />
+                    <point x="-57.236" y="-3.338" z="15.704" />
+                    <point x="-52.949" y="-4.066" z="19.127" />
+                    <point x="-47.552" y="-4.707" z="22.145" />
+                    <point x="-40.926" y="-5.226" z="24.586" />
+                    <point x="-32.905" y="-5.564" z="26.176" />
+                    <point x="-23.256" y="-5.62" z="26.441" />
+                    <point x="-11.684" y="-5.189" z="24.414" />
+                    <point x="1.79" y="-3.75" z="17.644" />
                 </translate>
                 <rotate angle="-90" x="1" y="0" z="0" />
-                <scale x="0.5" y="0.5" z="0.5" />
+                <scale x="0.7" y="0.7" z="0.7" />
             </transform>
             <models>
                 <model file="comet.3d">

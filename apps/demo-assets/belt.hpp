@@ -12,8 +12,8 @@ namespace orrery::demo {
 
 struct BeltOptions {
     int rocks = 5000;           ///< number of asteroid groups, >= 1
-    float inner_radius = 23.0f; ///< scene units, > 0
-    float outer_radius = 28.0f; ///< > inner_radius
+    float inner_radius = 24.5f; ///< scene units, > 0
+    float outer_radius = 29.0f; ///< > inner_radius
     float thickness = 0.8f;     ///< largest |y| of a rock's centre
     std::uint32_t seed = 2024;  ///< the same seed gives the same belt, byte for byte
     std::string model = "asteroid.3d";

@@ -189,7 +189,7 @@ const std::map<std::string, Recipe, std::less<>>& recipes() {
                                    {0.45f, rgb(200, 160, 120)},
                                    {0.7f, rgb(235, 220, 195)},
                                    {1.0f, rgb(245, 235, 215)}},
-                                  16.0f, 1.2f, 70u);
+                                  16.0f, 0.6f, 70u);
              return storm(s, c, rgb(190, 90, 60), -0.38f, 1.0f, {0.28f, 0.12f});
          }},
         {"io",

@@ -1,0 +1,73 @@
+#pragma once
+// The window mode's Dear ImGui menu (F1 shows and hides it): statistics, time, camera, debug
+// views, post-processing and the scene tree. It edits a MenuState the main loop owns; it never
+// touches GL or the scene itself.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <orrery/geometry/result.hpp>
+#include <orrery/render/renderer.hpp>
+#include <orrery/scene/frame.hpp>
+
+#include "camera.hpp"
+#include "scene_bridge.hpp"
+
+namespace orrery::engine {
+
+/// Post-processing settings the menu edits. Used when the postfx library is built in.
+struct PostSettings {
+    bool available = false; ///< false: the section says that this build has no postfx
+    int bloom_mode = 1;     ///< index into bloom_modes
+    std::vector<const char*> bloom_modes{"off", "on"};
+    float threshold = 1.0f;
+    float knee = 0.5f;
+    int passes = 10;
+    float strength = 1.0f;
+    float exposure = 1.0f;
+    float gamma = 2.2f;
+    int tone_mapper = 0; ///< index into tone_mappers
+    std::vector<const char*> tone_mappers{"exposure"};
+};
+
+struct MenuState {
+    bool visible = true;
+    // Time.
+    bool paused = false;
+    float speed = 1.0f;
+    double time = 0.0;
+    float scrub_range = 120.0f; ///< seconds the time slider spans
+    // Views.
+    render::ViewOptions view;
+    FrameSwitches switches;
+    PostSettings post;
+    // Requests the main loop carries out after the frame.
+    bool reload_requested = false;
+    bool screenshot_requested = false;
+    bool reset_camera_requested = false;
+    /// The latest message for the user (a screenshot's path, a reload's outcome).
+    std::string message;
+    /// Children of each scene node (rebuilt when the scene changes).
+    std::vector<std::vector<std::uint32_t>> children;
+};
+
+/// What the menu shows but does not change.
+struct MenuContext {
+    const LoadedScene& scene;
+    const scene::Frame& frame;
+    const render::RenderStats& stats;
+    float frame_ms = 0.0f; ///< smoothed CPU time between frames
+    float fps = 0.0f;
+    const std::optional<Error>& reload_error;
+    const std::string& gl_info;
+};
+
+/// The children lists of `scene`'s nodes, for the tree view.
+[[nodiscard]] std::vector<std::vector<std::uint32_t>> node_children(const scene::Scene& scene);
+
+/// Draws the menu window for this frame (between ImGui::NewFrame() and ImGui::Render()).
+void draw_menu(MenuState& state, CameraRig& rig, const MenuContext& context);
+
+} // namespace orrery::engine
