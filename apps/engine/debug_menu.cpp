@@ -40,7 +40,9 @@ std::string describe(const scene::TransformOp& op) {
     return buffer;
 }
 
-std::string file_name(const scene::FileEntry& entry) { return entry.file; }
+std::string file_name(const scene::FileEntry& entry) {
+    return entry.file;
+}
 
 void draw_node(const MenuState& state, const MenuContext& context, std::uint32_t index) {
     const scene::Scene& s = context.scene.scene;

@@ -69,10 +69,11 @@ Result<GlWindow> GlWindow::open(int width, int height, const std::string& title,
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE); // the resolve pass encodes sRGB itself
     impl->window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (impl->window == nullptr) {
-        return Error{"", 0, "cannot open a " + std::to_string(width) + "x" +
-                                std::to_string(height) + " window with an OpenGL 4.5 core "
-                                "context: " +
-                                last_glfw_error()};
+        return Error{"", 0,
+                     "cannot open a " + std::to_string(width) + "x" + std::to_string(height) +
+                         " window with an OpenGL 4.5 core "
+                         "context: " +
+                         last_glfw_error()};
     }
     glfwMakeContextCurrent(impl->window);
     if (gladLoadGL(glfwGetProcAddress) == 0) {
@@ -82,7 +83,9 @@ Result<GlWindow> GlWindow::open(int width, int height, const std::string& title,
     return GlWindow(std::move(impl));
 }
 
-GLFWwindow* GlWindow::handle() const noexcept { return impl_->window; }
+GLFWwindow* GlWindow::handle() const noexcept {
+    return impl_->window;
+}
 
 glm::ivec2 GlWindow::framebuffer_size() const {
     int w = 0;
@@ -91,11 +94,17 @@ glm::ivec2 GlWindow::framebuffer_size() const {
     return {w, h};
 }
 
-bool GlWindow::should_close() const { return glfwWindowShouldClose(impl_->window) == GLFW_TRUE; }
+bool GlWindow::should_close() const {
+    return glfwWindowShouldClose(impl_->window) == GLFW_TRUE;
+}
 
-void GlWindow::request_close() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }
+void GlWindow::request_close() {
+    glfwSetWindowShouldClose(impl_->window, GLFW_TRUE);
+}
 
-void GlWindow::swap_buffers() { glfwSwapBuffers(impl_->window); }
+void GlWindow::swap_buffers() {
+    glfwSwapBuffers(impl_->window);
+}
 
 std::string GlWindow::renderer_string() const {
     return std::string(gl_string(GL_RENDERER)) + ", OpenGL " + gl_string(GL_VERSION);

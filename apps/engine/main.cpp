@@ -8,6 +8,10 @@
 
 #include <CLI/CLI.hpp>
 
+#if ORRERY_ENGINE_WINDOW
+#include "window_mode.hpp"
+#endif
+
 namespace orrery::engine {
 
 void print_errors(std::span<const Error> errors) {
@@ -31,7 +35,8 @@ int main(int argc, char** argv) {
                  "engine"};
     app.add_option("scene", options.scene, "The XML scene file")->required();
     app.add_option("--time", options.time,
-                   "The instant to evaluate, in seconds (default 0); used by --inspect")
+                   "The instant to evaluate, in seconds (default 0); used by --inspect and the "
+                   "window (its start time)")
         ->check([](const std::string& text) -> std::string {
             try {
                 std::size_t used = 0;
@@ -46,6 +51,10 @@ int main(int argc, char** argv) {
         });
     add_check_options(app, options);
     add_inspect_options(app, options);
+#if ORRERY_ENGINE_WINDOW
+    WindowOptions window_options; // no mode flag: the interactive window (window_mode.cpp)
+    add_window_options(app, window_options);
+#endif
 
     try {
         app.parse(argc, argv);
@@ -54,6 +63,11 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : exit_bad_input;
     }
 
+#if ORRERY_ENGINE_WINDOW
+    if (!options.check && !options.inspect) {
+        return run_window(options.scene, options.time, window_options);
+    }
+#endif
     if (options.check + options.inspect != 1) {
         std::cerr << "engine: error: choose one mode: --check or --inspect (see --help)\n";
         return exit_bad_input;

@@ -91,6 +91,50 @@ void build_frame_input(const scene::Frame& frame, const GpuScene& gpu, const ren
     }
 }
 
+render::ViewOptions default_view(const scene::Scene& scene) {
+    render::ViewOptions view;
+    view.wireframe = !scene.lit;
+    return view;
+}
+
+Result<render::Image> render_offscreen(const LoadedScene& loaded, double t, int width, int height) {
+    auto gpu = upload_scene(loaded);
+    if (!gpu) {
+        return gpu.error();
+    }
+    render::RenderTargetDesc hdr_desc;
+    hdr_desc.width = width;
+    hdr_desc.height = height;
+    hdr_desc.label = "offscreen scene colour";
+    auto hdr = render::RenderTarget::create(hdr_desc);
+    if (!hdr) {
+        return hdr.error();
+    }
+    render::RenderTargetDesc ldr_desc = hdr_desc;
+    ldr_desc.colors = {render::ColorFormat::Rgba8};
+    ldr_desc.depth = false;
+    ldr_desc.label = "offscreen display colour";
+    auto ldr = render::RenderTarget::create(ldr_desc);
+    if (!ldr) {
+        return ldr.error();
+    }
+    auto resolve = render::SrgbResolve::create();
+    if (!resolve) {
+        return resolve.error();
+    }
+    const scene::Frame frame = scene::evaluate(loaded.scene, t);
+    render::FrameInput input;
+    build_frame_input(frame, *gpu, scene_camera(loaded.scene, width, height), FrameSwitches{},
+                      input);
+    if (auto drawn = gpu->renderer.render(input, default_view(loaded.scene), *hdr); !drawn) {
+        return drawn.error();
+    }
+    if (auto shown = resolve->resolve(*hdr, ldr->framebuffer(), width, height); !shown) {
+        return shown.error();
+    }
+    return ldr->read_rgba8();
+}
+
 render::Camera scene_camera(const scene::Scene& scene, int width, int height) {
     const scene::Camera& c = scene.camera;
     return {glm::lookAt(c.position, c.look_at, c.up),

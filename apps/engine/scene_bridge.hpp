@@ -53,4 +53,14 @@ void build_frame_input(const scene::Frame& frame, const GpuScene& gpu, const ren
 /// The scene's own camera for a width x height picture, as the renderer wants it.
 [[nodiscard]] render::Camera scene_camera(const scene::Scene& scene, int width, int height);
 
+/// The views a scene starts with: wireframe for an unlit scene (the course's phase 1-3 pictures
+/// are white wireframes), filled otherwise.
+[[nodiscard]] render::ViewOptions default_view(const scene::Scene& scene);
+
+/// The whole frame at time t from the scene's camera, width x height, as the window shows it
+/// with the menu hidden: render into an HDR target, then SrgbResolve into an 8-bit one, read
+/// back. Needs a current GL 4.5 context (e.g. a render::HeadlessContext).
+[[nodiscard]] Result<render::Image> render_offscreen(const LoadedScene& loaded, double t, int width,
+                                                     int height);
+
 } // namespace orrery::engine

@@ -107,8 +107,7 @@ void on_scroll(GLFWwindow* window, double /*x*/, double y) {
 }
 
 // Continuous input (held keys, mouse motion) for the camera.
-CameraInput poll_camera_input(GLFWwindow* window, glm::dvec2& last_cursor, float dt,
-                              float scroll) {
+CameraInput poll_camera_input(GLFWwindow* window, glm::dvec2& last_cursor, float dt, float scroll) {
     CameraInput input;
     input.dt = dt;
     input.zoom = scroll;
@@ -119,9 +118,9 @@ CameraInput poll_camera_input(GLFWwindow* window, glm::dvec2& last_cursor, float
     const glm::dvec2 cursor(x, y);
     const glm::dvec2 delta = cursor - last_cursor;
     last_cursor = cursor;
-    const bool dragging = !io.WantCaptureMouse &&
-                          (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
-                           glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS);
+    const bool dragging =
+        !io.WantCaptureMouse && (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS ||
+                                 glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS);
     if (dragging) {
         input.look = glm::vec2(delta);
     }
@@ -225,7 +224,7 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
     menu.paused = options.pause;
     menu.time = start_time.value_or(0.0);
     menu.children = node_children(first);
-    menu.view.wireframe = !first.lit; // the course draws unlit scenes as wireframes
+    menu.view = default_view(first);
     CameraRig rig(pose_of(first.camera));
 
     render::RenderTarget target;
@@ -347,9 +346,10 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
             glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
             glReadBuffer(GL_BACK);
             const render::Image shot = render::read_framebuffer(0, 0, size.x, size.y);
-            const std::filesystem::path path = last_frame && !options.screenshot.empty()
-                                                   ? options.screenshot
-                                                   : std::filesystem::path(default_screenshot_name());
+            const std::filesystem::path path =
+                last_frame && !options.screenshot.empty()
+                    ? options.screenshot
+                    : std::filesystem::path(default_screenshot_name());
             if (auto written = render::write_png(shot, path); !written) {
                 menu.message = "screenshot failed: " + written.error().describe();
                 std::fprintf(stderr, "engine: %s\n", menu.message.c_str());

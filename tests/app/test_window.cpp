@@ -1,0 +1,136 @@
+// The window mode, end to end: the engine opens a real window under its own Xvfb (xvfb-run), so
+// no display is needed, renders a fixed number of frames (--frames) of
+// tests/app/data/window_test.xml and writes the last one (--screenshot); the tests read the PNG
+// back.
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <orrery/render/headless_context.hpp>
+#include <orrery/render/image.hpp>
+
+#include "image_check.hpp"
+#include "scene_bridge.hpp"
+
+namespace fs = std::filesystem;
+using orrery::render::Image;
+
+namespace {
+
+const fs::path output_dir = ORRERY_TEST_OUTPUT_DIR;
+
+struct Run {
+    int status = -1;
+    std::string output;
+};
+
+// Runs a shell command, capturing stdout and stderr.
+Run run(const std::string& command) {
+    Run r;
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) {
+        r.output += buffer;
+    }
+    const int status = pclose(pipe);
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+// The engine in a fresh X server of its own. LIBGL_ALWAYS_SOFTWARE keeps Mesa on llvmpipe.
+Run run_window(const std::string& arguments) {
+    REQUIRE_MESSAGE(run("command -v xvfb-run").status == 0,
+                    "xvfb-run is missing (Debian package xvfb, in scripts/deps.txt)");
+    return run("LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 1280x1024x24' '" +
+               std::string(ORRERY_ENGINE_EXE) + "' '" + ORRERY_WINDOW_SCENE + "' " + arguments);
+}
+
+Image screenshot(const std::string& name, const std::string& extra) {
+    const fs::path png = output_dir / (name + ".png");
+    fs::remove(png);
+    const Run r = run_window("--frames 3 --screenshot '" + png.string() + "' " + extra);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    CHECK(r.output.find("screenshot written to") != std::string::npos);
+    auto image = orrery::render::read_image(png);
+    REQUIRE_MESSAGE(image.ok(), image.error().describe());
+    return *image;
+}
+
+// The red sphere's centre: world (2, 0, 0) seen from z = 5 with a 60 degree vertical field of
+// view on a 640 x 480 window lands at column 320 + 2 / (5 tan 30 deg * 4/3) * 320 = 486.
+constexpr int sphere_x = 486;
+constexpr int sphere_y = 240;
+
+// The title bar of the menu (ImGui's dark style: a blue bar at the top of a window placed at
+// (10, 10)): the share of pixels in the strip x 14..300, y 12..24 that are clearly blue.
+double menu_title_share(const Image& image) {
+    int blue = 0;
+    int total = 0;
+    for (int y = 12; y <= 24; ++y) {
+        for (int x = 14; x <= 300; ++x) {
+            const auto p = image.at(x, y);
+            blue += p.b > p.r + 30 ? 1 : 0;
+            ++total;
+        }
+    }
+    return static_cast<double>(blue) / total;
+}
+
+} // namespace
+
+TEST_CASE("the window shows the scene and the menu") {
+    const Image image = screenshot("window_menu", "");
+    REQUIRE(image.width == 640);
+    REQUIRE(image.height == 480);
+    const auto centre = image.at(sphere_x, sphere_y);
+    CHECK(centre.r >= 250); // emissive (1, 0, 0) comes out as sRGB (255, 0, 0)
+    CHECK(centre.g <= 5);
+    CHECK(centre.b <= 5);
+    CHECK(image.at(630, 470) == Image::Pixel{0, 0, 0, 255}); // background
+    CHECK(menu_title_share(image) > 0.6);
+}
+
+TEST_CASE("--no-menu leaves the menu's place to the scene") {
+    const Image image = screenshot("window_no_menu", "--no-menu");
+    CHECK(image.at(sphere_x, sphere_y).r >= 250);
+    CHECK(menu_title_share(image) == 0.0);
+}
+
+TEST_CASE("the window draws the frame the headless path draws at the same time") {
+    const Image window = screenshot("window_frame", "--no-menu --pause --time 1.5");
+    auto context = orrery::render::HeadlessContext::create(640, 480);
+    REQUIRE_MESSAGE(context.ok(), context.error().describe());
+    auto loaded = orrery::engine::load_scene_and_models(ORRERY_WINDOW_SCENE);
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
+    const auto rendered = orrery::engine::render_offscreen(*loaded, 1.5, 640, 480);
+    REQUIRE_MESSAGE(rendered.ok(), rendered.error().describe());
+    const Image& headless = *rendered;
+    REQUIRE(headless.width == window.width);
+    REQUIRE(headless.height == window.height);
+    const auto diff = orrery::app_testing::compare_images(window, headless);
+    // Both are Mesa's llvmpipe (GLX and OSMesa): the same rasteriser and shader compiler, so
+    // the pictures agree exactly in practice; allow a few units for edge pixels.
+    INFO("max " << diff.max << ", mean " << diff.mean << ", over 16 " << diff.over_16);
+    if (diff.max > 0) {
+        (void)orrery::render::write_png(headless, output_dir / "window_frame.headless.png");
+        (void)orrery::render::write_png(diff.difference, output_dir / "window_frame.diff.png");
+    }
+    CHECK(diff.mean <= 0.5);
+    CHECK(diff.over_16 <= 0.001);
+}
+
+TEST_CASE("without a display the engine says so in one line, points to --headless, exits 2") {
+    const Run r = run("env -u DISPLAY -u WAYLAND_DISPLAY '" + std::string(ORRERY_ENGINE_EXE) +
+                      "' '" + ORRERY_WINDOW_SCENE + "'");
+    CHECK(r.status == 2);
+    CHECK(r.output.find("no display") != std::string::npos);
+    CHECK(r.output.find("--headless") != std::string::npos);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+}
