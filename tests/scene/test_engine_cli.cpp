@@ -237,8 +237,15 @@ TEST_CASE("engine: --help, no mode, unknown options") {
     test::write_text(dir / "s.xml",
                      test::scene_text("<models><model file=\"box.3d\"/></models>\n"));
     const std::string scene = shell_quote((dir / "s.xml").string());
-    CHECK(engine(scene).status == 2);
-    CHECK(engine(scene).err.find("choose one mode") != std::string::npos);
+    // No mode flag is the window mode (apps/engine/window_mode.cpp) when the engine has one;
+    // without a display it refuses in one line that points to --headless. Without the window
+    // mode the engine asks for a mode. Either way: status 2, and no window opens here.
+    ::unsetenv("DISPLAY");
+    ::unsetenv("WAYLAND_DISPLAY");
+    const Run no_mode = engine(scene);
+    CHECK(no_mode.status == 2);
+    CHECK((no_mode.err.find("choose one mode") != std::string::npos ||
+           no_mode.err.find("--headless") != std::string::npos));
     CHECK(engine(scene + " --check --inspect").status == 2);
     CHECK(engine(scene + " --frobnicate").status == 2);
     CHECK(engine(scene + " --inspect --time abc").status == 2);
