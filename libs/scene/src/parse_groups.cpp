@@ -267,12 +267,24 @@ Material Parser::parse_color(const XMLElement* e) {
 }
 
 std::optional<std::uint32_t> Parser::add_file(const XMLElement* e, bool texture) {
-    const char* kind = texture ? "texture" : "model";
     const XMLAttribute* file = find(e, "file");
     if (file == nullptr) {
         fail(e, "<" + std::string(e->Name()) + "> is missing attribute 'file'");
         return std::nullopt;
     }
+    // Scenes name the same file many times: look the spelling up before resolving the path.
+    // Each distinct spelling is checked (and, when bad, reported) once.
+    auto& spelled = texture ? texture_spelling_ : model_spelling_;
+    if (const auto known = spelled.find(file->Value()); known != spelled.end()) {
+        return known->second == no_parent ? std::nullopt : std::optional(known->second);
+    }
+    const auto id = add_resolved_file(file, texture);
+    spelled.emplace(file->Value(), id.value_or(no_parent));
+    return id;
+}
+
+std::optional<std::uint32_t> Parser::add_resolved_file(const XMLAttribute* file, bool texture) {
+    const char* kind = texture ? "texture" : "model";
     const int line = file->GetLineNum();
     auto resolved = resolve_scene_path(file->Value(), folder_);
     if (!resolved) {
@@ -286,7 +298,7 @@ std::optional<std::uint32_t> Parser::add_file(const XMLElement* e, bool texture)
         if (found->second == no_parent) {
             return std::nullopt; // already reported at its first use
         }
-        return found->second;
+        return found->second; // another spelling of a known file
     }
     std::string written(trim(file->Value()));
     std::replace(written.begin(), written.end(), '\\', '/');

@@ -168,10 +168,14 @@ std::optional<float> Parser::number(const XMLElement* e, std::string_view name,
     }
     float value = 0.0F;
     const std::string_view text = a->Value();
-    const std::string what = "attribute " + quote(a->Name()) + " of " + tag(e->Name());
-    switch (parse_float(text, value)) {
-    case NumberStatus::ok:
+    const NumberStatus status = parse_float(text, value);
+    if (status == NumberStatus::ok) {
         return value;
+    }
+    const std::string what = "attribute " + quote(a->Name()) + " of " + tag(e->Name());
+    switch (status) {
+    case NumberStatus::ok:
+        break;
     case NumberStatus::empty:
         fail(a->GetLineNum(), what + " is empty; expected a number");
         break;

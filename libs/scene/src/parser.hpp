@@ -80,6 +80,8 @@ public:
     void parse_model(const tinyxml2::XMLElement* e);
     Material parse_color(const tinyxml2::XMLElement* e);
     std::optional<std::uint32_t> add_file(const tinyxml2::XMLElement* e, bool texture);
+    std::optional<std::uint32_t> add_resolved_file(const tinyxml2::XMLAttribute* file,
+                                                   bool texture);
 
 private:
     std::string source_;
@@ -89,6 +91,9 @@ private:
     // resolved path → table index, or no_parent when the file was already reported missing
     std::unordered_map<std::string, std::uint32_t> model_index_;
     std::unordered_map<std::string, std::uint32_t> texture_index_;
+    // the `file` attribute exactly as written → the same (a cache in front of path resolution)
+    std::unordered_map<std::string, std::uint32_t> model_spelling_;
+    std::unordered_map<std::string, std::uint32_t> texture_spelling_;
 };
 
 } // namespace orrery::scene::detail
