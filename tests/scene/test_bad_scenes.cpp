@@ -229,7 +229,11 @@ std::vector<BadScene> bad_scenes() {
         {"spot cutoff above 90",
          lights("<light type=\"spot\" posx=\"0\" posy=\"1\" posz=\"0\" dirx=\"0\" diry=\"-1\" "
                 "dirz=\"0\" cutoff=\"95\"/>\n"),
-         "'cutoff' of <light> must be in [0, 90], got '95'", 8},
+         "'cutoff' of <light> must be in (0, 90] degrees, got '95'", 8},
+        {"spot cutoff of zero",
+         lights("<light type=\"spot\" posx=\"0\" posy=\"1\" posz=\"0\" dirx=\"0\" diry=\"-1\" "
+                "dirz=\"0\" cutOff=\"0\"/>\n"),
+         "'cutOff' of <light> must be in (0, 90] degrees, got '0'", 8},
         {"outer cutoff inside the cone",
          lights("<light type=\"spot\" posx=\"0\" posy=\"1\" posz=\"0\" dirx=\"0\" diry=\"-1\" "
                 "dirz=\"0\" cutoff=\"20\" outerCutoff=\"10\"/>\n"),

@@ -546,10 +546,13 @@ void Parser::parse_light(const XMLElement* e) {
         }
     }
     if (light.type == LightType::spot) {
-        const auto cutoff = number_in(e, "cutoff", 0.0F, 90.0F);
-        if (cutoff && *cutoff <= 0.0F) {
-            fail(find(e, "cutoff")->GetLineNum(),
-                 "attribute 'cutoff' of <light> must be > 0 degrees");
+        auto cutoff = number(e, "cutoff");
+        if (cutoff && !(*cutoff > 0.0F && *cutoff <= 90.0F)) {
+            const XMLAttribute* a = find(e, "cutoff");
+            fail(a->GetLineNum(), "attribute " + quote(a->Name()) +
+                                      " of <light> must be in (0, 90] degrees, got " +
+                                      quote(a->Value()));
+            cutoff.reset();
             valid = false;
         }
         const auto outer = number_in(e, "outerCutoff", 0.0F, 90.0F, cutoff.value_or(0.0F));
