@@ -233,3 +233,27 @@ TEST_CASE("evaluate: pure - a frame depends on t alone, and evaluate_into reuses
     CHECK(evaluate(s, 7.3, no_curves).curve_points.empty());
     CHECK(evaluate(s, 7.3).curves.size() == 1);
 }
+
+TEST_CASE("evaluate: no recursion - a hand-built chain of 100 000 nested groups") {
+    // The XML parser stops at 100 levels, but Scene is a public value: evaluation itself must
+    // cope with any depth (a recursive walk would overflow the stack here).
+    Scene s;
+    s.camera.position = {1, 1, 1};
+    s.models.push_back(FileEntry{"box.3d", "box.3d", 1});
+    constexpr std::uint32_t depth = 100000;
+    for (std::uint32_t i = 0; i < depth; ++i) {
+        Node n;
+        n.parent = i == 0 ? no_parent : i - 1;
+        n.depth = i;
+        n.first_op = i;
+        n.op_count = 1;
+        n.instance_count = i == depth - 1 ? 1 : 0;
+        s.nodes.push_back(n);
+        s.ops.emplace_back(Translate{{1, 0, 0}});
+    }
+    s.instances.push_back(ModelInstance{});
+    const Frame f = evaluate(s, 0.0);
+    REQUIRE(f.draws.size() == 1);
+    CHECK(test::origin_of(f.draws[0].world) == glm::vec3(float(depth), 0, 0));
+    CHECK(f.draws[0].node == depth - 1);
+}
