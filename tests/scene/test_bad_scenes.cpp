@@ -122,7 +122,7 @@ std::vector<BadScene> bad_scenes() {
          "parallel to the view direction", 5},
         {"up parallel by default",
          with_camera("<position x=\"0\" y=\"-5\" z=\"0\"/>\n<lookAt x=\"0\" y=\"0\" z=\"0\"/>\n"),
-         "parallel to the view direction", 2},
+         "the camera's default up vector (0, 1, 0) is parallel to the view direction", 2},
         {"lookAt equals position",
          with_camera("<position x=\"1\" y=\"1\" z=\"1\"/>\n<lookAt x=\"1\" y=\"1\" z=\"1\"/>\n"),
          "<lookAt> equals its <position>", 4},

@@ -200,6 +200,11 @@ TEST_CASE("evaluate: camera matrices follow gluLookAt and gluPerspective") {
     CHECK(target.z == doctest::Approx(-std::sqrt(14.0)));
     CHECK_FALSE(f.lit);
     CHECK(f.global_ambient == glm::vec3(1));
+    // A render target of another shape overrides the window's aspect.
+    EvaluateOptions square;
+    square.aspect = 1.0F;
+    CHECK(evaluate(parse_ok(xml, dir), 0.0, square).camera.projection ==
+          glm::perspective(glm::radians(45.0F), 1.0F, 0.5F, 50.0F));
 }
 
 TEST_CASE("evaluate: pure - a frame depends on t alone, and evaluate_into reuses its buffers") {

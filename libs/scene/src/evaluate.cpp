@@ -9,13 +9,14 @@ namespace orrery::scene {
 
 namespace {
 
-CameraFrame evaluate_camera(const Scene& scene) {
+CameraFrame evaluate_camera(const Scene& scene, float aspect_override) {
     const Camera& c = scene.camera;
     CameraFrame out;
     out.position = c.position;
     out.view = glm::lookAt(c.position, c.look_at, c.up);
-    const float aspect =
-        static_cast<float>(scene.window.width) / static_cast<float>(scene.window.height);
+    const float aspect = aspect_override > 0.0F ? aspect_override
+                                                : static_cast<float>(scene.window.width) /
+                                                      static_cast<float>(scene.window.height);
     out.projection = glm::perspective(glm::radians(c.fov_degrees), aspect, c.z_near, c.z_far);
     return out;
 }
@@ -33,7 +34,7 @@ void sample_curve(const CurveTranslate& curve, const glm::mat4& base, std::uint3
 
 void evaluate_into(const Scene& scene, double t, Frame& out, const EvaluateOptions& options) {
     out.time = t;
-    out.camera = evaluate_camera(scene);
+    out.camera = evaluate_camera(scene, options.aspect);
     out.lit = scene.lit;
     out.global_ambient = glm::vec3(1.0F);
     out.lights.assign(scene.lights.begin(), scene.lights.end());

@@ -435,9 +435,13 @@ void Parser::parse_camera(const XMLElement* e) {
         return;
     }
     if (glm::length(glm::cross(glm::normalize(view), glm::normalize(cam.up))) < 1e-6F) {
-        fail(up != nullptr ? up : e,
-             "the camera's <up> vector is parallel to the view direction (lookAt - position); "
-             "choose an up vector across the view");
+        if (up != nullptr) {
+            fail(up, "the camera's <up> vector is parallel to the view direction "
+                     "(lookAt - position); choose an up vector across the view");
+        } else {
+            fail(e, "the camera's default up vector (0, 1, 0) is parallel to the view direction "
+                    "(lookAt - position); add an <up> across the view");
+        }
     }
 }
 

@@ -55,6 +55,9 @@ struct Frame {
 struct EvaluateOptions {
     bool curves = true;                ///< fill Frame::curves and Frame::curve_points
     std::uint32_t curve_samples = 100; ///< points per loop, evenly spaced in the lap parameter
+    /// width / height for the projection; 0 = the scene's <window> (set it when rendering to a
+    /// target of another shape, e.g. `--size`)
+    float aspect = 0.0F;
 };
 
 /// The scene at time t (seconds).
