@@ -1,0 +1,17 @@
+# orrery::postfx: HDR target, bright pass, bloom (ping-pong Gaussian or mip chain), composite with
+# tone mapping and gamma. Depends on render (GL infrastructure, Program, RenderTarget).
+include(OrreryShaders)
+
+orrery_add_library(postfx SOURCES
+    src/formulas.cpp
+    src/pipeline.cpp
+    src/settings.cpp)
+target_link_libraries(orrery_postfx PUBLIC orrery::render glm::glm PRIVATE orrery::glad)
+
+# Shaders are files under shaders/, embedded into the library (see cmake/OrreryShaders.cmake).
+# The full-screen triangle vertex shader is render's fullscreen.vert.
+orrery_embed_shaders(TARGET orrery_postfx
+    NAMESPACE orrery::postfx::detail FUNCTION postfx_shader_library LIBRARY_NAME postfx
+    DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+    FILES copy.frag bright.frag blur.frag downsample.frag upsample.frag composite.frag
+    VARIANTS "LINEAR_TAPS;FIRST_LEVEL;KARIS+FIRST_LEVEL;BLOOM_FULL;BLOOM_TENT;BRIGHT_OUTPUT")

@@ -1,0 +1,35 @@
+#version 450 core
+// The ping-pong bright pass: per pixel, non-finite values become black, negatives 0, and the
+// colour is weighted by bright_weight(luminance) (formulas.hpp: hard threshold or soft knee).
+// scrub(), luminance() and bright_weight() are the same in downsample.frag (FIRST_LEVEL).
+
+layout(location = 0) out vec4 o_Color;
+layout(binding = 0) uniform sampler2D u_Scene;
+uniform float u_Threshold;
+uniform float u_Knee;
+
+vec3 scrub(vec3 c) {
+    // Exponent all ones = Inf or NaN; tested on the bits so no compiler can fold it away.
+    uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;
+    if (any(equal(exponent, uvec3(0x7f800000u)))) {
+        return vec3(0.0);
+    }
+    return max(c, vec3(0.0));
+}
+
+float luminance(vec3 c) {
+    return dot(c, vec3(0.2126, 0.7152, 0.0722));
+}
+
+float bright_weight(float l) {
+    if (u_Knee <= 0.0) {
+        return l > u_Threshold ? 1.0 : 0.0;
+    }
+    float x = clamp((l - u_Threshold + u_Knee) / (2.0 * u_Knee), 0.0, 1.0);
+    return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
+}
+
+void main() {
+    vec3 c = scrub(texelFetch(u_Scene, ivec2(gl_FragCoord.xy), 0).rgb);
+    o_Color = vec4(c * bright_weight(luminance(c)), 1.0);
+}

@@ -1,0 +1,61 @@
+#version 450 core
+// Composite and tone map in one pass: scene (scrubbed) + strength * bloom, times exposure, a tone
+// curve, then value^(1 / gamma). BLOOM_FULL reads a full-size bloom texel for texel (ping-pong);
+// BLOOM_TENT tent-upsamples the chain's half-size result; neither: no bloom.
+
+layout(location = 0) out vec4 o_Color;
+layout(binding = 0) uniform sampler2D u_Scene;
+layout(binding = 1) uniform sampler2D u_Bloom;
+uniform float u_Strength;   // the chain's is already divided by its level count
+uniform int u_ToneMapper;   // 0 none, 1 exposure, 2 reinhard, 3 aces (settings.hpp)
+uniform float u_Exposure;
+uniform float u_InvGamma;
+uniform vec2 u_InvSize;     // 1 / output size
+uniform vec2 u_BloomTexel;  // 1 / bloom size
+
+vec3 scrub(vec3 c) {
+    uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;
+    if (any(equal(exponent, uvec3(0x7f800000u)))) {
+        return vec3(0.0);
+    }
+    return max(c, vec3(0.0));
+}
+
+vec3 bloom() {
+#if defined(BLOOM_FULL)
+    return texelFetch(u_Bloom, ivec2(gl_FragCoord.xy), 0).rgb;
+#elif defined(BLOOM_TENT)
+    vec2 uv = gl_FragCoord.xy * u_InvSize;
+    vec2 t = u_BloomTexel;
+    vec3 sum = textureLod(u_Bloom, uv, 0.0).rgb * 4.0;
+    sum += (textureLod(u_Bloom, uv + vec2(-t.x, 0.0), 0.0).rgb +
+            textureLod(u_Bloom, uv + vec2(t.x, 0.0), 0.0).rgb +
+            textureLod(u_Bloom, uv + vec2(0.0, -t.y), 0.0).rgb +
+            textureLod(u_Bloom, uv + vec2(0.0, t.y), 0.0).rgb) *
+           2.0;
+    sum += textureLod(u_Bloom, uv - t, 0.0).rgb + textureLod(u_Bloom, uv + t, 0.0).rgb +
+           textureLod(u_Bloom, uv + vec2(-t.x, t.y), 0.0).rgb +
+           textureLod(u_Bloom, uv + vec2(t.x, -t.y), 0.0).rgb;
+    return sum * (1.0 / 16.0);
+#else
+    return vec3(0.0);
+#endif
+}
+
+void main() {
+    vec3 x = (scrub(texelFetch(u_Scene, ivec2(gl_FragCoord.xy), 0).rgb) + u_Strength * bloom()) *
+             u_Exposure;
+    vec3 mapped;
+    if (u_ToneMapper == 1) {
+        mapped = vec3(1.0) - exp(-x);
+    } else if (u_ToneMapper == 2) {
+        mapped = x / (vec3(1.0) + x);
+    } else if (u_ToneMapper == 3) {
+        mapped = clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+    } else {
+        mapped = x;
+    }
+    // pow() is exp2(log2(x) y) on most drivers, approximate (llvmpipe: ~1e-4 relative for small
+    // x); gamma 1 means linear output and skips it.
+    o_Color = vec4(u_InvGamma == 1.0 ? mapped : pow(mapped, vec3(u_InvGamma)), 1.0);
+}

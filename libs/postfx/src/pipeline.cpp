@@ -1,0 +1,419 @@
+#include <orrery/postfx/pipeline.hpp>
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <orrery/postfx/formulas.hpp>
+#include <orrery/render/shader.hpp>
+
+#include "embedded_shaders.hpp"
+
+namespace orrery::postfx {
+
+using render::ColorFormat;
+using render::Program;
+using render::RenderTarget;
+
+namespace {
+
+// Compiles render's full-screen triangle with one of our fragment shaders.
+Result<Program> fullscreen_program(std::string_view fragment,
+                                   std::initializer_list<std::string> defines) {
+    const render::ShaderSource* vertex = render::render_shaders().find("fullscreen.vert");
+    const render::ShaderSource* frag = detail::postfx_shader_library().find(fragment);
+    if (vertex == nullptr || frag == nullptr) {
+        throw PreconditionError("postfx::Pipeline: missing embedded shader " +
+                                std::string(fragment));
+    }
+    const std::string frag_name = "postfx/" + std::string(fragment);
+    const std::array<render::ShaderSource, 2> stages{
+        render::ShaderSource{"render/fullscreen.vert", vertex->text},
+        render::ShaderSource{frag_name, frag->text}};
+    const std::vector<std::string> define_list(defines);
+    std::string label = std::string(fragment);
+    for (const std::string& define : define_list) {
+        label += " " + define;
+    }
+    return Program::from_sources(stages, define_list, label);
+}
+
+Result<RenderTarget> color_target(int width, int height, std::string label,
+                                  std::vector<ColorFormat> colors = {ColorFormat::Rgba16F}) {
+    return RenderTarget::create({width, height, std::move(colors), false, true, std::move(label)});
+}
+
+void draw_fullscreen(unsigned vao) {
+    glBindVertexArray(vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void bind_target(const RenderTarget& target) {
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
+    glViewport(0, 0, target.width(), target.height());
+}
+
+glm::vec2 inverse_size(int width, int height) {
+    return {1.0f / static_cast<float>(width), 1.0f / static_cast<float>(height)};
+}
+
+int chain_level_count(int width, int height, int requested) {
+    int levels = 0;
+    while (levels < requested && (width >> (levels + 1)) >= 1 && (height >> (levels + 1)) >= 1) {
+        ++levels;
+    }
+    return levels;
+}
+
+std::string size_text(int width, int height) {
+    return std::to_string(width) + "x" + std::to_string(height);
+}
+
+} // namespace
+
+struct Pipeline::Impl {
+    int width = 0;
+    int height = 0;
+    RenderTarget hdr;
+
+    Program copy;
+    Program copy_mrt;
+    Program bright;
+    Program blur9;
+    Program blur5;
+    Program down_first;
+    Program down_first_karis;
+    Program down;
+    Program up;
+    Program composite_none;
+    Program composite_full;
+    Program composite_tent;
+    render::GlVertexArray vao;
+
+    // Created on first use at the current size (resize drops them).
+    std::optional<RenderTarget> ping; // full size: bright pass and blur ping-pong
+    std::optional<RenderTarget> pong; // full size
+    std::optional<RenderTarget> mrt;  // full size, two attachments (Pass::Copy measurement)
+    std::vector<RenderTarget> chain;  // level i: (w >> (i+1)) x (h >> (i+1))
+
+    Status ensure_pingpong();
+    Status ensure_chain(int levels);
+    // Runs the bloom stage reading `scene`; returns the bloom texture (0 when off) and the
+    // number of chain levels (0 for ping-pong).
+    Result<std::pair<const RenderTarget*, int>> bloom(const Settings& s, const RenderTarget& scene);
+    void blur_pass(const Settings& s, const RenderTarget& source, const RenderTarget& target,
+                   bool horizontal);
+    void first_downsample(const Settings& s, const RenderTarget& scene);
+};
+
+Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
+Pipeline::~Pipeline() = default;
+
+Result<Pipeline> Pipeline::create(int width, int height) {
+    auto impl = std::make_unique<Impl>();
+    struct Spec {
+        Program* program;
+        std::string_view file;
+        std::initializer_list<std::string> defines;
+    };
+    const Spec specs[] = {
+        {&impl->copy, "copy.frag", {}},
+        {&impl->copy_mrt, "copy.frag", {"BRIGHT_OUTPUT"}},
+        {&impl->bright, "bright.frag", {}},
+        {&impl->blur9, "blur.frag", {}},
+        {&impl->blur5, "blur.frag", {"LINEAR_TAPS"}},
+        {&impl->down_first, "downsample.frag", {"FIRST_LEVEL"}},
+        {&impl->down_first_karis, "downsample.frag", {"FIRST_LEVEL", "KARIS"}},
+        {&impl->down, "downsample.frag", {}},
+        {&impl->up, "upsample.frag", {}},
+        {&impl->composite_none, "composite.frag", {}},
+        {&impl->composite_full, "composite.frag", {"BLOOM_FULL"}},
+        {&impl->composite_tent, "composite.frag", {"BLOOM_TENT"}},
+    };
+    for (const Spec& spec : specs) {
+        Result<Program> program = fullscreen_program(spec.file, spec.defines);
+        if (!program) {
+            return program.error();
+        }
+        *spec.program = std::move(program).value();
+    }
+    impl->vao = render::GlVertexArray::create("postfx full-screen triangle");
+    Pipeline pipeline(std::move(impl));
+    Status sized = pipeline.resize(width, height);
+    if (!sized) {
+        return sized.error();
+    }
+    return pipeline;
+}
+
+Status Pipeline::resize(int width, int height) {
+    if (width < 1 || height < 1) {
+        throw PreconditionError("postfx::Pipeline::resize(): expected a size >= 1x1, got " +
+                                size_text(width, height));
+    }
+    Impl& p = *impl_;
+    if (width == p.width && height == p.height) {
+        return Ok{};
+    }
+    Result<RenderTarget> hdr =
+        RenderTarget::create({width, height, {ColorFormat::Rgba16F}, true, true, "postfx hdr"});
+    if (!hdr) {
+        return hdr.error();
+    }
+    p.hdr = std::move(hdr).value();
+    p.width = width;
+    p.height = height;
+    p.ping.reset();
+    p.pong.reset();
+    p.mrt.reset();
+    p.chain.clear();
+    return Ok{};
+}
+
+int Pipeline::width() const noexcept {
+    return impl_->width;
+}
+int Pipeline::height() const noexcept {
+    return impl_->height;
+}
+const RenderTarget& Pipeline::hdr_target() const noexcept {
+    return impl_->hdr;
+}
+
+int Pipeline::chain_levels(int requested) const noexcept {
+    return chain_level_count(impl_->width, impl_->height, requested);
+}
+
+Status Pipeline::Impl::ensure_pingpong() {
+    for (auto [slot, label] : {std::pair{&ping, "postfx ping"}, std::pair{&pong, "postfx pong"}}) {
+        if (!*slot) {
+            Result<RenderTarget> target = color_target(width, height, label);
+            if (!target) {
+                return target.error();
+            }
+            *slot = std::move(target).value();
+        }
+    }
+    return Ok{};
+}
+
+Status Pipeline::Impl::ensure_chain(int levels) {
+    while (static_cast<int>(chain.size()) < levels) {
+        const int shift = static_cast<int>(chain.size()) + 1;
+        Result<RenderTarget> target =
+            color_target(width >> shift, height >> shift, "postfx chain " + std::to_string(shift));
+        if (!target) {
+            return target.error();
+        }
+        chain.push_back(std::move(target).value());
+    }
+    return Ok{};
+}
+
+void Pipeline::Impl::blur_pass(const Settings& s, const RenderTarget& source,
+                               const RenderTarget& target, bool horizontal) {
+    // Merged taps reproduce the kernel only when taps are one texel apart.
+    const bool linear = s.linear_taps && s.tap_offset == 1.0f;
+    const Program& program = linear ? blur5 : blur9;
+    bind_target(target);
+    glBindTextureUnit(0, source.color_texture());
+    program.use();
+    const glm::vec2 texel = inverse_size(target.width(), target.height());
+    program.set("u_InvSize", texel);
+    program.set("u_Step", horizontal ? glm::vec2(texel.x * s.tap_offset, 0.0f)
+                                     : glm::vec2(0.0f, texel.y * s.tap_offset));
+    if (linear) {
+        const LinearTaps taps = linear_taps();
+        for (std::size_t i = 0; i < taps.weights.size(); ++i) {
+            program.set("u_Weights[" + std::to_string(i) + "]", taps.weights[i]);
+            program.set("u_Offsets[" + std::to_string(i) + "]", taps.offsets[i]);
+        }
+    } else {
+        for (std::size_t i = 0; i < gaussian_weights.size(); ++i) {
+            program.set("u_Weights[" + std::to_string(i) + "]", gaussian_weights[i]);
+            program.set("u_Offsets[" + std::to_string(i) + "]", static_cast<float>(i));
+        }
+    }
+    draw_fullscreen(vao.id());
+}
+
+void Pipeline::Impl::first_downsample(const Settings& s, const RenderTarget& scene) {
+    const Program& program = s.karis_average ? down_first_karis : down_first;
+    bind_target(chain[0]);
+    glBindTextureUnit(0, scene.color_texture());
+    program.use();
+    program.set("u_InvSource", inverse_size(scene.width(), scene.height()));
+    program.set("u_Threshold", s.threshold);
+    program.set("u_Knee", s.knee);
+    draw_fullscreen(vao.id());
+}
+
+Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings& s,
+                                                                  const RenderTarget& scene) {
+    const std::pair<const RenderTarget*, int> none{nullptr, 0};
+    if (s.bloom == BloomMode::Off || s.strength == 0.0f) {
+        return none;
+    }
+    if (s.bloom == BloomMode::PingPong) {
+        Status ready = ensure_pingpong();
+        if (!ready) {
+            return ready.error();
+        }
+        bind_target(*ping);
+        glBindTextureUnit(0, scene.color_texture());
+        bright.use();
+        bright.set("u_Threshold", s.threshold);
+        bright.set("u_Knee", s.knee);
+        draw_fullscreen(vao.id());
+        const RenderTarget* source = &*ping;
+        const RenderTarget* target = &*pong;
+        for (int pass = 0; pass < s.blur_passes; ++pass) {
+            blur_pass(s, *source, *target, pass % 2 == 0);
+            std::swap(source, target);
+        }
+        return std::pair{source, 0};
+    }
+    // Chain.
+    const int levels = chain_level_count(width, height, s.chain_levels);
+    if (levels == 0) {
+        return none; // a 1-pixel-wide image has no half-size level
+    }
+    Status ready = ensure_chain(levels);
+    if (!ready) {
+        return ready.error();
+    }
+    first_downsample(s, scene);
+    down.use();
+    for (int i = 1; i < levels; ++i) {
+        const RenderTarget& source = chain[static_cast<std::size_t>(i - 1)];
+        bind_target(chain[static_cast<std::size_t>(i)]);
+        glBindTextureUnit(0, source.color_texture());
+        down.set("u_InvSource", inverse_size(source.width(), source.height()));
+        draw_fullscreen(vao.id());
+    }
+    // Each level adds its tent-upsampled coarser neighbour: level 0 ends with the sum of all
+    // levels, each a wider blur of the same bright image.
+    up.use();
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE);
+    for (int i = levels - 1; i >= 1; --i) {
+        const RenderTarget& source = chain[static_cast<std::size_t>(i)];
+        const RenderTarget& target = chain[static_cast<std::size_t>(i - 1)];
+        bind_target(target);
+        glBindTextureUnit(0, source.color_texture());
+        up.set("u_InvTarget", inverse_size(target.width(), target.height()));
+        up.set("u_Texel", inverse_size(source.width(), source.height()));
+        draw_fullscreen(vao.id());
+    }
+    glDisable(GL_BLEND);
+    return std::pair<const RenderTarget*, int>{&chain[0], levels};
+}
+
+Status Pipeline::apply(const Settings& settings, unsigned destination) {
+    return apply(settings, impl_->hdr, destination);
+}
+
+Status Pipeline::apply(const Settings& s, const RenderTarget& scene, unsigned destination) {
+    if (Status valid = validate(s); !valid) {
+        throw PreconditionError("postfx::Pipeline::apply(): " + valid.error().message);
+    }
+    Impl& p = *impl_;
+    if (scene.width() != p.width || scene.height() != p.height) {
+        throw PreconditionError("postfx::Pipeline::apply(): scene is " +
+                                size_text(scene.width(), scene.height()) + ", pipeline " +
+                                size_text(p.width, p.height));
+    }
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+    Result<std::pair<const RenderTarget*, int>> bloom = p.bloom(s, scene);
+    if (!bloom) {
+        return bloom.error();
+    }
+    const auto [bloom_target, levels] = bloom.value();
+    const Program& program = bloom_target == nullptr ? p.composite_none
+                             : levels > 0            ? p.composite_tent
+                                                     : p.composite_full;
+    glBindFramebuffer(GL_FRAMEBUFFER, destination);
+    glViewport(0, 0, p.width, p.height);
+    glBindTextureUnit(0, scene.color_texture());
+    program.use();
+    if (bloom_target != nullptr) {
+        glBindTextureUnit(1, bloom_target->color_texture());
+        program.set("u_BloomTexel", inverse_size(bloom_target->width(), bloom_target->height()));
+        // The chain's level 0 holds the sum of `levels` blurred copies of the bright image.
+        program.set("u_Strength",
+                    levels > 0 ? s.strength / static_cast<float>(levels) : s.strength);
+    }
+    program.set("u_InvSize", inverse_size(p.width, p.height));
+    program.set("u_ToneMapper", static_cast<int>(s.tone_mapper));
+    program.set("u_Exposure", s.exposure);
+    program.set("u_InvGamma", 1.0f / s.gamma);
+    draw_fullscreen(p.vao.id());
+    glBindVertexArray(0);
+    return Ok{};
+}
+
+void Pipeline::run_pass(Pass pass, const Settings& s) {
+    Impl& p = *impl_;
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    auto check = [](const Status& status) {
+        if (!status) {
+            throw PreconditionError("postfx::Pipeline::run_pass(): " + status.error().describe());
+        }
+    };
+    check(p.ensure_pingpong());
+    switch (pass) {
+    case Pass::Copy:
+    case Pass::BrightPass: {
+        bind_target(*p.ping);
+        glBindTextureUnit(0, p.hdr.color_texture());
+        const Program& program = pass == Pass::Copy ? p.copy : p.bright;
+        program.use();
+        program.set("u_Threshold", s.threshold);
+        program.set("u_Knee", s.knee);
+        draw_fullscreen(p.vao.id());
+        break;
+    }
+    case Pass::CopyWithBright: {
+        if (!p.mrt) {
+            Result<RenderTarget> target = color_target(
+                p.width, p.height, "postfx mrt", {ColorFormat::Rgba16F, ColorFormat::Rgba16F});
+            check(target ? Status(Ok{}) : Status(target.error()));
+            p.mrt = std::move(target).value();
+        }
+        bind_target(*p.mrt);
+        glBindTextureUnit(0, p.hdr.color_texture());
+        p.copy_mrt.use();
+        p.copy_mrt.set("u_Threshold", s.threshold);
+        draw_fullscreen(p.vao.id());
+        break;
+    }
+    case Pass::Blur9:
+    case Pass::Blur5: {
+        Settings one = s;
+        one.linear_taps = pass == Pass::Blur5;
+        one.tap_offset = 1.0f;
+        p.blur_pass(one, p.hdr, *p.ping, true);
+        break;
+    }
+    case Pass::FirstDownsample:
+        check(p.ensure_chain(1));
+        p.first_downsample(s, p.hdr);
+        break;
+    }
+    glBindVertexArray(0);
+}
+
+} // namespace orrery::postfx

@@ -1,0 +1,15 @@
+# doctest's config adds its script folder to CMAKE_MODULE_PATH only when it first creates its
+# target; found here at directory scope, both orrery_add_test() calls below can include(doctest).
+find_package(doctest REQUIRED)
+orrery_add_test(postfx_tests
+    SOURCES main.cpp test_formulas.cpp
+    LIBS orrery::postfx)
+if(ORRERY_BUILD_GL_TESTS)
+    orrery_add_test(postfx_gl_tests
+        SOURCES main.cpp test_blur.cpp test_chain.cpp test_bright_pass.cpp test_tone_map.cpp
+                test_composite.cpp
+        LIBS orrery::postfx orrery::glad
+        LABELS gl)
+endif()
+# glslangValidator checks every embedded shader file (label cpu: no GL context needed).
+orrery_add_shader_tests(orrery_postfx)
