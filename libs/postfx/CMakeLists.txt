@@ -14,4 +14,4 @@ orrery_embed_shaders(TARGET orrery_postfx
     NAMESPACE orrery::postfx::detail FUNCTION postfx_shader_library LIBRARY_NAME postfx
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
     FILES copy.frag bright.frag blur.frag downsample.frag upsample.frag composite.frag
-    VARIANTS "LINEAR_TAPS;FIRST_LEVEL;KARIS+FIRST_LEVEL;BLOOM_FULL;BLOOM_TENT;BRIGHT_OUTPUT")
+    VARIANTS "LINEAR_TAPS;KARIS;KARIS+PREFILTER;BLOOM_FULL;BLOOM_HALF;BRIGHT_OUTPUT")

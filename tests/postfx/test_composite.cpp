@@ -140,6 +140,9 @@ TEST_CASE("a rendered emissive sphere glows past its edge with bloom, not withou
     REQUIRE(renderer->render(frame, {}, gl.pipeline.hdr_target()).ok());
 
     Settings s;
+    // The default 6 levels are meant for 720p (the last level is 1/64 of the size); on 128 px
+    // they spread over the whole image, so use the reach they have at 512 px.
+    s.chain_levels = 4;
     s.bloom = BloomMode::Off;
     const orrery::render::Image plain = gl.apply8(s);
     (void)orrery::render::write_png(plain, ORRERY_TEST_OUTPUT_DIR "/sun_off.png");

@@ -1,7 +1,7 @@
 #version 450 core
-// The ping-pong bright pass: per pixel, non-finite values become black, negatives 0, and the
-// colour is weighted by bright_weight(luminance) (formulas.hpp: hard threshold or soft knee).
-// scrub(), luminance() and bright_weight() are the same in downsample.frag (FIRST_LEVEL).
+// The bright pass of both blooms: per pixel, non-finite values become black, negatives 0, and
+// the colour is weighted by bright_weight(luminance) (formulas.hpp: hard threshold or soft knee).
+// scrub() is the same in composite.frag.
 
 layout(location = 0) out vec4 o_Color;
 layout(binding = 0) uniform sampler2D u_Scene;

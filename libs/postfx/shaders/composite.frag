@@ -1,7 +1,9 @@
 #version 450 core
 // Composite and tone map in one pass: scene (scrubbed) + strength * bloom, times exposure, a tone
 // curve, then value^(1 / gamma). BLOOM_FULL reads a full-size bloom texel for texel (ping-pong);
-// BLOOM_TENT tent-upsamples the chain's half-size result; neither: no bloom.
+// BLOOM_HALF samples the chain's half-size result bilinearly; neither: no bloom. (A 3x3 tent
+// here, 9 fetches at full size, measured 6 copy passes on llvmpipe: more than the whole rest of
+// the chain. The chain's own tent upsamples already smooth level 0.)
 
 layout(location = 0) out vec4 o_Color;
 layout(binding = 0) uniform sampler2D u_Scene;
@@ -11,7 +13,6 @@ uniform int u_ToneMapper;   // 0 none, 1 exposure, 2 reinhard, 3 aces (settings.
 uniform float u_Exposure;
 uniform float u_InvGamma;
 uniform vec2 u_InvSize;     // 1 / output size
-uniform vec2 u_BloomTexel;  // 1 / bloom size
 
 vec3 scrub(vec3 c) {
     uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;
@@ -24,19 +25,8 @@ vec3 scrub(vec3 c) {
 vec3 bloom() {
 #if defined(BLOOM_FULL)
     return texelFetch(u_Bloom, ivec2(gl_FragCoord.xy), 0).rgb;
-#elif defined(BLOOM_TENT)
-    vec2 uv = gl_FragCoord.xy * u_InvSize;
-    vec2 t = u_BloomTexel;
-    vec3 sum = textureLod(u_Bloom, uv, 0.0).rgb * 4.0;
-    sum += (textureLod(u_Bloom, uv + vec2(-t.x, 0.0), 0.0).rgb +
-            textureLod(u_Bloom, uv + vec2(t.x, 0.0), 0.0).rgb +
-            textureLod(u_Bloom, uv + vec2(0.0, -t.y), 0.0).rgb +
-            textureLod(u_Bloom, uv + vec2(0.0, t.y), 0.0).rgb) *
-           2.0;
-    sum += textureLod(u_Bloom, uv - t, 0.0).rgb + textureLod(u_Bloom, uv + t, 0.0).rgb +
-           textureLod(u_Bloom, uv + vec2(-t.x, t.y), 0.0).rgb +
-           textureLod(u_Bloom, uv + vec2(t.x, -t.y), 0.0).rgb;
-    return sum * (1.0 / 16.0);
+#elif defined(BLOOM_HALF)
+    return textureLod(u_Bloom, gl_FragCoord.xy * u_InvSize, 0.0).rgb;
 #else
     return vec3(0.0);
 #endif

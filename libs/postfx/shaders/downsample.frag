@@ -4,10 +4,10 @@
 // on a corner of the source grid; each tap is the 2x2 box average around a corner at -2..2
 // source texels, and five overlapping groups of four taps are mixed 0.5 (inner) + 4 x 0.125.
 //
-// FIRST_LEVEL reads the HDR scene: the 6x6 source texels under the taps are fetched one by one,
-// scrubbed (non-finite -> black) and bright-passed before any averaging, so the threshold acts
-// on pixels, not on blends of pixels, and a NaN cannot reach its neighbours' taps. KARIS weights
-// each group by 1 / (1 + luminance) (Karis' average) against fireflies.
+// KARIS (the first level, reading the bright pass) weighs each group by 1 / (1 + luminance),
+// Karis' average, so that single very bright pixels do not flicker into large blobs.
+// PREFILTER scrubs and thresholds each tap itself (reading the HDR scene): only measured, for
+// Pass::FirstDownsamplePrefilter; it thresholds 2x2 averages, not pixels (docs/postfx.md).
 
 layout(location = 0) out vec4 o_Color;
 layout(binding = 0) uniform sampler2D u_Source;
@@ -17,7 +17,7 @@ float luminance(vec3 c) {
     return dot(c, vec3(0.2126, 0.7152, 0.0722));
 }
 
-#ifdef FIRST_LEVEL
+#ifdef PREFILTER
 uniform float u_Threshold;
 uniform float u_Knee;
 
@@ -36,35 +36,18 @@ float bright_weight(float l) {
     float x = clamp((l - u_Threshold + u_Knee) / (2.0 * u_Knee), 0.0, 1.0);
     return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
 }
-
-vec3 texels[36];
-
-void load_texels() {
-    ivec2 base = 2 * ivec2(gl_FragCoord.xy) - 2;
-    ivec2 last = textureSize(u_Source, 0) - 1;
-    for (int j = 0; j < 6; ++j) {
-        for (int i = 0; i < 6; ++i) {
-            ivec2 p = clamp(base + ivec2(i, j), ivec2(0), last); // clamp to edge
-            vec3 c = scrub(texelFetch(u_Source, p, 0).rgb);
-            texels[j * 6 + i] = c * bright_weight(luminance(c));
-        }
-    }
-}
-
-vec3 box(int ox, int oy) {
-    int k = (oy + 2) * 6 + (ox + 2);
-    return 0.25 * (texels[k] + texels[k + 1] + texels[k + 6] + texels[k + 7]);
-}
-#else
-vec3 box(int ox, int oy) {
-    return textureLod(u_Source, (2.0 * gl_FragCoord.xy + vec2(ox, oy)) * u_InvSource, 0.0).rgb;
-}
 #endif
+
+vec3 box(int ox, int oy) {
+    vec3 c = textureLod(u_Source, (2.0 * gl_FragCoord.xy + vec2(ox, oy)) * u_InvSource, 0.0).rgb;
+#ifdef PREFILTER
+    c = scrub(c);
+    c *= bright_weight(luminance(c));
+#endif
+    return c;
+}
 
 void main() {
-#ifdef FIRST_LEVEL
-    load_texels();
-#endif
     vec3 a = box(-2, 2), b = box(0, 2), c = box(2, 2);
     vec3 d = box(-1, 1), e = box(1, 1);
     vec3 f = box(-2, 0), g = box(0, 0), h = box(2, 0);

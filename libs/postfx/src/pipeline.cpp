@@ -85,13 +85,13 @@ struct Pipeline::Impl {
     Program bright;
     Program blur9;
     Program blur5;
-    Program down_first;
-    Program down_first_karis;
+    Program down_karis;
+    Program down_prefilter_karis;
     Program down;
     Program up;
     Program composite_none;
     Program composite_full;
-    Program composite_tent;
+    Program composite_half;
     render::GlVertexArray vao;
 
     // Created on first use at the current size (resize drops them).
@@ -107,7 +107,10 @@ struct Pipeline::Impl {
     Result<std::pair<const RenderTarget*, int>> bloom(const Settings& s, const RenderTarget& scene);
     void blur_pass(const Settings& s, const RenderTarget& source, const RenderTarget& target,
                    bool horizontal);
-    void first_downsample(const Settings& s, const RenderTarget& scene);
+    // Scene -> ping: threshold, knee, scrub, per pixel.
+    void bright_pass(const Settings& s, const RenderTarget& scene);
+    // ping -> chain[0] (13 taps, Karis when enabled).
+    void first_downsample(const Settings& s);
 };
 
 Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -128,13 +131,13 @@ Result<Pipeline> Pipeline::create(int width, int height) {
         {&impl->bright, "bright.frag", {}},
         {&impl->blur9, "blur.frag", {}},
         {&impl->blur5, "blur.frag", {"LINEAR_TAPS"}},
-        {&impl->down_first, "downsample.frag", {"FIRST_LEVEL"}},
-        {&impl->down_first_karis, "downsample.frag", {"FIRST_LEVEL", "KARIS"}},
+        {&impl->down_karis, "downsample.frag", {"KARIS"}},
+        {&impl->down_prefilter_karis, "downsample.frag", {"KARIS", "PREFILTER"}},
         {&impl->down, "downsample.frag", {}},
         {&impl->up, "upsample.frag", {}},
         {&impl->composite_none, "composite.frag", {}},
         {&impl->composite_full, "composite.frag", {"BLOOM_FULL"}},
-        {&impl->composite_tent, "composite.frag", {"BLOOM_TENT"}},
+        {&impl->composite_half, "composite.frag", {"BLOOM_HALF"}},
     };
     for (const Spec& spec : specs) {
         Result<Program> program = fullscreen_program(spec.file, spec.defines);
@@ -243,14 +246,21 @@ void Pipeline::Impl::blur_pass(const Settings& s, const RenderTarget& source,
     draw_fullscreen(vao.id());
 }
 
-void Pipeline::Impl::first_downsample(const Settings& s, const RenderTarget& scene) {
-    const Program& program = s.karis_average ? down_first_karis : down_first;
-    bind_target(chain[0]);
+void Pipeline::Impl::bright_pass(const Settings& s, const RenderTarget& scene) {
+    bind_target(*ping);
     glBindTextureUnit(0, scene.color_texture());
+    bright.use();
+    bright.set("u_Threshold", s.threshold);
+    bright.set("u_Knee", s.knee);
+    draw_fullscreen(vao.id());
+}
+
+void Pipeline::Impl::first_downsample(const Settings& s) {
+    const Program& program = s.karis_average ? down_karis : down;
+    bind_target(chain[0]);
+    glBindTextureUnit(0, ping->color_texture());
     program.use();
-    program.set("u_InvSource", inverse_size(scene.width(), scene.height()));
-    program.set("u_Threshold", s.threshold);
-    program.set("u_Knee", s.knee);
+    program.set("u_InvSource", inverse_size(ping->width(), ping->height()));
     draw_fullscreen(vao.id());
 }
 
@@ -265,12 +275,7 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
         if (!ready) {
             return ready.error();
         }
-        bind_target(*ping);
-        glBindTextureUnit(0, scene.color_texture());
-        bright.use();
-        bright.set("u_Threshold", s.threshold);
-        bright.set("u_Knee", s.knee);
-        draw_fullscreen(vao.id());
+        bright_pass(s, scene);
         const RenderTarget* source = &*ping;
         const RenderTarget* target = &*pong;
         for (int pass = 0; pass < s.blur_passes; ++pass) {
@@ -284,11 +289,13 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
     if (levels == 0) {
         return none; // a 1-pixel-wide image has no half-size level
     }
-    Status ready = ensure_chain(levels);
-    if (!ready) {
-        return ready.error();
+    for (Status ready : {ensure_pingpong(), ensure_chain(levels)}) {
+        if (!ready) {
+            return ready.error();
+        }
     }
-    first_downsample(s, scene);
+    bright_pass(s, scene);
+    first_downsample(s);
     down.use();
     for (int i = 1; i < levels; ++i) {
         const RenderTarget& source = chain[static_cast<std::size_t>(i - 1)];
@@ -342,7 +349,7 @@ Status Pipeline::apply(const Settings& s, const RenderTarget& scene, unsigned de
     }
     const auto [bloom_target, levels] = bloom.value();
     const Program& program = bloom_target == nullptr ? p.composite_none
-                             : levels > 0            ? p.composite_tent
+                             : levels > 0            ? p.composite_half
                                                      : p.composite_full;
     glBindFramebuffer(GL_FRAMEBUFFER, destination);
     glViewport(0, 0, p.width, p.height);
@@ -350,7 +357,6 @@ Status Pipeline::apply(const Settings& s, const RenderTarget& scene, unsigned de
     program.use();
     if (bloom_target != nullptr) {
         glBindTextureUnit(1, bloom_target->color_texture());
-        program.set("u_BloomTexel", inverse_size(bloom_target->width(), bloom_target->height()));
         // The chain's level 0 holds the sum of `levels` blurred copies of the bright image.
         program.set("u_Strength",
                     levels > 0 ? s.strength / static_cast<float>(levels) : s.strength);
@@ -376,16 +382,14 @@ void Pipeline::run_pass(Pass pass, const Settings& s) {
     check(p.ensure_pingpong());
     switch (pass) {
     case Pass::Copy:
-    case Pass::BrightPass: {
         bind_target(*p.ping);
         glBindTextureUnit(0, p.hdr.color_texture());
-        const Program& program = pass == Pass::Copy ? p.copy : p.bright;
-        program.use();
-        program.set("u_Threshold", s.threshold);
-        program.set("u_Knee", s.knee);
+        p.copy.use();
         draw_fullscreen(p.vao.id());
         break;
-    }
+    case Pass::BrightPass:
+        p.bright_pass(s, p.hdr);
+        break;
     case Pass::CopyWithBright: {
         if (!p.mrt) {
             Result<RenderTarget> target = color_target(
@@ -410,7 +414,17 @@ void Pipeline::run_pass(Pass pass, const Settings& s) {
     }
     case Pass::FirstDownsample:
         check(p.ensure_chain(1));
-        p.first_downsample(s, p.hdr);
+        p.first_downsample(s);
+        break;
+    case Pass::FirstDownsamplePrefilter:
+        check(p.ensure_chain(1));
+        bind_target(p.chain[0]);
+        glBindTextureUnit(0, p.hdr.color_texture());
+        p.down_prefilter_karis.use();
+        p.down_prefilter_karis.set("u_InvSource", inverse_size(p.width, p.height));
+        p.down_prefilter_karis.set("u_Threshold", s.threshold);
+        p.down_prefilter_karis.set("u_Knee", s.knee);
+        draw_fullscreen(p.vao.id());
         break;
     }
     glBindVertexArray(0);

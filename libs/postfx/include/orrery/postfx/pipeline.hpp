@@ -8,9 +8,9 @@
 //
 // Passes (docs/postfx.md):
 //   PingPong: bright pass (full size) -> blur_passes separable Gaussian passes -> composite.
-//   Chain:    first downsample to half size with the bright pass, Karis average and NaN scrub
-//             fused in -> downsamples (13 taps) -> 3x3 tent upsamples added level by level ->
-//             composite, which tent-upsamples the half-size result and divides by the level count.
+//   Chain:    bright pass (full size) -> 13-tap downsamples to half, quarter, ... size (Karis
+//             average on the first) -> 3x3 tent upsamples added level by level -> composite,
+//             which samples the half-size sum bilinearly and divides it by the level count.
 // Non-finite HDR values (NaN, +-Inf) count as black and negative values as 0 everywhere, so one
 // broken pixel never spreads.
 
@@ -25,12 +25,15 @@ namespace orrery::postfx {
 /// Single passes, exposed for benchmarks (each one full-screen draw at the HDR size, or the half
 /// size for the chain's first downsample).
 enum class Pass {
-    Copy,           ///< texelFetch copy of the HDR target: the floor for any full-screen pass
-    CopyWithBright, ///< the copy also writing the report's bright colour to a 2nd attachment
-    BrightPass,     ///< the ping-pong bright pass (threshold, knee, scrub)
-    Blur9,          ///< one horizontal Gaussian pass with 9 fetches
-    Blur5,          ///< the same with 5 bilinear fetches
-    FirstDownsample ///< the chain's first level (bright pass + Karis + scrub, 36 texel fetches)
+    Copy,            ///< texelFetch copy of the HDR target: the floor for any full-screen pass
+    CopyWithBright,  ///< the copy also writing the report's bright colour to a 2nd attachment
+    BrightPass,      ///< the ping-pong bright pass (threshold, knee, scrub)
+    Blur9,           ///< one horizontal Gaussian pass with 9 fetches
+    Blur5,           ///< the same with 5 bilinear fetches
+    FirstDownsample, ///< the chain's first level: 13 taps of the bright pass, Karis average
+    /// The alternative not taken: the first downsample reading the HDR target and applying
+    /// scrub + threshold to each bilinear tap (no full-size bright pass; docs/postfx.md).
+    FirstDownsamplePrefilter,
 };
 
 /// Owns the HDR target and the bloom targets. Requires a current GL 4.5 core context for its
