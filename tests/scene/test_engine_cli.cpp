@@ -365,6 +365,20 @@ TEST_CASE("engine --inspect: valid JSON with the documented fields and the frame
           std::vector<double>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1});
 }
 
+TEST_CASE("engine --inspect: file names that need JSON escapes stay valid JSON") {
+    const fs::path dir = test::scratch_dir("cli-inspect-escape");
+    fs::create_directories(dir / "we\"ird");
+    REQUIRE(orrery::geometry::write_model(orrery::geometry::box(1.0F, 1), dir / "we\"ird" / "x.3d")
+                .ok());
+    // In the XML: a quote as &quot; and a Windows separator.
+    test::write_text(dir / "s.xml", test::scene_text("<models><model file=\"we&quot;ird\\x.3d\"/>"
+                                                     "</models>\n"));
+    const Run r = engine(shell_quote((dir / "s.xml").string()) + " --inspect");
+    REQUIRE(r.status == 0);
+    CHECK(JsonCheck(r.out).valid());
+    CHECK(r.out.find("\"model\": \"we\\\"ird/x.3d\"") != std::string::npos);
+}
+
 TEST_CASE("engine --inspect: a bad scene prints errors and no JSON") {
     const fs::path dir = test::scratch_dir("cli-inspect-bad");
     test::write_text(dir / "s.xml", "<world>\n<camera/>\n</world>\n");

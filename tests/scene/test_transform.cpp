@@ -1,6 +1,7 @@
 // Transform composition: document order, the course's OpenGL call order.
 #include <orrery/scene/transform.hpp>
 
+#include <limits>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -51,6 +52,8 @@ TEST_CASE("transform: a timed rotation turns 360 degrees every `time` seconds") 
     CHECK(timed_rotation_degrees(3.0, 3.75) == doctest::Approx(90.0));
     CHECK(timed_rotation_degrees(3.0, -0.75) == doctest::Approx(270.0));
     CHECK(timed_rotation_degrees(3.0, 3.0) == doctest::Approx(0.0));
+    CHECK(timed_rotation_degrees(3.0, std::numeric_limits<double>::quiet_NaN()) == 0.0);
+    CHECK(timed_rotation_degrees(3.0, std::numeric_limits<double>::infinity()) == 0.0);
     const TimedRotate spin{4.0, {0, 1, 0}};
     CHECK(near(apply(op_matrix(spin, 1.0), {1, 0, 0}), {0, 0, -1}));
     CHECK(near(apply(op_matrix(spin, 1.0 + 4.0 * 1000), {1, 0, 0}), {0, 0, -1}, 1e-4F));

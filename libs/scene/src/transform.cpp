@@ -32,7 +32,7 @@ glm::mat4 scale_matrix(glm::vec3 factors) noexcept {
 double timed_rotation_degrees(double period_seconds, double t) {
     const double laps = t / period_seconds;
     double fraction = laps - std::floor(laps);
-    if (fraction >= 1.0) { // laps - floor(laps) can round up to 1 for tiny negative laps
+    if (!(fraction < 1.0)) { // rounds up to 1 for tiny negative laps; NaN for a non-finite t
         fraction = 0.0;
     }
     return 360.0 * fraction;

@@ -60,7 +60,8 @@ struct EvaluateOptions {
     float aspect = 0.0F;
 };
 
-/// The scene at time t (seconds).
+/// The scene at time t (seconds; any finite value, negative runs the animation backwards; a
+/// non-finite t evaluates as t = 0 for the animated transforms).
 [[nodiscard]] Frame evaluate(const Scene& scene, double t, const EvaluateOptions& options = {});
 
 /// As evaluate(), writing into `out` and reusing its buffers (no allocation once they are big

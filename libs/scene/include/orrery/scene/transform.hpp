@@ -64,7 +64,8 @@ using TransformOp = std::variant<Translate, Rotate, Scale, TimedRotate, CurveTra
 [[nodiscard]] glm::mat4 scale_matrix(glm::vec3 factors) noexcept;
 
 /// The angle of a timed rotation at time t: 360·frac(t / period) in [0, 360), for any real t
-/// (negative t runs the turn backwards in time). Precondition: period_seconds > 0.
+/// (negative t runs the turn backwards in time); 0 for a non-finite t. Precondition:
+/// period_seconds > 0.
 [[nodiscard]] double timed_rotation_degrees(double period_seconds, double t);
 
 /// The matrix of one operation at time t (static operations ignore t).
