@@ -54,3 +54,12 @@ if(TARGET engine AND TARGET demo-scene)
         set_tests_properties("app: demo ${_demo}.xml passes --check" PROPERTIES LABELS cpu)
     endforeach()
 endif()
+
+# The demo's golden image, rendered offscreen under OSMesa (test_demo_golden.cpp says how to
+# re-bless it).
+if(TARGET demo-scene AND TARGET orrery_engine_bridge AND ORRERY_BUILD_GL_TESTS)
+    orrery_add_test(app_gl_tests SOURCES main.cpp test_demo_golden.cpp
+        LIBS orrery_engine_bridge LABELS gl)
+    target_compile_definitions(app_gl_tests PRIVATE ORRERY_DEMO_DIR="${ORRERY_DEMO_DIR}")
+    add_dependencies(app_gl_tests demo-scene)
+endif()
