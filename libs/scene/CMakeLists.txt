@@ -13,7 +13,9 @@ orrery_add_library(scene SOURCES
     src/curve.cpp
     src/evaluate.cpp
     src/models.cpp
+    src/parse_attributes.cpp
     src/parse_groups.cpp
+    src/parse_lights.cpp
     src/parse_world.cpp
     src/paths.cpp
     src/text.cpp

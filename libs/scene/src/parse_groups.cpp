@@ -14,12 +14,6 @@ namespace orrery::scene::detail {
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
 
-namespace {
-std::string quote(std::string_view s) {
-    return "'" + std::string(s) + "'";
-}
-} // namespace
-
 void Parser::parse_groups(const XMLElement* top) {
     // An explicit stack instead of recursion: depth is bounded only by what tinyxml2 accepted.
     // Children are pushed in reverse so they pop in document order, which yields pre-order.

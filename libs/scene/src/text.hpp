@@ -14,6 +14,14 @@ namespace orrery::scene::detail {
 [[nodiscard]] std::string to_lower(std::string_view s);
 [[nodiscard]] std::string_view trim(std::string_view s) noexcept;
 
+/// 'name' and <name>, for messages.
+[[nodiscard]] inline std::string quote(std::string_view s) {
+    return "'" + std::string(s) + "'";
+}
+[[nodiscard]] inline std::string tag(std::string_view s) {
+    return "<" + std::string(s) + ">";
+}
+
 enum class NumberStatus { ok, empty, invalid, non_finite, out_of_range };
 
 /// A decimal number (optional sign, optional exponent, surrounding whitespace allowed) that fits
