@@ -209,6 +209,34 @@ void BM_Chain(benchmark::State& state) {
     apply_case(state, chain(static_cast<int>(state.range(1))));
 }
 
+// The aim in one robust number: each iteration times the composite alone, the report's 10-pass
+// 9-tap ping-pong and the default chain back to back, so load changes on a shared machine hit
+// all three alike. bloom_ratio = (chain - composite) / (ping-pong - composite), aim <= 0.1.
+void BM_BloomRatio(benchmark::State& state) {
+    Size& size = size_for(static_cast<int>(state.range(0)));
+    const Settings settings[3] = {off(), pingpong(10, false), Settings{}};
+    double seconds[3] = {0.0, 0.0, 0.0};
+    for (const Settings& s : settings) { // warm-up
+        (void)size.pipeline.apply(s, size.output.framebuffer());
+    }
+    glFinish();
+    for (auto _ : state) {
+        for (int i = 0; i < 3; ++i) {
+            const auto start = Clock::now();
+            const Status status = size.pipeline.apply(settings[i], size.output.framebuffer());
+            benchmark::DoNotOptimize(status.ok());
+            glFinish();
+            seconds[i] += std::chrono::duration<double>(Clock::now() - start).count();
+        }
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["composite_ms"] = seconds[0] / n * 1e3;
+    state.counters["pingpong_ms"] = seconds[1] / n * 1e3;
+    state.counters["chain_ms"] = seconds[2] / n * 1e3;
+    state.counters["bloom_ratio"] = (seconds[2] - seconds[0]) / (seconds[1] - seconds[0]);
+    state.SetLabel(label());
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
     b->Arg(720)->Arg(1080)->UseRealTime();
 }
@@ -234,5 +262,6 @@ BENCHMARK(BM_ChainFirstDownsamplePrefilter)->Apply(sizes);
 BENCHMARK(BM_PingPong10x9Tap)->Apply(sizes);
 BENCHMARK(BM_PingPong10x5Fetch)->Apply(sizes);
 BENCHMARK(BM_Chain)->Apply(chain_sizes);
+BENCHMARK(BM_BloomRatio)->Apply(sizes)->Iterations(3);
 
 BENCHMARK_MAIN();
