@@ -53,6 +53,34 @@ TEST_CASE("--bloom off is the tone map of the scene, pixel for pixel") {
     CHECK(same_bits(gl.apply(s), out));
 }
 
+TEST_CASE("bloom off, no tone curve, exposure 1 and gamma 0 reproduce render's sRGB resolve") {
+    PostfxFixture gl(32, 24);
+    Hdr scene = gradient(32, 24, 1.6f);                // values above 1 clamp
+    scene.at(3, 4) = glm::vec3(-1.0f, 0.001f, 0.002f); // negative and the curve's linear toe
+    gl.upload(scene);
+    auto resolve = orrery::render::SrgbResolve::create();
+    REQUIRE(resolve.ok());
+    REQUIRE(resolve->resolve(gl.pipeline.hdr_target(), gl.output.framebuffer(), 32, 24).ok());
+    const std::vector<glm::vec4> plain = gl.output.read_float();
+    Settings s;
+    s.bloom = BloomMode::Off;
+    s.tone_mapper = ToneMapper::None;
+    s.exposure = 1.0f;
+    s.gamma = 0.0f;
+    const Hdr ours = gl.apply(s);
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+        CHECK(ours.pixels[i] == glm::vec3(plain[i])); // the same formula: the same bits
+    }
+    // And the CPU formula agrees (to llvmpipe's pow, see test_tone_map.cpp).
+    const Hdr stored = gl.upload(scene);
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+        const glm::vec3 want = encode_gamma(stored.pixels[i], 0.0f);
+        for (int c = 0; c < 3; ++c) {
+            CHECK(std::abs(ours.pixels[i][c] - want[c]) <= 1e-4f);
+        }
+    }
+}
+
 TEST_CASE("a scene without bright pixels is unchanged by either bloom") {
     PostfxFixture gl(40, 32);
     const Hdr scene = gl.upload(gradient(40, 32, 0.9f)); // luminance < 0.9 < threshold 1

@@ -95,6 +95,11 @@ TEST_CASE("tone curves match their textbook forms") {
     CHECK(g.r == doctest::Approx(0.5f));
     CHECK(g.g == 1.0f);
     CHECK(g.b == 0.0f);
+    // gamma 0: the sRGB curve on the clamped value (linear toe, then the 1/2.4 power).
+    const glm::vec3 srgb = encode_gamma({0.002f, 0.5f, 3.0f}, 0.0f);
+    CHECK(srgb.r == doctest::Approx(0.002f * 12.92f));
+    CHECK(srgb.g == doctest::Approx(0.735357f).epsilon(1e-5));
+    CHECK(srgb.b == doctest::Approx(1.0f)); // 1.055 - 0.055 in float
 }
 
 TEST_CASE("settings: defaults are valid, every out-of-range field is named by its flag") {
@@ -109,7 +114,10 @@ TEST_CASE("settings: defaults are valid, every out-of-range field is named by it
     CHECK(error_of(s) == "--exposure: expected a finite value > 0, got 0");
     s = {};
     s.gamma = -1.0f;
-    CHECK(error_of(s) == "--gamma: expected a finite value > 0, got -1");
+    CHECK(error_of(s) ==
+          "--gamma: expected a finite value > 0 (or 0 / srgb: the sRGB curve), got -1");
+    s.gamma = 0.0f;
+    CHECK(validate(s).ok());
     s = {};
     s.threshold = std::nanf("");
     CHECK(error_of(s).starts_with("--bloom-threshold:"));
@@ -140,6 +148,13 @@ TEST_CASE("settings: names round-trip and unknown names are rejected") {
     }
     CHECK_FALSE(parse_bloom_mode("gaussian").has_value());
     CHECK_FALSE(parse_tone_mapper("ACES").has_value());
+    CHECK(parse_gamma("srgb") == 0.0f);
+    CHECK(parse_gamma("2.2") == 2.2f);
+    CHECK(parse_gamma("1") == 1.0f);
+    for (const char* bad : {"", "0", "-1", "2.2x", "nan", "inf", "SRGB", " 2"}) {
+        CAPTURE(bad);
+        CHECK_FALSE(parse_gamma(bad).has_value());
+    }
     CHECK(Settings{}.bloom == BloomMode::Chain);
     CHECK(Settings{}.gamma == 2.2f);
 }

@@ -32,7 +32,7 @@ TEST_CASE("tone mapped pixels equal the formulas for every mapper, exposure and 
     for (const ToneMapper mapper :
          {ToneMapper::None, ToneMapper::Exposure, ToneMapper::Reinhard, ToneMapper::Aces}) {
         for (const float exposure : {0.25f, 1.0f, 3.0f}) {
-            for (const float gamma : {1.0f, 2.2f, 2.4f}) {
+            for (const float gamma : {1.0f, 2.2f, 2.4f, 0.0f}) {
                 CAPTURE(to_string(mapper));
                 CAPTURE(exposure);
                 CAPTURE(gamma);

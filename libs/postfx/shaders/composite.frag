@@ -11,7 +11,7 @@ layout(binding = 1) uniform sampler2D u_Bloom;
 uniform float u_Strength;   // the chain's is already divided by its level count
 uniform int u_ToneMapper;   // 0 none, 1 exposure, 2 reinhard, 3 aces (settings.hpp)
 uniform float u_Exposure;
-uniform float u_InvGamma;
+uniform float u_InvGamma;  // 1 / gamma; 0 = the exact sRGB curve (as render's resolve.frag)
 uniform vec2 u_InvSize;     // 1 / output size
 
 vec3 scrub(vec3 c) {
@@ -47,5 +47,14 @@ void main() {
     }
     // pow() is exp2(log2(x) y) on most drivers, approximate (llvmpipe: ~1e-4 relative for small
     // x); gamma 1 means linear output and skips it.
-    o_Color = vec4(u_InvGamma == 1.0 ? mapped : pow(mapped, vec3(u_InvGamma)), 1.0);
+    vec3 encoded;
+    if (u_InvGamma == 0.0) {
+        vec3 c = clamp(mapped, 0.0, 1.0);
+        encoded = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+    } else if (u_InvGamma == 1.0) {
+        encoded = mapped;
+    } else {
+        encoded = pow(mapped, vec3(u_InvGamma));
+    }
+    o_Color = vec4(encoded, 1.0);
 }

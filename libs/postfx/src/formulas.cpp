@@ -47,6 +47,13 @@ glm::vec3 tone_map(glm::vec3 rgb, ToneMapper mapper, float exposure) noexcept {
 }
 
 glm::vec3 encode_gamma(glm::vec3 rgb, float gamma) noexcept {
+    if (gamma == 0.0f) {
+        const auto srgb = [](float v) {
+            v = std::clamp(v, 0.0f, 1.0f);
+            return v < 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+        };
+        return {srgb(rgb.r), srgb(rgb.g), srgb(rgb.b)};
+    }
     const float inverse = 1.0f / gamma;
     const auto encode = [inverse](float v) { return std::pow(std::max(v, 0.0f), inverse); };
     return {encode(rgb.r), encode(rgb.g), encode(rgb.b)};

@@ -364,7 +364,7 @@ Status Pipeline::apply(const Settings& s, const RenderTarget& scene, unsigned de
     program.set("u_InvSize", inverse_size(p.width, p.height));
     program.set("u_ToneMapper", static_cast<int>(s.tone_mapper));
     program.set("u_Exposure", s.exposure);
-    program.set("u_InvGamma", 1.0f / s.gamma);
+    program.set("u_InvGamma", s.gamma == 0.0f ? 0.0f : 1.0f / s.gamma);
     draw_fullscreen(p.vao.id());
     glBindVertexArray(0);
     return Ok{};

@@ -1,5 +1,6 @@
 #include <orrery/postfx/settings.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -44,8 +45,8 @@ Status validate(const Settings& s) {
     if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure)) {
         return range_error("--exposure", "a finite value > 0", s.exposure);
     }
-    if (!(s.gamma > 0.0f) || !std::isfinite(s.gamma)) {
-        return range_error("--gamma", "a finite value > 0", s.gamma);
+    if (!(s.gamma >= 0.0f) || !std::isfinite(s.gamma)) {
+        return range_error("--gamma", "a finite value > 0 (or 0 / srgb: the sRGB curve)", s.gamma);
     }
     return Ok{};
 }
@@ -93,6 +94,19 @@ std::optional<ToneMapper> parse_tone_mapper(std::string_view name) noexcept {
         }
     }
     return std::nullopt;
+}
+
+std::optional<float> parse_gamma(std::string_view text) noexcept {
+    if (text == "srgb") {
+        return 0.0f;
+    }
+    float value = 0.0f;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc{} || end != text.data() + text.size() ||
+        !std::isfinite(value) || !(value > 0.0f)) {
+        return std::nullopt;
+    }
+    return value;
 }
 
 } // namespace orrery::postfx

@@ -27,7 +27,8 @@ namespace orrery::postfx {
 /// The tone curve of `mapper` applied to colour * exposure (per channel).
 [[nodiscard]] glm::vec3 tone_map(glm::vec3 rgb, ToneMapper mapper, float exposure) noexcept;
 
-/// value^(1 / gamma) per channel (values below 0 give 0).
+/// value^(1 / gamma) per channel (values below 0 give 0); gamma == 0: the exact sRGB curve
+/// (12.92 v below 0.0031308, else 1.055 v^(1/2.4) - 0.055) of the value clamped to [0, 1].
 [[nodiscard]] glm::vec3 encode_gamma(glm::vec3 rgb, float gamma) noexcept;
 
 /// The report's 9-tap Gaussian half kernel: weight of the centre tap and of taps 1..4 texels

@@ -54,7 +54,9 @@ struct Settings {
     ToneMapper tone_mapper = ToneMapper::Exposure;
     /// Linear multiplier applied before the tone curve, > 0.
     float exposure = 1.0f;
-    /// Output encoding: value^(1 / gamma), > 0; 1 stores linear values.
+    /// Output encoding: value^(1 / gamma) for gamma > 0 (1 stores linear values); 0 selects the
+    /// exact sRGB curve on the value clamped to [0, 1], as render::SrgbResolve (so bloom off,
+    /// ToneMapper::None, exposure 1, gamma 0 reproduces that resolve). >= 0.
     float gamma = 2.2f;
 };
 
@@ -68,5 +70,7 @@ struct Settings {
 [[nodiscard]] std::string_view to_string(ToneMapper mapper) noexcept;
 [[nodiscard]] std::optional<BloomMode> parse_bloom_mode(std::string_view name) noexcept;
 [[nodiscard]] std::optional<ToneMapper> parse_tone_mapper(std::string_view name) noexcept;
+/// "srgb" -> 0 (the sRGB curve), or a finite decimal number > 0 (the whole text); else nullopt.
+[[nodiscard]] std::optional<float> parse_gamma(std::string_view text) noexcept;
 
 } // namespace orrery::postfx
