@@ -164,22 +164,42 @@ void views_section(MenuState& state, const MenuContext& context) {
     }
 }
 
-void post_section(PostSettings& post) {
-    if (!post.available) {
-        ImGui::TextDisabled("this build has no postfx library: plain sRGB output");
+void post_section(MenuPost& post) {
+#if ORRERY_ENGINE_POSTFX
+    ImGui::Checkbox("HDR post-processing (off: plain sRGB)", &post.enabled);
+    if (!post.enabled) {
         return;
     }
-    ImGui::Combo("bloom", &post.bloom_mode, post.bloom_modes.data(),
-                 static_cast<int>(post.bloom_modes.size()));
-    ImGui::SliderFloat("threshold", &post.threshold, 0.0f, 4.0f, "%.2f");
-    ImGui::SliderFloat("knee", &post.knee, 0.0f, 1.0f, "%.2f");
-    ImGui::SliderInt("passes", &post.passes, 0, 20);
-    ImGui::SliderFloat("strength", &post.strength, 0.0f, 4.0f, "%.2f");
-    ImGui::SliderFloat("exposure", &post.exposure, 0.05f, 8.0f, "%.2f",
-                       ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("gamma", &post.gamma, 1.0f, 3.0f, "%.2f");
-    ImGui::Combo("tone mapper", &post.tone_mapper, post.tone_mappers.data(),
-                 static_cast<int>(post.tone_mappers.size()));
+    postfx::Settings& s = post.settings;
+    int bloom = static_cast<int>(s.bloom);
+    const char* blooms[] = {"off", "ping-pong Gaussian", "mip chain"};
+    if (ImGui::Combo("bloom", &bloom, blooms, 3)) {
+        s.bloom = static_cast<postfx::BloomMode>(bloom);
+    }
+    ImGui::SliderFloat("threshold", &s.threshold, 0.0f, 4.0f, "%.2f");
+    ImGui::SliderFloat("knee", &s.knee, 0.0f, 2.0f, "%.2f");
+    ImGui::SliderFloat("strength", &s.strength, 0.0f, 4.0f, "%.2f");
+    if (s.bloom == postfx::BloomMode::PingPong) {
+        ImGui::SliderInt("passes", &s.blur_passes, 0, 64);
+        ImGui::SliderFloat("tap offset", &s.tap_offset, 0.25f, 8.0f, "%.2f texels");
+    } else if (s.bloom == postfx::BloomMode::Chain) {
+        ImGui::SliderInt("levels", &s.chain_levels, 1, 16);
+        ImGui::Checkbox("Karis average", &s.karis_average);
+    }
+    int mapper = static_cast<int>(s.tone_mapper);
+    const char* mappers[] = {"none", "exposure", "Reinhard", "ACES"};
+    if (ImGui::Combo("tone mapper", &mapper, mappers, 4)) {
+        s.tone_mapper = static_cast<postfx::ToneMapper>(mapper);
+    }
+    ImGui::SliderFloat("exposure", &s.exposure, 0.05f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("gamma", &s.gamma, 1.0f, 3.0f, "%.2f");
+    if (ImGui::Button("postfx defaults")) {
+        s = postfx::Settings{};
+    }
+#else
+    (void)post;
+    ImGui::TextDisabled("this build has no postfx library: plain sRGB output");
+#endif
 }
 
 } // namespace

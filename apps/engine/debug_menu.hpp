@@ -17,19 +17,13 @@
 
 namespace orrery::engine {
 
-/// Post-processing settings the menu edits. Used when the postfx library is built in.
-struct PostSettings {
-    bool available = false; ///< false: the section says that this build has no postfx
-    int bloom_mode = 1;     ///< index into bloom_modes
-    std::vector<const char*> bloom_modes{"off", "on"};
-    float threshold = 1.0f;
-    float knee = 0.5f;
-    int passes = 10;
-    float strength = 1.0f;
-    float exposure = 1.0f;
-    float gamma = 2.2f;
-    int tone_mapper = 0; ///< index into tone_mappers
-    std::vector<const char*> tone_mappers{"exposure"};
+/// Post-processing as the menu edits it.
+struct MenuPost {
+    /// Through the postfx pipeline (when built in); false: the plain sRGB resolve.
+    bool enabled = ORRERY_ENGINE_POSTFX != 0;
+    PostProcessing settings;
+    /// The settings to hand to Presenter::present(): null for the plain resolve.
+    [[nodiscard]] const PostProcessing* active() const { return enabled ? &settings : nullptr; }
 };
 
 struct MenuState {
@@ -42,7 +36,7 @@ struct MenuState {
     // Views.
     render::ViewOptions view;
     FrameSwitches switches;
-    PostSettings post;
+    MenuPost post;
     // Requests the main loop carries out after the frame.
     bool reload_requested = false;
     bool screenshot_requested = false;

@@ -17,6 +17,14 @@ add_library(orrery_engine_bridge STATIC ${CMAKE_CURRENT_LIST_DIR}/scene_bridge.c
 target_include_directories(orrery_engine_bridge PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(orrery_engine_bridge PUBLIC orrery::scene orrery::render
                                            PRIVATE orrery::warnings)
+# With postfx the window and the offscreen pictures go through its HDR pipeline (bloom, tone
+# mapping); without it through the renderer's plain sRGB resolve.
+if(TARGET orrery::postfx)
+    target_link_libraries(orrery_engine_bridge PUBLIC orrery::postfx)
+    target_compile_definitions(orrery_engine_bridge PUBLIC ORRERY_ENGINE_POSTFX=1)
+else()
+    target_compile_definitions(orrery_engine_bridge PUBLIC ORRERY_ENGINE_POSTFX=0)
+endif()
 
 if(TARGET engine)
     find_package(glfw3 REQUIRED)

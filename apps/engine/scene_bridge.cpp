@@ -97,42 +97,111 @@ render::ViewOptions default_view(const scene::Scene& scene) {
     return view;
 }
 
-Result<render::Image> render_offscreen(const LoadedScene& loaded, double t, int width, int height) {
+Result<Presenter> Presenter::create(int width, int height) {
+    Presenter p;
+    auto srgb = render::SrgbResolve::create();
+    if (!srgb) {
+        return srgb.error();
+    }
+    p.srgb_.emplace(std::move(*srgb));
+#if ORRERY_ENGINE_POSTFX
+    auto pipeline = postfx::Pipeline::create(width, height);
+    if (!pipeline) {
+        return pipeline.error();
+    }
+    p.pipeline_.emplace(std::move(*pipeline));
+#endif
+    if (auto sized = p.resize(width, height); !sized) {
+        return sized.error();
+    }
+    return p;
+}
+
+Status Presenter::resize(int width, int height) {
+    if (hdr_.width() == width && hdr_.height() == height) {
+        return Ok{};
+    }
+    render::RenderTargetDesc desc;
+    desc.width = width;
+    desc.height = height;
+    desc.label = "scene HDR colour";
+    auto hdr = render::RenderTarget::create(desc);
+    if (!hdr) {
+        return hdr.error();
+    }
+    hdr_ = std::move(*hdr);
+#if ORRERY_ENGINE_POSTFX
+    return pipeline_->resize(width, height);
+#else
+    return Ok{};
+#endif
+}
+
+Status Presenter::present(const PostProcessing* post, unsigned destination) {
+#if ORRERY_ENGINE_POSTFX
+    if (post != nullptr) {
+        return pipeline_->apply(*post, hdr_, destination);
+    }
+#else
+    (void)post;
+#endif
+    return srgb_->resolve(hdr_, destination, hdr_.width(), hdr_.height());
+}
+
+OffscreenRenderer::OffscreenRenderer(const LoadedScene& loaded, GpuScene gpu, Presenter presenter,
+                                     render::RenderTarget display)
+    : loaded_(&loaded), gpu_(std::move(gpu)), presenter_(std::move(presenter)),
+      display_(std::move(display)) {}
+
+Result<OffscreenRenderer> OffscreenRenderer::create(const LoadedScene& loaded, int width,
+                                                    int height) {
     auto gpu = upload_scene(loaded);
     if (!gpu) {
         return gpu.error();
     }
-    render::RenderTargetDesc hdr_desc;
-    hdr_desc.width = width;
-    hdr_desc.height = height;
-    hdr_desc.label = "offscreen scene colour";
-    auto hdr = render::RenderTarget::create(hdr_desc);
-    if (!hdr) {
-        return hdr.error();
+    auto presenter = Presenter::create(width, height);
+    if (!presenter) {
+        return presenter.error();
     }
-    render::RenderTargetDesc ldr_desc = hdr_desc;
-    ldr_desc.colors = {render::ColorFormat::Rgba8};
-    ldr_desc.depth = false;
-    ldr_desc.label = "offscreen display colour";
-    auto ldr = render::RenderTarget::create(ldr_desc);
-    if (!ldr) {
-        return ldr.error();
+    render::RenderTargetDesc desc;
+    desc.width = width;
+    desc.height = height;
+    desc.colors = {render::ColorFormat::Rgba8};
+    desc.depth = false;
+    desc.label = "offscreen display colour";
+    auto display = render::RenderTarget::create(desc);
+    if (!display) {
+        return display.error();
     }
-    auto resolve = render::SrgbResolve::create();
-    if (!resolve) {
-        return resolve.error();
-    }
-    const scene::Frame frame = scene::evaluate(loaded.scene, t);
-    render::FrameInput input;
-    build_frame_input(frame, *gpu, scene_camera(loaded.scene, width, height), FrameSwitches{},
-                      input);
-    if (auto drawn = gpu->renderer.render(input, default_view(loaded.scene), *hdr); !drawn) {
+    return OffscreenRenderer(loaded, std::move(*gpu), std::move(*presenter), std::move(*display));
+}
+
+Status OffscreenRenderer::draw(double t, const PostProcessing* post) {
+    const scene::Scene& s = loaded_->scene;
+    scene::evaluate_into(s, t, frame_);
+    build_frame_input(frame_, gpu_, scene_camera(s, display_.width(), display_.height()),
+                      FrameSwitches{}, input_);
+    if (auto drawn = gpu_.renderer.render(input_, default_view(s), presenter_.hdr_target());
+        !drawn) {
         return drawn.error();
     }
-    if (auto shown = resolve->resolve(*hdr, ldr->framebuffer(), width, height); !shown) {
-        return shown.error();
+    return presenter_.present(post, display_.framebuffer());
+}
+
+render::Image OffscreenRenderer::read() const {
+    return display_.read_rgba8();
+}
+
+Result<render::Image> render_offscreen(const LoadedScene& loaded, double t, int width, int height,
+                                       const PostProcessing* post) {
+    auto renderer = OffscreenRenderer::create(loaded, width, height);
+    if (!renderer) {
+        return renderer.error();
     }
-    return ldr->read_rgba8();
+    if (auto drawn = renderer->draw(t, post); !drawn) {
+        return drawn.error();
+    }
+    return renderer->read();
 }
 
 render::Camera scene_camera(const scene::Scene& scene, int width, int height) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <orrery/geometry/mesh.hpp>
@@ -13,6 +14,10 @@
 #include <orrery/render/renderer.hpp>
 #include <orrery/scene/frame.hpp>
 #include <orrery/scene/scene.hpp>
+#if ORRERY_ENGINE_POSTFX
+#include <orrery/postfx/pipeline.hpp>
+#include <orrery/postfx/settings.hpp>
+#endif
 
 namespace orrery::engine {
 
@@ -57,10 +62,67 @@ void build_frame_input(const scene::Frame& frame, const GpuScene& gpu, const ren
 /// are white wireframes), filled otherwise.
 [[nodiscard]] render::ViewOptions default_view(const scene::Scene& scene);
 
-/// The whole frame at time t from the scene's camera, width x height, as the window shows it
-/// with the menu hidden: render into an HDR target, then SrgbResolve into an 8-bit one, read
-/// back. Needs a current GL 4.5 context (e.g. a render::HeadlessContext).
+/// The post-processing to apply to a frame: the postfx library's settings when the engine is
+/// built with it (ORRERY_ENGINE_POSTFX), else nothing.
+#if ORRERY_ENGINE_POSTFX
+using PostProcessing = postfx::Settings;
+#else
+struct PostProcessing {};
+#endif
+
+/// The HDR target the renderer draws into and the step that turns it into display pixels: the
+/// postfx pipeline (bloom, tone curve, gamma) or the renderer's plain sRGB resolve.
+class Presenter {
+public:
+    /// Needs a current GL 4.5 context. Precondition: width, height >= 1.
+    [[nodiscard]] static Result<Presenter> create(int width, int height);
+    /// New targets for a new size (no-op when unchanged).
+    [[nodiscard]] Status resize(int width, int height);
+    [[nodiscard]] const render::RenderTarget& hdr_target() const noexcept { return hdr_; }
+    [[nodiscard]] int width() const noexcept { return hdr_.width(); }
+    [[nodiscard]] int height() const noexcept { return hdr_.height(); }
+    /// Writes hdr_target() as display colour into framebuffer `destination` (0 = default):
+    /// through postfx with `post`, or with the plain sRGB resolve when `post` is null.
+    [[nodiscard]] Status present(const PostProcessing* post, unsigned destination);
+
+private:
+    Presenter() = default;
+    render::RenderTarget hdr_;
+    std::optional<render::SrgbResolve> srgb_;
+#if ORRERY_ENGINE_POSTFX
+    std::optional<postfx::Pipeline> pipeline_;
+#endif
+};
+
+/// A loaded scene drawn from its own camera into an 8-bit offscreen target: what the window
+/// shows with the menu hidden, for tests, benchmarks and pictures. Keeps `loaded` by reference.
+class OffscreenRenderer {
+public:
+    /// Uploads the scene and creates width x height targets. Needs a current GL 4.5 context.
+    [[nodiscard]] static Result<OffscreenRenderer> create(const LoadedScene& loaded, int width,
+                                                          int height);
+    /// Draws the frame at time t (no readback; the GL work may still be queued).
+    [[nodiscard]] Status draw(double t, const PostProcessing* post = nullptr);
+    /// Reads the last drawn frame back (waits for the GL).
+    [[nodiscard]] render::Image read() const;
+    [[nodiscard]] const render::RenderStats& stats() const noexcept {
+        return gpu_.renderer.stats();
+    }
+
+private:
+    OffscreenRenderer(const LoadedScene& loaded, GpuScene gpu, Presenter presenter,
+                      render::RenderTarget display);
+    const LoadedScene* loaded_;
+    GpuScene gpu_;
+    Presenter presenter_;
+    render::RenderTarget display_;
+    scene::Frame frame_;
+    render::FrameInput input_;
+};
+
+/// OffscreenRenderer::create(), draw(t, post), read() in one call.
 [[nodiscard]] Result<render::Image> render_offscreen(const LoadedScene& loaded, double t, int width,
-                                                     int height);
+                                                     int height,
+                                                     const PostProcessing* post = nullptr);
 
 } // namespace orrery::engine

@@ -165,12 +165,29 @@ public:
     DearImGui& operator=(const DearImGui&) = delete;
 };
 
+// Why the menu's post-processing settings cannot be used, or "" when they can.
+std::string postfx_valid(const MenuPost& post) {
+#if ORRERY_ENGINE_POSTFX
+    if (post.enabled) {
+        if (auto ok = postfx::validate(post.settings); !ok) {
+            return ok.error().describe();
+        }
+    }
+#else
+    (void)post;
+#endif
+    return {};
+}
+
 } // namespace
 
 void add_window_options(CLI::App& app, WindowOptions& options) {
     app.add_flag("--pause", options.pause, "Window: start with the time stopped (P toggles)");
     app.add_flag("--no-vsync", options.no_vsync, "Window: do not wait for the display's refresh");
     app.add_flag("--no-menu", options.no_menu, "Window: start with the menu hidden (F1 shows it)");
+    app.add_flag("--no-postfx", options.no_postfx,
+                 "Window: start with the plain sRGB output instead of the HDR post-processing "
+                 "(bloom, tone mapping; the menu switches it)");
     // For tests: a fixed number of frames, then exit.
     app.add_option("--frames", options.frames,
                    "Window: render N frames (time advancing 1/60 s each unless --pause), "
@@ -214,9 +231,10 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
         return fail(gpu.error().describe());
     }
     Live live{std::move(*gpu), loaded.generation()};
-    auto resolve = render::SrgbResolve::create();
-    if (!resolve) {
-        return fail(resolve.error().describe());
+    const glm::ivec2 first_size = glm::max(window->framebuffer_size(), glm::ivec2(1));
+    auto presenter = Presenter::create(first_size.x, first_size.y);
+    if (!presenter) {
+        return fail(presenter.error().describe());
     }
 
     MenuState menu;
@@ -225,9 +243,9 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
     menu.time = start_time.value_or(0.0);
     menu.children = node_children(first);
     menu.view = default_view(first);
+    menu.post.enabled = menu.post.enabled && !options.no_postfx;
     CameraRig rig(pose_of(first.camera));
 
-    render::RenderTarget target;
     scene::Frame frame;
     render::FrameInput input;
     glm::dvec2 cursor(0.0);
@@ -299,16 +317,8 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
             glfwWaitEvents(); // minimised: nothing to draw
             continue;
         }
-        if (target.width() != size.x || target.height() != size.y) {
-            render::RenderTargetDesc desc;
-            desc.width = size.x;
-            desc.height = size.y;
-            desc.label = "window scene colour";
-            auto created = render::RenderTarget::create(desc);
-            if (!created) {
-                return fail(created.error().describe());
-            }
-            target = std::move(*created);
+        if (auto resized = presenter->resize(size.x, size.y); !resized) {
+            return fail(resized.error().describe());
         }
 
         const LoadedScene& current = loaded.value();
@@ -318,10 +328,15 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
             view_matrix(pose),
             projection_matrix(pose, static_cast<float>(size.x) / static_cast<float>(size.y))};
         build_frame_input(frame, live.gpu, camera, menu.switches, input);
-        if (auto drawn = live.gpu.renderer.render(input, menu.view, target); !drawn) {
+        if (auto drawn = live.gpu.renderer.render(input, menu.view, presenter->hdr_target());
+            !drawn) {
             return fail(drawn.error().describe());
         }
-        if (auto shown = resolve->resolve(target, 0, size.x, size.y); !shown) {
+        if (auto valid = postfx_valid(menu.post); !valid.empty()) {
+            menu.message = valid; // a menu value out of range: show the plain picture meanwhile
+            menu.post.enabled = false;
+        }
+        if (auto shown = presenter->present(menu.post.active(), 0); !shown) {
             return fail(shown.error().describe());
         }
 

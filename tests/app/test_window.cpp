@@ -86,11 +86,11 @@ double menu_title_share(const Image& image) {
 } // namespace
 
 TEST_CASE("the window shows the scene and the menu") {
-    const Image image = screenshot("window_menu", "");
+    const Image image = screenshot("window_menu", "--no-postfx");
     REQUIRE(image.width == 640);
     REQUIRE(image.height == 480);
     const auto centre = image.at(sphere_x, sphere_y);
-    CHECK(centre.r >= 250); // emissive (1, 0, 0) comes out as sRGB (255, 0, 0)
+    CHECK(centre.r >= 250); // emissive (1, 0, 0) comes out of the sRGB resolve as (255, 0, 0)
     CHECK(centre.g <= 5);
     CHECK(centre.b <= 5);
     CHECK(image.at(630, 470) == Image::Pixel{0, 0, 0, 255}); // background
@@ -98,33 +98,57 @@ TEST_CASE("the window shows the scene and the menu") {
 }
 
 TEST_CASE("--no-menu leaves the menu's place to the scene") {
-    const Image image = screenshot("window_no_menu", "--no-menu");
+    const Image image = screenshot("window_no_menu", "--no-menu --no-postfx");
     CHECK(image.at(sphere_x, sphere_y).r >= 250);
     CHECK(menu_title_share(image) == 0.0);
 }
 
-TEST_CASE("the window draws the frame the headless path draws at the same time") {
-    const Image window = screenshot("window_frame", "--no-menu --pause --time 1.5");
+namespace {
+
+// The window's picture (menu hidden, time stopped at 1.5 s) against the offscreen path's at the
+// same instant. Both are Mesa's llvmpipe (through GLX and OSMesa): the same rasteriser and shader
+// compiler, so the pictures agree exactly in practice; the thresholds allow a few edge pixels.
+void check_same_frame(const std::string& name, const std::string& flags,
+                      const orrery::engine::PostProcessing* post) {
+    const Image window = screenshot(name, "--no-menu --pause --time 1.5 " + flags);
     auto context = orrery::render::HeadlessContext::create(640, 480);
     REQUIRE_MESSAGE(context.ok(), context.error().describe());
     auto loaded = orrery::engine::load_scene_and_models(ORRERY_WINDOW_SCENE);
     REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
-    const auto rendered = orrery::engine::render_offscreen(*loaded, 1.5, 640, 480);
+    const auto rendered = orrery::engine::render_offscreen(*loaded, 1.5, 640, 480, post);
     REQUIRE_MESSAGE(rendered.ok(), rendered.error().describe());
     const Image& headless = *rendered;
     REQUIRE(headless.width == window.width);
     REQUIRE(headless.height == window.height);
     const auto diff = orrery::app_testing::compare_images(window, headless);
-    // Both are Mesa's llvmpipe (GLX and OSMesa): the same rasteriser and shader compiler, so
-    // the pictures agree exactly in practice; allow a few units for edge pixels.
-    INFO("max " << diff.max << ", mean " << diff.mean << ", over 16 " << diff.over_16);
+    INFO(name << ": max " << diff.max << ", mean " << diff.mean << ", over 16 " << diff.over_16);
     if (diff.max > 0) {
-        (void)orrery::render::write_png(headless, output_dir / "window_frame.headless.png");
-        (void)orrery::render::write_png(diff.difference, output_dir / "window_frame.diff.png");
+        (void)orrery::render::write_png(headless, output_dir / (name + ".headless.png"));
+        (void)orrery::render::write_png(diff.difference, output_dir / (name + ".diff.png"));
     }
     CHECK(diff.mean <= 0.5);
     CHECK(diff.over_16 <= 0.001);
 }
+
+} // namespace
+
+TEST_CASE("the window draws the frame the offscreen path draws at the same time") {
+    check_same_frame("window_frame", "--no-postfx", nullptr);
+}
+
+#if ORRERY_ENGINE_POSTFX
+TEST_CASE("with post-processing too (the window's default: postfx's default settings)") {
+    const orrery::engine::PostProcessing defaults{};
+    check_same_frame("window_frame_postfx", "", &defaults);
+    // The emissive red sphere went through the tone curve (1 - exp(-1), gamma 2.2: about 207)
+    // and its bloom: still red, no longer the plain resolve's 255.
+    const Image image = screenshot("window_postfx", "--no-menu --pause --time 1.5");
+    const auto centre = image.at(sphere_x, sphere_y);
+    CHECK(centre.r >= 180);
+    CHECK(centre.r <= 245);
+    CHECK(centre.g <= 40);
+}
+#endif
 
 TEST_CASE("without a display the engine says so in one line, points to --headless, exits 2") {
     const Run r = run("env -u DISPLAY -u WAYLAND_DISPLAY '" + std::string(ORRERY_ENGINE_EXE) +
