@@ -11,3 +11,13 @@ add_test(NAME "build: geometry configures without GL or XML packages"
 set_tests_properties("build: geometry configures without GL or XML packages" PROPERTIES
     LABELS "cpu;build"
     FAIL_REGULAR_EXPRESSION "looked for a forbidden package")
+
+# The scene library needs XML but no GL: a scene-only tree must not look for OSMesa, OpenGL, GLFW,
+# Dear ImGui or the glad generator (checked in the configured cache, which also sees pkg-config).
+add_test(NAME "build: scene configures without GL packages"
+    COMMAND ${CMAKE_COMMAND}
+        -DSOURCE=${CMAKE_SOURCE_DIR} -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/scene-only
+        -DGENERATOR=${CMAKE_GENERATOR} -DLIBS=scene
+        "-DFORBIDDEN=OSMESA|IMGUI|GLFW|glfw3|OPENGL|OpenGL|ORRERY_GLAD|GLSLANG"
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/configure_without.cmake)
+set_tests_properties("build: scene configures without GL packages" PROPERTIES LABELS "cpu;build")
