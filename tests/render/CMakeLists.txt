@@ -1,7 +1,8 @@
 if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(render_gl_tests
         SOURCES main.cpp test_headless_context.cpp test_gl_resources.cpp test_lighting.cpp
-        LIBS orrery::render
+                test_views.cpp test_golden.cpp
+        LIBS orrery::render orrery::geometry
         LABELS gl)
 endif()
 # glslangValidator checks every embedded shader file (label cpu: no GL context needed).
