@@ -1,0 +1,158 @@
+// Renderer frame time under OSMesa (llvmpipe) at 1280x720, and mesh upload throughput.
+// Baseline: BM_Clear (an empty frame: clear + no draws) is what every frame pays anyway.
+// Each case renders one untimed warm-up frame first (llvmpipe compiles shaders at first draw),
+// and calls glFinish() inside the timed loop so GPU work is counted. Targets, renderer and input
+// are built once and reused (no per-iteration allocation). The label records LP_NUM_THREADS.
+
+#include <benchmark/benchmark.h>
+
+#include <glad/gl.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+#include <orrery/geometry/primitives.hpp>
+#include <orrery/render/framebuffer.hpp>
+#include <orrery/render/headless_context.hpp>
+#include <orrery/render/mesh.hpp>
+#include <orrery/render/renderer.hpp>
+
+using namespace orrery;
+using namespace orrery::render;
+
+namespace {
+
+constexpr int width = 1280;
+constexpr int height = 720;
+
+struct Gl {
+    HeadlessContext context;
+    Renderer renderer;
+    RenderTarget hdr;
+    MeshId sphere = 0;
+};
+
+Gl& gl() {
+    static std::optional<Gl> instance;
+    if (!instance) {
+        auto context = HeadlessContext::create(width, height);
+        if (!context) {
+            std::fprintf(stderr, "%s\n", context.error().describe().c_str());
+            std::exit(2);
+        }
+        auto renderer = Renderer::create();
+        auto hdr = RenderTarget::create({width, height, {ColorFormat::Rgba16F}, true, true, "hdr"});
+        if (!renderer || !hdr) {
+            std::fprintf(stderr, "renderer setup failed\n");
+            std::exit(2);
+        }
+        instance.emplace(
+            Gl{std::move(context).value(), std::move(renderer).value(), std::move(hdr).value(), 0});
+        // 16 x 12 sphere: 358 vertices, 320 triangles (an asteroid-sized mesh).
+        instance->sphere = instance->renderer.add_mesh(geometry::sphere(1.0f, 16, 12), "sphere");
+    }
+    return *instance;
+}
+
+std::string threads_label() {
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    return std::string("LP_NUM_THREADS=") + (threads ? threads : "unset");
+}
+
+// n spheres on a square grid filling the view, one point and one directional light.
+FrameInput grid_frame(MeshId mesh, int n) {
+    FrameInput frame;
+    int side = 1;
+    while (side * side < n) {
+        ++side;
+    }
+    const float spacing = 2.5f;
+    const float extent = float(side) * spacing;
+    frame.camera.view =
+        glm::lookAt(glm::vec3(0, 0, extent * 1.1f), glm::vec3(0), glm::vec3(0, 1, 0));
+    frame.camera.projection =
+        glm::perspective(glm::radians(60.0f), float(width) / float(height), 0.5f, extent * 4.0f);
+    frame.point_lights.push_back({{0, 0, extent}, {}, {1, 0, 0}});
+    frame.directional_lights.push_back({{1, 1, 1}, {{0, 0, 0}, glm::vec3(0.3f), {0, 0, 0}}});
+    for (int i = 0; i < n; ++i) {
+        const glm::vec3 at{(float(i % side) - float(side) / 2.0f) * spacing,
+                           (float(i / side) - float(side) / 2.0f) * spacing, 0.0f};
+        Material m;
+        m.diffuse = {0.3f + 0.7f * float(i % 7) / 7.0f, 0.5f, 0.6f};
+        m.specular = glm::vec3(0.4f);
+        m.shininess = 16.0f;
+        frame.draws.push_back({mesh, glm::translate(glm::mat4(1.0f), at), m});
+    }
+    return frame;
+}
+
+void render_frames(benchmark::State& state, int objects, bool instancing) {
+    Gl& g = gl();
+    const FrameInput frame = grid_frame(g.sphere, objects);
+    ViewOptions view;
+    view.instancing = instancing;
+    if (!g.renderer.render(frame, view, g.hdr).ok()) { // warm-up
+        state.SkipWithError("render failed");
+        return;
+    }
+    glFinish();
+    for (auto _ : state) {
+        const Status status = g.renderer.render(frame, view, g.hdr);
+        benchmark::DoNotOptimize(status.ok());
+        glFinish();
+    }
+    state.SetItemsProcessed(state.iterations() * objects);
+    state.counters["draw_calls"] = double(g.renderer.stats().mesh_draw_calls);
+    state.SetLabel(threads_label());
+}
+
+void BM_Clear(benchmark::State& state) {
+    render_frames(state, 0, true);
+}
+
+void BM_FrameInstanced(benchmark::State& state) {
+    render_frames(state, static_cast<int>(state.range(0)), true);
+}
+
+void BM_FramePerObject(benchmark::State& state) {
+    render_frames(state, static_cast<int>(state.range(0)), false);
+}
+
+// Mesh upload: a 64 x 64 sphere (4 288 vertices, 8 064 triangles) per iteration; the MeshData is
+// built once, the GPU mesh is destroyed at the end of each iteration (the name is reused).
+void BM_UploadMesh(benchmark::State& state) {
+    (void)gl();
+    const auto slices = static_cast<std::uint32_t>(state.range(0));
+    const geometry::MeshData mesh = geometry::sphere(1.0f, slices, slices);
+    for (auto _ : state) {
+        GpuMesh gpu = upload_mesh(mesh, "bench");
+        glFinish();
+        benchmark::DoNotOptimize(gpu.vertex_array());
+    }
+    const auto bytes = mesh.vertex_count() * sizeof(GpuVertex) + mesh.indices.size() * 4;
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(mesh.vertex_count()));
+    state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes));
+    state.SetLabel(threads_label());
+}
+
+} // namespace
+
+BENCHMARK(BM_Clear)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrameInstanced)
+    ->Arg(1)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FramePerObject)
+    ->Arg(1)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UploadMesh)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
