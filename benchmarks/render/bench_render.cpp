@@ -3,6 +3,7 @@
 // Each case renders one untimed warm-up frame first (llvmpipe compiles shaders at first draw),
 // and calls glFinish() inside the timed loop so GPU work is counted. Targets, renderer and input
 // are built once and reused (no per-iteration allocation). The label records LP_NUM_THREADS.
+// Real (wall) time: llvmpipe rasterises on its own threads, so CPU time of this thread says little.
 
 #include <benchmark/benchmark.h>
 
@@ -140,19 +141,21 @@ void BM_UploadMesh(benchmark::State& state) {
 
 } // namespace
 
-BENCHMARK(BM_Clear)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Clear)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FrameInstanced)
     ->Arg(1)
     ->Arg(100)
     ->Arg(1000)
     ->Arg(10000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_FramePerObject)
     ->Arg(1)
     ->Arg(100)
     ->Arg(1000)
     ->Arg(10000)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_UploadMesh)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_UploadMesh)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 BENCHMARK_MAIN();

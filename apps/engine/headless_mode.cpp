@@ -1,0 +1,331 @@
+// engine SCENE --headless -o OUT.png [--size WxH] [--time T] [--frames N --fps F] [debug views]:
+// renders the scene off-screen (OSMesa) to PNG files. Everything that can fail on bad input (the
+// scene, its models and textures, the arguments, the output folder) is checked before the first
+// frame is rendered; each PNG is written to a temporary file and renamed, so no partial PNG is
+// ever left behind.
+#include "options.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <orrery/render/color.hpp>
+#include <orrery/render/framebuffer.hpp>
+#include <orrery/render/headless_context.hpp>
+#include <orrery/render/renderer.hpp>
+#include <orrery/scene/frame.hpp>
+#include <orrery/scene/models.hpp>
+#include <orrery/scene/scene.hpp>
+
+namespace orrery::engine {
+
+namespace {
+
+// "WxH" with both in [1, 16384].
+Result<std::pair<int, int>> parse_size(const std::string& text) {
+    const std::size_t x = text.find('x');
+    const Error bad{"", 0, "--size must be WIDTHxHEIGHT with both in [1, 16384], got '" + text + "'"};
+    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) {
+        return bad;
+    }
+    int values[2] = {0, 0};
+    const std::string parts[2] = {text.substr(0, x), text.substr(x + 1)};
+    for (int i = 0; i < 2; ++i) {
+        if (parts[i].find_first_not_of("0123456789") != std::string::npos || parts[i].size() > 5) {
+            return bad;
+        }
+        values[i] = std::stoi(parts[i]);
+        if (values[i] < 1 || values[i] > 16384) {
+            return bad;
+        }
+    }
+    return std::pair{values[0], values[1]};
+}
+
+// The output pattern for a sequence must hold exactly one integer conversion such as %d or %04d
+// (and %% for a literal percent sign); a single frame takes the path literally.
+Result<std::string> check_pattern(const std::string& pattern) {
+    int conversions = 0;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '%') {
+            continue;
+        }
+        ++i;
+        if (i < pattern.size() && pattern[i] == '%') {
+            continue;
+        }
+        while (i < pattern.size() && pattern[i] >= '0' && pattern[i] <= '9') {
+            ++i;
+        }
+        if (i >= pattern.size() || pattern[i] != 'd') {
+            return Error{"", 0,
+                         "-o: a sequence needs exactly one %d (e.g. out_%04d.png), and only "
+                         "%d or %0Nd conversions; got '" +
+                             pattern + "'"};
+        }
+        ++conversions;
+    }
+    if (conversions != 1) {
+        return Error{"", 0,
+                     "-o: a sequence of frames needs exactly one %d in the file name (e.g. "
+                     "out_%04d.png), got '" +
+                         pattern + "'"};
+    }
+    return pattern;
+}
+
+std::string frame_path(const std::string& pattern, int index, bool sequence) {
+    if (!sequence) {
+        return pattern;
+    }
+    const int length = std::snprintf(nullptr, 0, pattern.c_str(), index);
+    std::string out(static_cast<std::size_t>(length) + 1, '\0');
+    std::snprintf(out.data(), out.size(), pattern.c_str(), index);
+    out.pop_back();
+    return out;
+}
+
+render::LightColors light_colors(const scene::Light& light) {
+    return {render::srgb_to_linear(light.ambient), render::srgb_to_linear(light.diffuse),
+            render::srgb_to_linear(light.specular)};
+}
+
+// The scene's evaluated frame in the renderer's terms. Scene colours are the file's 0-255 values
+// / 255, i.e. display (sRGB) values: they are decoded to linear here, so a fully lit surface shows
+// its file colour after the sRGB resolve (docs/rendering.md, "Colour spaces").
+void to_render_frame(const scene::Scene& s, const scene::Frame& frame, int width, int height,
+                     const std::vector<render::MeshId>& meshes, const std::vector<int>& layers,
+                     render::FrameInput& out) {
+    out = render::FrameInput{};
+    out.camera.view = frame.camera.view;
+    // Aspect from the output size (which --size may change), fov/near/far from the scene.
+    out.camera.projection =
+        glm::perspective(glm::radians(s.camera.fov_degrees),
+                         static_cast<float>(width) / static_cast<float>(height), s.camera.z_near,
+                         s.camera.z_far);
+    if (frame.lit) {
+        out.ambient_light = frame.global_ambient;
+        for (const scene::Light& light : frame.lights) {
+            const render::Attenuation attenuation{light.constant, light.linear, light.quadratic};
+            switch (light.type) {
+            case scene::LightType::point:
+                out.point_lights.push_back({light.position, light_colors(light), attenuation});
+                break;
+            case scene::LightType::directional:
+                out.directional_lights.push_back({light.direction, light_colors(light)});
+                break;
+            case scene::LightType::spot: {
+                render::SpotLight spot;
+                spot.position = light.position;
+                spot.direction = light.direction;
+                spot.inner_cutoff = light.cutoff_degrees;
+                spot.outer_cutoff = light.outer_cutoff_degrees;
+                spot.colors = light_colors(light);
+                spot.attenuation = attenuation;
+                out.spot_lights.push_back(spot);
+                break;
+            }
+            }
+        }
+    }
+    out.draws.reserve(frame.draws.size());
+    for (const scene::Draw& draw : frame.draws) {
+        render::Material m;
+        if (frame.lit) {
+            m.diffuse = render::srgb_to_linear(draw.material.diffuse);
+            m.ambient = render::srgb_to_linear(draw.material.ambient);
+            m.specular = render::srgb_to_linear(draw.material.specular);
+            m.emissive = render::srgb_to_linear(draw.material.emissive);
+            m.shininess = draw.material.shininess;
+        } else {
+            // Without <lights> the course draws in flat white (fixed-function, lighting off).
+            m.diffuse = m.ambient = m.specular = glm::vec3(0.0f);
+            m.emissive = glm::vec3(1.0f);
+        }
+        m.texture_layer = draw.texture ? layers[*draw.texture] : -1;
+        out.draws.push_back({meshes[draw.model], draw.world, m});
+    }
+    for (const scene::CurvePath& curve : frame.curves) {
+        render::Path path;
+        path.points.assign(frame.curve_points.begin() + curve.first,
+                           frame.curve_points.begin() + curve.first + curve.count);
+        out.paths.push_back(std::move(path));
+    }
+}
+
+void print_error(const Error& error) { print_errors(std::span<const Error>(&error, 1)); }
+
+void progress(int done, int total) {
+    constexpr int width = 30;
+    const int filled = done * width / total;
+    std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done << '/'
+              << total << " frames" << (done == total ? "\n" : "") << std::flush;
+}
+
+} // namespace
+
+void add_headless_options(CLI::App& app, Options& options) {
+    app.add_flag("--headless", options.headless,
+                 "Render off-screen (OSMesa) to PNG: one frame at --time, or --frames N");
+    app.add_option("-o,--output", options.output,
+                   "Output PNG; with --frames N > 1 a pattern with one %d, e.g. 'out_%04d.png' "
+                   "(frame index from 0)");
+    app.add_option("--size", options.size,
+                   "Image size WIDTHxHEIGHT (default: the scene's <window>, 512x512 without one)");
+    app.add_option("--frames", options.frames, "Number of frames to render (default 1)")
+        ->check(CLI::Range(1, 1000000));
+    app.add_option("--fps", options.fps,
+                   "Frames per second of a sequence: frame i is at time T + i / F (default 25)")
+        ->check(CLI::Range(1e-6, 1e6));
+    app.add_flag("--wireframe", options.wireframe, "Draw white wireframes, unlit (as phases 1-3)");
+    app.add_flag("--axes", options.axes, "Draw the world axes: X red, Y green, Z blue");
+    app.add_flag("--curves", options.curves, "Draw the Catmull-Rom paths as white line loops");
+    app.add_flag("--normals", options.normals, "Draw a short line along every vertex normal");
+    app.add_option("--explode", options.explode,
+                   "Move every triangle K world units along its face normal (0 = off)");
+}
+
+int run_headless(const Options& options) {
+    if (options.output.empty()) {
+        std::cerr << "engine: error: --headless needs -o OUT.png\n";
+        return exit_bad_input;
+    }
+    const bool sequence = options.frames > 1;
+    std::string pattern = options.output.string();
+    if (sequence) {
+        const Result<std::string> checked = check_pattern(pattern);
+        if (!checked) {
+            print_error(checked.error());
+            return exit_bad_input;
+        }
+    }
+    if (!std::isfinite(options.explode)) {
+        std::cerr << "engine: error: --explode must be a finite number\n";
+        return exit_bad_input;
+    }
+
+    Result<scene::Scene> loaded = scene::load_scene(options.scene);
+    if (!loaded) {
+        print_error(loaded.error());
+        return exit_bad_input;
+    }
+    const scene::Scene& s = *loaded;
+    int width = s.window.width;
+    int height = s.window.height;
+    if (!options.size.empty()) {
+        const auto size = parse_size(options.size);
+        if (!size) {
+            print_error(size.error());
+            return exit_bad_input;
+        }
+        width = size->first;
+        height = size->second;
+    }
+    // The output folder must exist: found now, not after rendering.
+    const std::filesystem::path first = frame_path(pattern, 0, sequence);
+    const std::filesystem::path folder =
+        first.has_parent_path() ? first.parent_path() : std::filesystem::path(".");
+    if (!std::filesystem::is_directory(folder)) {
+        print_error({first.string(), 0, "output folder '" + folder.string() + "' does not exist"});
+        return exit_bad_input;
+    }
+
+    const scene::ModelLoad models = scene::load_models(s);
+    if (!models.ok()) {
+        print_errors(models.errors);
+        return exit_bad_input;
+    }
+
+    auto context = render::HeadlessContext::create(width, height);
+    if (!context) {
+        print_error(context.error());
+        return exit_bad_input;
+    }
+    auto renderer = render::Renderer::create();
+    if (!renderer) {
+        print_error(renderer.error());
+        return exit_bad_input;
+    }
+    std::vector<render::MeshId> meshes;
+    meshes.reserve(models.meshes.size());
+    for (std::size_t i = 0; i < models.meshes.size(); ++i) {
+        meshes.push_back(renderer->add_mesh(models.meshes[i], s.models[i].file));
+    }
+    std::vector<int> layers;
+    std::vector<Error> texture_errors;
+    for (const scene::FileEntry& texture : s.textures) {
+        Result<int> layer = renderer->add_texture(texture.path);
+        if (!layer) {
+            texture_errors.push_back(
+                {s.source.string(), texture.line,
+                 "texture '" + texture.file + "': " + layer.error().describe()});
+            layers.push_back(-1);
+        } else {
+            layers.push_back(*layer);
+        }
+    }
+    if (!texture_errors.empty()) {
+        print_errors(texture_errors);
+        return exit_bad_input;
+    }
+
+    auto hdr = render::RenderTarget::create(
+        {width, height, {render::ColorFormat::Rgba16F}, true, false, "scene (HDR)"});
+    auto ldr = render::RenderTarget::create(
+        {width, height, {render::ColorFormat::Rgba8}, false, false, "resolved"});
+    auto resolve = render::SrgbResolve::create();
+    if (!hdr || !ldr || !resolve) {
+        print_error(!hdr ? hdr.error() : !ldr ? ldr.error() : resolve.error());
+        return exit_bad_input;
+    }
+
+    render::ViewOptions view;
+    view.wireframe = options.wireframe;
+    view.axes = options.axes;
+    view.paths = options.curves;
+    view.normals = options.normals;
+    view.explode = static_cast<float>(options.explode);
+
+    scene::EvaluateOptions evaluate_options;
+    evaluate_options.curves = options.curves;
+    scene::Frame frame;
+    render::FrameInput input;
+    const double t0 = options.time.value_or(0.0);
+    for (int i = 0; i < options.frames; ++i) {
+        const double t = t0 + static_cast<double>(i) / options.fps;
+        scene::evaluate_into(s, t, frame, evaluate_options);
+        to_render_frame(s, frame, width, height, meshes, layers, input);
+        const Status drawn = renderer->render(input, view, *hdr);
+        if (!drawn) {
+            print_error({s.source.string(), 0, drawn.error().describe()});
+            return exit_bad_input;
+        }
+        const Status resolved = resolve->resolve(*hdr, ldr->framebuffer(), width, height);
+        if (!resolved) {
+            print_error(resolved.error());
+            return exit_bad_input;
+        }
+        const std::string path = frame_path(pattern, i, sequence);
+        const Status written = render::write_png(ldr->read_rgba8(), path);
+        if (!written) {
+            if (sequence) {
+                std::cerr << '\n';
+            }
+            print_error(written.error());
+            return exit_bad_input;
+        }
+        if (sequence) {
+            progress(i + 1, options.frames);
+        }
+    }
+    return 0;
+}
+
+} // namespace orrery::engine
