@@ -9,3 +9,11 @@ add_executable(engine
     check_mode.cpp
     inspect_mode.cpp)
 target_link_libraries(engine PRIVATE orrery::scene CLI11::CLI11 PkgConfig::STB orrery::warnings)
+
+# engine --headless: off-screen rendering to PNG (headless_mode.cpp), when render is built. It
+# draws through orrery_engine_bridge (scene -> renderer), made in interactive.cmake.
+if(TARGET orrery_render)
+    target_sources(engine PRIVATE headless_mode.cpp)
+    target_link_libraries(engine PRIVATE orrery::render orrery_engine_bridge)
+    target_compile_definitions(engine PRIVATE ORRERY_ENGINE_HEADLESS)
+endif()

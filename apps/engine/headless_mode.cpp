@@ -1,5 +1,6 @@
 // engine SCENE --headless -o OUT.png [--size WxH] [--time T] [--frames N --fps F] [debug views]:
-// renders the scene off-screen (OSMesa) to PNG files. Everything that can fail on bad input (the
+// renders the scene off-screen (OSMesa) to PNG files, through the same scene bridge as the window
+// (scene_bridge.hpp), so both show the same picture of the same instant. Everything that can fail on bad input (the
 // scene, its models and textures, the arguments, the output folder) is checked before the first
 // frame is rendered; each PNG is written to a temporary file and renamed, so no partial PNG is
 // ever left behind.
@@ -11,17 +12,14 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <CLI/CLI.hpp>
 
-#include <orrery/render/color.hpp>
 #include <orrery/render/framebuffer.hpp>
 #include <orrery/render/headless_context.hpp>
 #include <orrery/render/renderer.hpp>
 #include <orrery/scene/frame.hpp>
-#include <orrery/scene/models.hpp>
-#include <orrery/scene/scene.hpp>
+
+#include "scene_bridge.hpp"
 
 namespace orrery::engine {
 
@@ -91,74 +89,6 @@ std::string frame_path(const std::string& pattern, int index, bool sequence) {
     return out;
 }
 
-render::LightColors light_colors(const scene::Light& light) {
-    return {render::srgb_to_linear(light.ambient), render::srgb_to_linear(light.diffuse),
-            render::srgb_to_linear(light.specular)};
-}
-
-// The scene's evaluated frame in the renderer's terms. Scene colours are the file's 0-255 values
-// / 255, i.e. display (sRGB) values: they are decoded to linear here, so a fully lit surface shows
-// its file colour after the sRGB resolve (docs/rendering.md, "Colour spaces").
-void to_render_frame(const scene::Scene& s, const scene::Frame& frame, int width, int height,
-                     const std::vector<render::MeshId>& meshes, const std::vector<int>& layers,
-                     render::FrameInput& out) {
-    out = render::FrameInput{};
-    out.camera.view = frame.camera.view;
-    // Aspect from the output size (which --size may change), fov/near/far from the scene.
-    out.camera.projection =
-        glm::perspective(glm::radians(s.camera.fov_degrees),
-                         static_cast<float>(width) / static_cast<float>(height), s.camera.z_near,
-                         s.camera.z_far);
-    if (frame.lit) {
-        out.ambient_light = frame.global_ambient;
-        for (const scene::Light& light : frame.lights) {
-            const render::Attenuation attenuation{light.constant, light.linear, light.quadratic};
-            switch (light.type) {
-            case scene::LightType::point:
-                out.point_lights.push_back({light.position, light_colors(light), attenuation});
-                break;
-            case scene::LightType::directional:
-                out.directional_lights.push_back({light.direction, light_colors(light)});
-                break;
-            case scene::LightType::spot: {
-                render::SpotLight spot;
-                spot.position = light.position;
-                spot.direction = light.direction;
-                spot.inner_cutoff = light.cutoff_degrees;
-                spot.outer_cutoff = light.outer_cutoff_degrees;
-                spot.colors = light_colors(light);
-                spot.attenuation = attenuation;
-                out.spot_lights.push_back(spot);
-                break;
-            }
-            }
-        }
-    }
-    out.draws.reserve(frame.draws.size());
-    for (const scene::Draw& draw : frame.draws) {
-        render::Material m;
-        if (frame.lit) {
-            m.diffuse = render::srgb_to_linear(draw.material.diffuse);
-            m.ambient = render::srgb_to_linear(draw.material.ambient);
-            m.specular = render::srgb_to_linear(draw.material.specular);
-            m.emissive = render::srgb_to_linear(draw.material.emissive);
-            m.shininess = draw.material.shininess;
-        } else {
-            // Without <lights> the course draws in flat white (fixed-function, lighting off).
-            m.diffuse = m.ambient = m.specular = glm::vec3(0.0f);
-            m.emissive = glm::vec3(1.0f);
-        }
-        m.texture_layer = draw.texture ? layers[*draw.texture] : -1;
-        out.draws.push_back({meshes[draw.model], draw.world, m});
-    }
-    for (const scene::CurvePath& curve : frame.curves) {
-        render::Path path;
-        path.points.assign(frame.curve_points.begin() + curve.first,
-                           frame.curve_points.begin() + curve.first + curve.count);
-        out.paths.push_back(std::move(path));
-    }
-}
-
 void print_error(const Error& error) { print_errors(std::span<const Error>(&error, 1)); }
 
 void progress(int done, int total) {
@@ -179,8 +109,20 @@ void add_headless_options(CLI::App& app, Options& options) {
                    "(frame index from 0)");
     app.add_option("--size", options.size,
                    "Image size WIDTHxHEIGHT (default: the scene's <window>, 512x512 without one)");
-    app.add_option("--frames", options.frames, "Number of frames to render (default 1)")
-        ->check(CLI::Range(1, 1000000));
+    const std::string frames_help =
+        "Headless: number of frames to render (default 1); window: render N frames, then exit";
+    if (CLI::Option* shared = app.get_option_no_throw("--frames")) {
+        // The window mode declared --frames already (bound to its own options): document it for
+        // both and copy its value for --headless once parsing is done.
+        shared->description(frames_help)->group("Options");
+        app.parse_complete_callback([shared, &options] {
+            if (shared->count() > 0) {
+                options.frames = shared->as<int>();
+            }
+        });
+    } else {
+        app.add_option("--frames", options.frames, frames_help)->check(CLI::Range(1, 1000000));
+    }
     app.add_option("--fps", options.fps,
                    "Frames per second of a sequence: frame i is at time T + i / F (default 25)")
         ->check(CLI::Range(1e-6, 1e6));
@@ -211,12 +153,12 @@ int run_headless(const Options& options) {
         return exit_bad_input;
     }
 
-    Result<scene::Scene> loaded = scene::load_scene(options.scene);
+    Result<LoadedScene> loaded = load_scene_and_models(options.scene);
     if (!loaded) {
         print_error(loaded.error());
         return exit_bad_input;
     }
-    const scene::Scene& s = *loaded;
+    const scene::Scene& s = loaded->scene;
     int width = s.window.width;
     int height = s.window.height;
     if (!options.size.empty()) {
@@ -237,45 +179,17 @@ int run_headless(const Options& options) {
         return exit_bad_input;
     }
 
-    const scene::ModelLoad models = scene::load_models(s);
-    if (!models.ok()) {
-        print_errors(models.errors);
-        return exit_bad_input;
-    }
-
     auto context = render::HeadlessContext::create(width, height);
     if (!context) {
         print_error(context.error());
         return exit_bad_input;
     }
-    auto renderer = render::Renderer::create();
-    if (!renderer) {
-        print_error(renderer.error());
+    // Shaders, meshes and every texture (a texture that does not decode fails here, named).
+    auto gpu = upload_scene(*loaded);
+    if (!gpu) {
+        print_error(gpu.error());
         return exit_bad_input;
     }
-    std::vector<render::MeshId> meshes;
-    meshes.reserve(models.meshes.size());
-    for (std::size_t i = 0; i < models.meshes.size(); ++i) {
-        meshes.push_back(renderer->add_mesh(models.meshes[i], s.models[i].file));
-    }
-    std::vector<int> layers;
-    std::vector<Error> texture_errors;
-    for (const scene::FileEntry& texture : s.textures) {
-        Result<int> layer = renderer->add_texture(texture.path);
-        if (!layer) {
-            texture_errors.push_back(
-                {s.source.string(), texture.line,
-                 "texture '" + texture.file + "': " + layer.error().describe()});
-            layers.push_back(-1);
-        } else {
-            layers.push_back(*layer);
-        }
-    }
-    if (!texture_errors.empty()) {
-        print_errors(texture_errors);
-        return exit_bad_input;
-    }
-
     auto hdr = render::RenderTarget::create(
         {width, height, {render::ColorFormat::Rgba16F}, true, false, "scene (HDR)"});
     auto ldr = render::RenderTarget::create(
@@ -286,8 +200,9 @@ int run_headless(const Options& options) {
         return exit_bad_input;
     }
 
-    render::ViewOptions view;
-    view.wireframe = options.wireframe;
+    // The scene's own start view (wireframe for an unlit scene, as the window), plus the flags.
+    render::ViewOptions view = default_view(s);
+    view.wireframe = view.wireframe || options.wireframe;
     view.axes = options.axes;
     view.paths = options.curves;
     view.normals = options.normals;
@@ -297,12 +212,13 @@ int run_headless(const Options& options) {
     evaluate_options.curves = options.curves;
     scene::Frame frame;
     render::FrameInput input;
+    const render::Camera camera = scene_camera(s, width, height);
     const double t0 = options.time.value_or(0.0);
     for (int i = 0; i < options.frames; ++i) {
         const double t = t0 + static_cast<double>(i) / options.fps;
         scene::evaluate_into(s, t, frame, evaluate_options);
-        to_render_frame(s, frame, width, height, meshes, layers, input);
-        const Status drawn = renderer->render(input, view, *hdr);
+        build_frame_input(frame, *gpu, camera, FrameSwitches{}, input);
+        const Status drawn = gpu->renderer.render(input, view, *hdr);
         if (!drawn) {
             print_error({s.source.string(), 0, drawn.error().describe()});
             return exit_bad_input;

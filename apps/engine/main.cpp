@@ -30,13 +30,21 @@ int main(int argc, char** argv) {
     using namespace orrery::engine;
     Options options;
     CLI::App app{"Orrery engine: reads a scene in the course's XML dialect (docs/scene-format.md) "
-                 "and checks it or prints it evaluated at an instant.\n"
+                 "and checks it or prints it evaluated at an instant"
+#ifdef ORRERY_ENGINE_HEADLESS
+                 ", or renders it off-screen to PNG (--headless)"
+#endif
+                 ".\n"
                  "Exit status: 0 on success, 2 on a bad scene, a missing file or a bad argument.",
                  "engine"};
     app.add_option("scene", options.scene, "The XML scene file")->required();
     app.add_option("--time", options.time,
-                   "The instant to evaluate, in seconds (default 0); used by --inspect and the "
-                   "window (its start time)")
+                   "The instant to evaluate, in seconds (default 0); used by --inspect, the "
+                   "window (its start time)"
+#ifdef ORRERY_ENGINE_HEADLESS
+                   " and --headless (the first frame's time)"
+#endif
+                   )
         ->check([](const std::string& text) -> std::string {
             try {
                 std::size_t used = 0;
@@ -55,6 +63,9 @@ int main(int argc, char** argv) {
     WindowOptions window_options; // no mode flag: the interactive window (window_mode.cpp)
     add_window_options(app, window_options);
 #endif
+#ifdef ORRERY_ENGINE_HEADLESS
+    add_headless_options(app, options); // after the window's: it shares --frames
+#endif
 
     try {
         app.parse(argc, argv);
@@ -63,6 +74,15 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : exit_bad_input;
     }
 
+#ifdef ORRERY_ENGINE_HEADLESS
+    if (options.headless) {
+        if (options.check || options.inspect) {
+            std::cerr << "engine: error: choose one mode: --check, --inspect or --headless\n";
+            return exit_bad_input;
+        }
+        return run_headless(options);
+    }
+#endif
 #if ORRERY_ENGINE_WINDOW
     if (!options.check && !options.inspect) {
         return run_window(options.scene, options.time, window_options);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <span>
+#include <string>
 
 #include <orrery/geometry/result.hpp>
 
@@ -25,6 +26,18 @@ struct Options {
     std::optional<double> time;  ///< --time T: the instant to evaluate, seconds
     bool check = false;          ///< --check
     bool inspect = false;        ///< --inspect
+
+    // --headless (headless_mode.cpp; only in builds with the render library)
+    bool headless = false;               ///< --headless
+    std::filesystem::path output;        ///< -o OUT.png, or a pattern with one %d for --frames
+    std::string size;                    ///< --size WxH; empty = the scene's window
+    int frames = 1;                      ///< --frames N
+    double fps = 25.0;                   ///< --fps F: frame i is at time + i / F
+    bool wireframe = false;              ///< --wireframe
+    bool axes = false;                   ///< --axes
+    bool curves = false;                 ///< --curves
+    bool normals = false;                ///< --normals
+    double explode = 0.0;                ///< --explode K
 };
 
 /// Prints `file:line: error: message` (or `file: error: message`) to stderr, one line each.
@@ -35,5 +48,10 @@ int run_check(const Options& options);
 
 void add_inspect_options(CLI::App& app, Options& options);
 int run_inspect(const Options& options);
+
+#ifdef ORRERY_ENGINE_HEADLESS
+void add_headless_options(CLI::App& app, Options& options);
+int run_headless(const Options& options);
+#endif
 
 } // namespace orrery::engine

@@ -4,13 +4,13 @@
 // Phases 1-3 are drawn --wireframe --axes (test_3_1 also --curves), phase 4 lit with --axes, as
 // the screenshots show. The screenshot's 512x512 client area sits at (1, 31) in a 514x544 window
 // capture; three are hand-cropped, so the offset is searched near there (the best offset is
-// reported). Foreground masks (max channel > 40 of 255) of ours and theirs are compared with a
+// reported; where a crop cut the client area short, the missing rows are left out). Foreground masks (max channel > 40 of 255) of ours and theirs are compared with a
 // tolerance of `radius` pixels (a 1-2 px line offset between rasterisers is not an error):
 //   precision = our foreground pixels within `radius` of a reference foreground pixel / ours
 //   recall    = reference foreground pixels within `radius` of ours / theirs
 //   F = 2 P R / (P + R)
 // Phase 4 also bounds the mean colour difference over the reference foreground.
-// Side-by-side images (ours | reference client area | difference x2) are written to
+// Side-by-side images (ours | reference client area | difference x4) are written to
 // build/<preset>/tests/render/render_conformance_tests-output/conformance/<scene>.png.
 // Skips, saying so, when the staged conformance data or the engine is absent.
 
@@ -88,22 +88,24 @@ struct Score {
     int offset_x = 0, offset_y = 0;
 };
 
+// Our pixel (x, y) is compared with reference pixel (x + ox, y + oy); our pixels whose
+// counterpart falls outside the (hand-cropped) screenshot are left out of every count.
 Score score_at(const Image& ours, const Mask& our_mask, const Mask& our_dilated,
-               const Image& reference, int ox, int oy, int radius) {
-    const Mask their = foreground(reference, ox, oy, 512, 512);
-    const Mask their_dilated = dilate(their, radius);
+               const Mask& their, const Mask& their_dilated, const Image& reference, int ox,
+               int oy) {
     long long ours_n = 0, ours_hit = 0, theirs_n = 0, theirs_hit = 0, colour_sum = 0;
-    for (int y = 0; y < 512; ++y) {
-        for (int x = 0; x < 512; ++x) {
+    for (int y = std::max(0, -oy); y < std::min(512, reference.height - oy); ++y) {
+        for (int x = std::max(0, -ox); x < std::min(512, reference.width - ox); ++x) {
+            const bool theirs_here = their.at(x + ox, y + oy);
             if (our_mask.at(x, y)) {
                 ++ours_n;
-                ours_hit += their_dilated.at(x, y) ? 1 : 0;
+                ours_hit += their_dilated.at(x + ox, y + oy) ? 1 : 0;
             }
-            if (their.at(x, y)) {
+            if (theirs_here) {
                 ++theirs_n;
                 theirs_hit += our_dilated.at(x, y) ? 1 : 0;
                 const Image::Pixel a = ours.at(x, y);
-                const Image::Pixel b = reference.at(ox + x, oy + y);
+                const Image::Pixel b = reference.at(x + ox, y + oy);
                 colour_sum += std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
             }
         }
@@ -118,21 +120,38 @@ Score score_at(const Image& ours, const Mask& our_mask, const Mask& our_dilated,
     return s;
 }
 
-// The best-scoring placement of the 512x512 client area near the nominal (1, 31).
+// The best-scoring placement of the 512x512 client area: x in [-4, 4], y in [24, 38] around
+// the nominal (1, 31) of an uncropped capture.
 Score best_score(const Image& ours, const Image& reference, int radius) {
     const Mask our_mask = foreground(ours, 0, 0, 512, 512);
     const Mask our_dilated = dilate(our_mask, radius);
+    const Mask their = foreground(reference, 0, 0, reference.width, reference.height);
+    const Mask their_dilated = dilate(their, radius);
     Score best;
     best.f = -1;
-    for (int oy = std::max(0, 31 - 6); oy <= std::min(reference.height - 512, 31 + 6); ++oy) {
-        for (int ox = 0; ox <= std::min(reference.width - 512, 3); ++ox) {
-            const Score s = score_at(ours, our_mask, our_dilated, reference, ox, oy, radius);
+    for (int oy = 24; oy <= 38; ++oy) {
+        for (int ox = -4; ox <= 4; ++ox) {
+            const Score s =
+                score_at(ours, our_mask, our_dilated, their, their_dilated, reference, ox, oy);
             if (s.f > best.f) {
                 best = s;
             }
         }
     }
     return best;
+}
+
+// The reference's client area at the chosen offset, black where the screenshot has no pixel.
+Image client_area(const Image& reference, int ox, int oy) {
+    Image out(512, 512);
+    for (int y = 0; y < 512; ++y) {
+        for (int x = 0; x < 512; ++x) {
+            const int rx = x + ox, ry = y + oy;
+            const bool inside = rx >= 0 && ry >= 0 && rx < reference.width && ry < reference.height;
+            out.set(x, y, inside ? reference.at(rx, ry) : Image::Pixel{0, 0, 0, 255});
+        }
+    }
+    return out;
 }
 
 bool available(std::string& why) {
@@ -189,7 +208,7 @@ void run_case(const Case& c) {
     const auto reference = read_image(staged / c.phase / c.reference);
     REQUIRE_MESSAGE(reference.ok(), reference.error().describe());
     const Score s = best_score(ours, *reference, 2);
-    const Image client = crop(*reference, s.offset_x, s.offset_y, 512, 512);
+    const Image client = client_area(*reference, s.offset_x, s.offset_y);
     Image diff = compare_images(ours, client).difference;
     (void)write_png(side_by_side({&ours, &client, &diff}),
                     output_dir() / (std::string(c.xml) + ".png"));
