@@ -1,9 +1,9 @@
 // engine SCENE --headless -o OUT.png [--size WxH] [--time T] [--frames N --fps F] [debug views]:
 // renders the scene off-screen (OSMesa) to PNG files, through the same scene bridge as the window
-// (scene_bridge.hpp), so both show the same picture of the same instant. Everything that can fail on bad input (the
-// scene, its models and textures, the arguments, the output folder) is checked before the first
-// frame is rendered; each PNG is written to a temporary file and renamed, so no partial PNG is
-// ever left behind.
+// (scene_bridge.hpp), so both show the same picture of the same instant. Everything that can fail
+// on bad input (the scene, its models and textures, the arguments, the output folder) is checked
+// before the first frame is rendered; each PNG is written to a temporary file and renamed, so no
+// partial PNG is ever left behind.
 #include "options.hpp"
 
 #include <cmath>
@@ -28,7 +28,8 @@ namespace {
 // "WxH" with both in [1, 16384].
 Result<std::pair<int, int>> parse_size(const std::string& text) {
     const std::size_t x = text.find('x');
-    const Error bad{"", 0, "--size must be WIDTHxHEIGHT with both in [1, 16384], got '" + text + "'"};
+    const Error bad{"", 0,
+                    "--size must be WIDTHxHEIGHT with both in [1, 16384], got '" + text + "'"};
     if (x == std::string::npos || x == 0 || x + 1 >= text.size()) {
         return bad;
     }
@@ -89,7 +90,9 @@ std::string frame_path(const std::string& pattern, int index, bool sequence) {
     return out;
 }
 
-void print_error(const Error& error) { print_errors(std::span<const Error>(&error, 1)); }
+void print_error(const Error& error) {
+    print_errors(std::span<const Error>(&error, 1));
+}
 
 void progress(int done, int total) {
     constexpr int width = 30;

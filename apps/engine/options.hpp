@@ -28,16 +28,16 @@ struct Options {
     bool inspect = false;        ///< --inspect
 
     // --headless (headless_mode.cpp; only in builds with the render library)
-    bool headless = false;               ///< --headless
-    std::filesystem::path output;        ///< -o OUT.png, or a pattern with one %d for --frames
-    std::string size;                    ///< --size WxH; empty = the scene's window
-    int frames = 1;                      ///< --frames N
-    double fps = 25.0;                   ///< --fps F: frame i is at time + i / F
-    bool wireframe = false;              ///< --wireframe
-    bool axes = false;                   ///< --axes
-    bool curves = false;                 ///< --curves
-    bool normals = false;                ///< --normals
-    double explode = 0.0;                ///< --explode K
+    bool headless = false;        ///< --headless
+    std::filesystem::path output; ///< -o OUT.png, or a pattern with one %d for --frames
+    std::string size;             ///< --size WxH; empty = the scene's window
+    int frames = 1;               ///< --frames N
+    double fps = 25.0;            ///< --fps F: frame i is at time + i / F
+    bool wireframe = false;       ///< --wireframe
+    bool axes = false;            ///< --axes
+    bool curves = false;          ///< --curves
+    bool normals = false;         ///< --normals
+    double explode = 0.0;         ///< --explode K
 };
 
 /// Prints `file:line: error: message` (or `file: error: message`) to stderr, one line each.

@@ -24,7 +24,7 @@ if(ORRERY_BUILD_GL_TESTS)
         ORRERY_ENGINE="${_engine}"
         ORRERY_STAGED_CONFORMANCE_DIR="${ORRERY_STAGED_CONFORMANCE_DIR}"
         # The frame time of the test_3_1 screenshot is unknown: docs/CONFORMANCE.md, "test_3_1".
-        ORRERY_TEST_3_1_TIME="0")
+        ORRERY_TEST_3_1_TIME="26.85")
     if(TARGET engine)
         add_dependencies(render_conformance_tests engine)
     endif()
