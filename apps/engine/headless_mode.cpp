@@ -90,6 +90,10 @@ std::string frame_path(const std::string& pattern, int index, bool sequence) {
     return out;
 }
 
+// The window mode's --frames and --no-postfx when it declared them (read after parsing).
+CLI::Option* frames_option = nullptr;
+CLI::Option* no_postfx_option = nullptr;
+
 void print_error(const Error& error) {
     print_errors(std::span<const Error>(&error, 1));
 }
@@ -116,19 +120,33 @@ void add_headless_options(CLI::App& app, Options& options) {
         "Headless: number of frames to render (default 1); window: render N frames, then exit";
     if (CLI::Option* shared = app.get_option_no_throw("--frames")) {
         // The window mode declared --frames already (bound to its own options): document it for
-        // both and copy its value for --headless once parsing is done.
+        // both and copy its value for --headless once parsing is done (below).
         shared->description(frames_help)->group("Options");
-        app.parse_complete_callback([shared, &options] {
-            if (shared->count() > 0) {
-                options.frames = shared->as<int>();
-            }
-        });
+        frames_option = shared;
     } else {
         app.add_option("--frames", options.frames, frames_help)->check(CLI::Range(1, 1000000));
     }
     app.add_option("--fps", options.fps,
                    "Frames per second of a sequence: frame i is at time T + i / F (default 25)")
         ->check(CLI::Range(1e-6, 1e6));
+    if (CLI::Option* shared = app.get_option_no_throw("--no-postfx")) {
+        shared->description("Plain sRGB output instead of the HDR post-processing (bloom, tone "
+                            "mapping): headless, and the window's start setting");
+        no_postfx_option = shared;
+    } else {
+        app.add_flag("--no-postfx", options.no_postfx,
+                     "Headless: plain sRGB output instead of the HDR post-processing");
+    }
+    if (frames_option != nullptr || no_postfx_option != nullptr) {
+        app.parse_complete_callback([&options] {
+            if (frames_option != nullptr && frames_option->count() > 0) {
+                options.frames = frames_option->as<int>();
+            }
+            if (no_postfx_option != nullptr && no_postfx_option->count() > 0) {
+                options.no_postfx = true;
+            }
+        });
+    }
     app.add_flag("--wireframe", options.wireframe, "Draw white wireframes, unlit (as phases 1-3)");
     app.add_flag("--axes", options.axes, "Draw the world axes: X red, Y green, Z blue");
     app.add_flag("--curves", options.curves, "Draw the Catmull-Rom paths as white line loops");
@@ -193,15 +211,17 @@ int run_headless(const Options& options) {
         print_error(gpu.error());
         return exit_bad_input;
     }
-    auto hdr = render::RenderTarget::create(
-        {width, height, {render::ColorFormat::Rgba16F}, true, false, "scene (HDR)"});
+    // The HDR target and its resolve: postfx (bloom, tone mapping) as the window shows it by
+    // default, or the plain sRGB resolve with --no-postfx.
+    auto presenter = Presenter::create(width, height);
     auto ldr = render::RenderTarget::create(
         {width, height, {render::ColorFormat::Rgba8}, false, false, "resolved"});
-    auto resolve = render::SrgbResolve::create();
-    if (!hdr || !ldr || !resolve) {
-        print_error(!hdr ? hdr.error() : !ldr ? ldr.error() : resolve.error());
+    if (!presenter || !ldr) {
+        print_error(!presenter ? presenter.error() : ldr.error());
         return exit_bad_input;
     }
+    const PostProcessing post_settings{};
+    const PostProcessing* post = options.no_postfx ? nullptr : &post_settings;
 
     // The scene's own start view (wireframe for an unlit scene, as the window), plus the flags.
     render::ViewOptions view = default_view(s);
@@ -221,12 +241,12 @@ int run_headless(const Options& options) {
         const double t = t0 + static_cast<double>(i) / options.fps;
         scene::evaluate_into(s, t, frame, evaluate_options);
         build_frame_input(frame, *gpu, camera, FrameSwitches{}, input);
-        const Status drawn = gpu->renderer.render(input, view, *hdr);
+        const Status drawn = gpu->renderer.render(input, view, presenter->hdr_target());
         if (!drawn) {
             print_error({s.source.string(), 0, drawn.error().describe()});
             return exit_bad_input;
         }
-        const Status resolved = resolve->resolve(*hdr, ldr->framebuffer(), width, height);
+        const Status resolved = presenter->present(post, ldr->framebuffer());
         if (!resolved) {
             print_error(resolved.error());
             return exit_bad_input;

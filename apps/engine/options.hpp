@@ -38,6 +38,7 @@ struct Options {
     bool curves = false;          ///< --curves
     bool normals = false;         ///< --normals
     double explode = 0.0;         ///< --explode K
+    bool no_postfx = false;       ///< --no-postfx: the plain sRGB resolve instead of postfx
 };
 
 /// Prints `file:line: error: message` (or `file: error: message`) to stderr, one line each.

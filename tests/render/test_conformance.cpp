@@ -231,24 +231,34 @@ void run_case(const Case& c) {
         run_case({phase, xml, reference, flags, min_f, max_colour});                               \
     }
 
-CONFORMANCE_CASE("phase1", "test_1_1.xml", "test_1_1.png", "--wireframe --axes", 0.93, 255)
-CONFORMANCE_CASE("phase1", "test_1_2.xml", "test_1_2.png", "--wireframe --axes", 0.86, 255)
-CONFORMANCE_CASE("phase1", "test_1_3.xml", "test_1_3.png", "--wireframe --axes", 0.83, 255)
-CONFORMANCE_CASE("phase1", "test_1_4.xml", "test_1_4.png", "--wireframe --axes", 0.71, 255)
-CONFORMANCE_CASE("phase1", "test_1_5.xml", "test_1_5.png", "--wireframe --axes", 0.85, 255)
-CONFORMANCE_CASE("phase2", "test_2_1.xml", "test_2_1.png", "--wireframe --axes", 0.94, 255)
-CONFORMANCE_CASE("phase2", "test_2_2.xml", "test_2_2.png", "--wireframe --axes", 0.95, 255)
-CONFORMANCE_CASE("phase2", "test_2_3.xml", "test_2_3.png", "--wireframe --axes", 0.89, 255)
-CONFORMANCE_CASE("phase2", "test_2_4.xml", "test_2_4.png", "--wireframe --axes", 0.88, 255)
+CONFORMANCE_CASE("phase1", "test_1_1.xml", "test_1_1.png", "--no-postfx --wireframe --axes", 0.93,
+                 255)
+CONFORMANCE_CASE("phase1", "test_1_2.xml", "test_1_2.png", "--no-postfx --wireframe --axes", 0.86,
+                 255)
+CONFORMANCE_CASE("phase1", "test_1_3.xml", "test_1_3.png", "--no-postfx --wireframe --axes", 0.83,
+                 255)
+CONFORMANCE_CASE("phase1", "test_1_4.xml", "test_1_4.png", "--no-postfx --wireframe --axes", 0.71,
+                 255)
+CONFORMANCE_CASE("phase1", "test_1_5.xml", "test_1_5.png", "--no-postfx --wireframe --axes", 0.85,
+                 255)
+CONFORMANCE_CASE("phase2", "test_2_1.xml", "test_2_1.png", "--no-postfx --wireframe --axes", 0.94,
+                 255)
+CONFORMANCE_CASE("phase2", "test_2_2.xml", "test_2_2.png", "--no-postfx --wireframe --axes", 0.95,
+                 255)
+CONFORMANCE_CASE("phase2", "test_2_3.xml", "test_2_3.png", "--no-postfx --wireframe --axes", 0.89,
+                 255)
+CONFORMANCE_CASE("phase2", "test_2_4.xml", "test_2_4.png", "--no-postfx --wireframe --axes", 0.88,
+                 255)
 CONFORMANCE_CASE("phase3", "test_3_1.xml", "test_3_1.png",
-                 "--wireframe --axes --curves --time " ORRERY_TEST_3_1_TIME, 0.82, 255)
-CONFORMANCE_CASE("phase3", "test_3_2.xml", "test_3_2.png", "--wireframe --axes", 0.95, 255)
-CONFORMANCE_CASE("phase4", "test_4_1.xml", "4_1.png", "--axes", 0.97, 15)
-CONFORMANCE_CASE("phase4", "test_4_2.xml", "4_2.png", "--axes", 0.97, 15)
-CONFORMANCE_CASE("phase4", "test_4_3.xml", "4_3.png", "--axes", 0.97, 18)
-CONFORMANCE_CASE("phase4", "test_4_4.xml", "4_4.png", "--axes", 0.94, 50)
+                 "--no-postfx --wireframe --axes --curves --time " ORRERY_TEST_3_1_TIME, 0.82, 255)
+CONFORMANCE_CASE("phase3", "test_3_2.xml", "test_3_2.png", "--no-postfx --wireframe --axes", 0.95,
+                 255)
+CONFORMANCE_CASE("phase4", "test_4_1.xml", "4_1.png", "--no-postfx --axes", 0.97, 15)
+CONFORMANCE_CASE("phase4", "test_4_2.xml", "4_2.png", "--no-postfx --axes", 0.97, 15)
+CONFORMANCE_CASE("phase4", "test_4_3.xml", "4_3.png", "--no-postfx --axes", 0.97, 18)
+CONFORMANCE_CASE("phase4", "test_4_4.xml", "4_4.png", "--no-postfx --axes", 0.94, 50)
 CONFORMANCE_CASE("phase4", "test_4_5.xml", "4_5.png", "--axes", 0.89, 40)
-CONFORMANCE_CASE("phase4", "test_4_6.xml", "4_6.png", "--axes", 0.97, 26)
+CONFORMANCE_CASE("phase4", "test_4_6.xml", "4_6.png", "--no-postfx --axes", 0.97, 26)
 
 // Not a check: ORRERY_CONFORMANCE_SEARCH=1 scans test_3_1 over one 30 s period (lcm of the 3 s
 // rotation and the 10 s path) and prints the best-matching times (how ORRERY_TEST_3_1_TIME was
@@ -272,7 +282,7 @@ TEST_CASE("conformance: test_3_1 time search (ORRERY_CONFORMANCE_SEARCH=1)") {
         time << std::fixed << std::setprecision(3) << t;
         const Image ours =
             render_scene("phase3", "test_3_1.xml",
-                         "--wireframe --axes --curves --time " + time.str(), ".search");
+                         "--no-postfx --wireframe --axes --curves --time " + time.str(), ".search");
         const Score s = best_score(ours, *reference, 2);
         MESSAGE("t = " << time.str() << ": F " << s.f);
     }
