@@ -20,11 +20,5 @@ if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]]; then
 fi
 
 out=build/release/demo.png
-if "$engine" --help | grep -q -- '--headless'; then
-    "$engine" "$scene" --headless -o "$out" --time 10 "$@"
-else
-    # This engine has no --headless mode yet: take the picture from a window in a private Xvfb.
-    xvfb-run -a -s '-screen 0 1280x1024x24' \
-        "$engine" "$scene" --frames 2 --pause --no-menu --time 10 --screenshot "$out" "$@" >/dev/null
-fi
+"$engine" "$scene" --headless -o "$out" --time 10 "$@"
 echo "demo: no display here; rendered the demo at t = 10 s to $(pwd)/$out"

@@ -1,9 +1,8 @@
 // The demo solar system (build/<preset>/scenes/solar_system_procedural.xml: 5 000 instanced
-// asteroids, 25 planets and moons, the teapot comet) drawn whole at 1280 x 720 under OSMesa
-// (llvmpipe): what a window frame costs without the buffer swap.
-// Cases:
+// asteroids, the sun, 8 planets and 10 moons, the teapot comet) drawn whole at 1280 x 720 under
+// OSMesa (llvmpipe): what a window frame costs without the buffer swap. Cases:
 //   BM_demo_cpu_frame   baseline, CPU only: evaluate the scene at t and build the renderer's
-//                       input (10 000 groups), no GL
+//                       input (5 038 groups), no GL
 //   BM_demo_plain       + render + the plain sRGB resolve
 //   BM_demo_postfx/0    + render + postfx with bloom off (tone curve and gamma only)
 //   BM_demo_postfx/1    + render + postfx ping-pong Gaussian bloom (10 passes)
