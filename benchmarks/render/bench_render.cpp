@@ -122,8 +122,9 @@ void BM_FramePerObject(benchmark::State& state) {
     render_frames(state, static_cast<int>(state.range(0)), false);
 }
 
-// Mesh upload: a 64 x 64 sphere (4 288 vertices, 8 064 triangles) per iteration; the MeshData is
-// built once, the GPU mesh is destroyed at the end of each iteration (the name is reused).
+// Mesh upload: an N x N sphere (N = 16, 64, 256: 287, 4 223, 66 047 vertices) per iteration; the
+// MeshData is built once, the GPU mesh is destroyed at the end of each iteration (the name is
+// reused).
 void BM_UploadMesh(benchmark::State& state) {
     (void)gl();
     const auto slices = static_cast<std::uint32_t>(state.range(0));
