@@ -220,7 +220,11 @@ int run_headless(const Options& options) {
         print_error(!presenter ? presenter.error() : ldr.error());
         return exit_bad_input;
     }
+#if ORRERY_ENGINE_POSTFX
+    const PostProcessing post_settings = options.postfx; // the --bloom, --tonemap, ... flags
+#else
     const PostProcessing post_settings{};
+#endif
     const PostProcessing* post = options.no_postfx ? nullptr : &post_settings;
 
     // The scene's own start view (wireframe for an unlit scene, as the window), plus the flags.

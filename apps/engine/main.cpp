@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
 #endif
 #ifdef ORRERY_ENGINE_HEADLESS
     add_headless_options(app, options); // after the window's: it shares --frames
+#if ORRERY_ENGINE_POSTFX
+    add_postfx_options(app, options.postfx);
+#endif
 #endif
 
     try {

@@ -11,6 +11,9 @@
 #include <string>
 
 #include <orrery/geometry/result.hpp>
+#if ORRERY_ENGINE_POSTFX
+#include "postfx_options.hpp"
+#endif
 
 namespace CLI {
 class App;
@@ -39,6 +42,9 @@ struct Options {
     bool normals = false;         ///< --normals
     double explode = 0.0;         ///< --explode K
     bool no_postfx = false;       ///< --no-postfx: the plain sRGB resolve instead of postfx
+#if ORRERY_ENGINE_POSTFX
+    postfx::Settings postfx; ///< --bloom, --exposure, --tonemap, ... (postfx_options.cpp)
+#endif
 };
 
 /// Prints `file:line: error: message` (or `file: error: message`) to stderr, one line each.
