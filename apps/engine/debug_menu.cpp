@@ -60,6 +60,9 @@ void draw_node(const MenuState& state, const MenuContext& context, std::uint32_t
         label += "  [" + std::to_string(children.size()) + " groups]";
     }
     ImGui::PushID(static_cast<int>(index));
+    if (state.expand_all && node.depth < 2) {
+        ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    }
     const bool open = ImGui::TreeNodeEx(label.c_str(), children.empty() && node.op_count == 0 &&
                                                                node.instance_count == 0
                                                            ? ImGuiTreeNodeFlags_Leaf
@@ -202,6 +205,12 @@ void post_section(MenuPost& post) {
 #endif
 }
 
+void expand(const MenuState& state) {
+    if (state.expand_all) {
+        ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    }
+}
+
 } // namespace
 
 std::vector<std::vector<std::uint32_t>> node_children(const scene::Scene& scene) {
@@ -247,18 +256,23 @@ void draw_menu(MenuState& state, CameraRig& rig, const MenuContext& context) {
     if (ImGui::Button("screenshot (F12)")) {
         state.screenshot_requested = true;
     }
+    expand(state);
     if (ImGui::CollapsingHeader("Time", ImGuiTreeNodeFlags_DefaultOpen)) {
         time_section(state);
     }
+    expand(state);
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
         camera_section(state, rig);
     }
+    expand(state);
     if (ImGui::CollapsingHeader("Views")) {
         views_section(state, context);
     }
+    expand(state);
     if (ImGui::CollapsingHeader("Post-processing")) {
         post_section(state.post);
     }
+    expand(state);
     if (ImGui::CollapsingHeader("Scene tree")) {
         if (!context.scene.scene.nodes.empty()) {
             draw_node(state, context, 0);

@@ -28,6 +28,8 @@ struct MenuPost {
 
 struct MenuState {
     bool visible = true;
+    /// Open every section and the first levels of the scene tree once (tests, screenshots).
+    bool expand_all = false;
     // Time.
     bool paused = false;
     float speed = 1.0f;

@@ -194,6 +194,9 @@ void add_window_options(CLI::App& app, WindowOptions& options) {
                    "then exit")
         ->check(CLI::Range(1, 1000000))
         ->group("");
+    app.add_flag("--menu-expanded", options.menu_expanded,
+                 "Window: open every section of the menu and the scene tree's first levels")
+        ->group("");
     app.add_option("--screenshot", options.screenshot,
                    "Window: write the last frame to this PNG before exiting (with --frames)")
         ->group("");
@@ -239,6 +242,7 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
 
     MenuState menu;
     menu.visible = !options.no_menu;
+    menu.expand_all = options.menu_expanded;
     menu.paused = options.pause;
     menu.time = start_time.value_or(0.0);
     menu.children = node_children(first);

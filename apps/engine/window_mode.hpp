@@ -12,10 +12,11 @@ class App;
 namespace orrery::engine {
 
 struct WindowOptions {
-    bool pause = false;     ///< --pause: start with time stopped
-    bool no_vsync = false;  ///< --no-vsync
-    bool no_menu = false;   ///< --no-menu: start with the menu hidden (F1 shows it)
-    bool no_postfx = false; ///< --no-postfx: start with the plain sRGB output
+    bool pause = false;         ///< --pause: start with time stopped
+    bool no_vsync = false;      ///< --no-vsync
+    bool no_menu = false;       ///< --no-menu: start with the menu hidden (F1 shows it)
+    bool no_postfx = false;     ///< --no-postfx: start with the plain sRGB output
+    bool menu_expanded = false; ///< --menu-expanded (for tests): every menu section open
     /// --frames N (for tests): render exactly N frames, advancing time by 1/60 s each (unless
     /// paused), then exit 0.
     int frames = 0;

@@ -47,7 +47,10 @@ Run run(const std::string& command) {
 Run run_window(const std::string& arguments) {
     REQUIRE_MESSAGE(run("command -v xvfb-run").status == 0,
                     "xvfb-run is missing (Debian package xvfb, in scripts/deps.txt)");
-    return run("LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 1280x1024x24' '" +
+    // flock: ctest runs tests in parallel, and two `xvfb-run -a` starting at once can pick the
+    // same display number.
+    return run("LIBGL_ALWAYS_SOFTWARE=1 flock /tmp/orrery-xvfb-run.lock xvfb-run -a -s "
+               "'-screen 0 1280x1024x24' '" +
                std::string(ORRERY_ENGINE_EXE) + "' '" + ORRERY_WINDOW_SCENE + "' " + arguments);
 }
 
@@ -95,6 +98,19 @@ TEST_CASE("the window shows the scene and the menu") {
     CHECK(centre.b <= 5);
     CHECK(image.at(630, 470) == Image::Pixel{0, 0, 0, 255}); // background
     CHECK(menu_title_share(image) > 0.6);
+}
+
+TEST_CASE("every menu section draws (all open, the scene tree too)") {
+    const Image image = screenshot("window_menu_expanded", "--menu-expanded --no-postfx");
+    // The menu grew downwards past the sections that are open by default (about 440 px then):
+    // rows near the bottom of the 480 px window, in the menu's column, are menu pixels now.
+    int menu_rows = 0;
+    for (int y = 440; y < 470; ++y) {
+        const auto p = image.at(200, y);
+        menu_rows += (p.r > 0 || p.g > 0 || p.b > 0) ? 1 : 0;
+    }
+    CHECK(menu_rows >= 25);
+    CHECK(image.at(sphere_x, sphere_y).r >= 250); // the scene still shows beside it
 }
 
 TEST_CASE("--no-menu leaves the menu's place to the scene") {
