@@ -197,6 +197,23 @@ void add_window_options(CLI::App& app, WindowOptions& options) {
     app.add_flag("--menu-expanded", options.menu_expanded,
                  "Window: open every section of the menu and the scene tree's first levels")
         ->group("");
+    app.add_option_function<std::string>(
+           "--resize",
+           [&options](const std::string& text) {
+               const auto x = text.find('x');
+               try {
+                   options.resize_width = std::stoi(text.substr(0, x));
+                   options.resize_height = std::stoi(text.substr(x + 1));
+               } catch (const std::exception&) {
+                   throw CLI::ValidationError("--resize", "expected WxH, got '" + text + "'");
+               }
+               if (x == std::string::npos || options.resize_width < 1 ||
+                   options.resize_height < 1) {
+                   throw CLI::ValidationError("--resize", "expected WxH, got '" + text + "'");
+               }
+           },
+           "Window: resize to WxH after the first frame")
+        ->group("");
     app.add_option("--screenshot", options.screenshot,
                    "Window: write the last frame to this PNG before exiting (with --frames)")
         ->group("");
@@ -385,6 +402,9 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
         window->swap_buffers();
         if (last_frame) {
             break;
+        }
+        if (frames_done == 1 && options.resize_width > 0) {
+            glfwSetWindowSize(window->handle(), options.resize_width, options.resize_height);
         }
         if (!menu.paused) {
             menu.time += static_cast<double>(dt * menu.speed);

@@ -17,6 +17,10 @@ struct WindowOptions {
     bool no_menu = false;       ///< --no-menu: start with the menu hidden (F1 shows it)
     bool no_postfx = false;     ///< --no-postfx: start with the plain sRGB output
     bool menu_expanded = false; ///< --menu-expanded (for tests): every menu section open
+    /// --resize WxH (for tests): resize the window to W x H after the first frame, as a user
+    /// dragging its border would. 0 x 0: no resize.
+    int resize_width = 0;
+    int resize_height = 0;
     /// --frames N (for tests): render exactly N frames, advancing time by 1/60 s each (unless
     /// paused), then exit 0.
     int frames = 0;

@@ -48,8 +48,11 @@ Run run_window(const std::string& arguments) {
     REQUIRE_MESSAGE(run("command -v xvfb-run").status == 0,
                     "xvfb-run is missing (Debian package xvfb, in scripts/deps.txt)");
     // flock: ctest runs tests in parallel, and two `xvfb-run -a` starting at once can pick the
-    // same display number.
-    return run("LIBGL_ALWAYS_SOFTWARE=1 flock /tmp/orrery-xvfb-run.lock xvfb-run -a -s "
+    // same display number. detect_leaks=0 (only matters in the asan preset): Mesa's GLX driver
+    // leaves 112 bytes behind in a library that is unloaded before exit, so LeakSanitizer can
+    // neither name nor suppress them; AddressSanitizer's other checks still run in the engine.
+    return run("ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" "
+               "LIBGL_ALWAYS_SOFTWARE=1 flock /tmp/orrery-xvfb-run.lock xvfb-run -a -s "
                "'-screen 0 1280x1024x24' '" +
                std::string(ORRERY_ENGINE_EXE) + "' '" + ORRERY_WINDOW_SCENE + "' " + arguments);
 }
@@ -111,6 +114,21 @@ TEST_CASE("every menu section draws (all open, the scene tree too)") {
     }
     CHECK(menu_rows >= 25);
     CHECK(image.at(sphere_x, sphere_y).r >= 250); // the scene still shows beside it
+}
+
+TEST_CASE("resizing the window resizes the picture with it") {
+    // After the first frame the window becomes 320 x 240 (half size): the last frame is drawn
+    // at that size, the sphere at half the coordinates, still round and red.
+    const Image image = screenshot("window_resized", "--no-menu --no-postfx --resize 320x240");
+    REQUIRE(image.width == 320);
+    REQUIRE(image.height == 240);
+    CHECK(image.at(sphere_x / 2, sphere_y / 2).r >= 250);
+    CHECK(image.at(sphere_x / 2, sphere_y / 2).g <= 5);
+    // The sphere's right edge: seen from the eye it spans asin(1 / sqrt(29)) = 10.7 deg around
+    // atan(2 / 5) = 21.8 deg, so the edge is at 5 tan(32.5 deg) = 3.19 units, column
+    // 160 + 3.19 / (5 tan 30 deg * 4/3) * 160 = 292 at 320 px: red at 285, background at 300.
+    CHECK(image.at(285, sphere_y / 2).r >= 250);
+    CHECK(image.at(300, sphere_y / 2).r == 0);
 }
 
 TEST_CASE("--no-menu leaves the menu's place to the scene") {
