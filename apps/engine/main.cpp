@@ -88,7 +88,12 @@ int main(int argc, char** argv) {
 #endif
 #if ORRERY_ENGINE_WINDOW
     if (!options.check && !options.inspect) {
+#if ORRERY_ENGINE_POSTFX
+        // The window starts with the post-processing the flags ask for, as --headless uses.
+        return run_window(options.scene, options.time, window_options, &options.postfx);
+#else
         return run_window(options.scene, options.time, window_options);
+#endif
     }
 #endif
     if (options.check + options.inspect != 1) {

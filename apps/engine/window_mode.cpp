@@ -220,7 +220,7 @@ void add_window_options(CLI::App& app, WindowOptions& options) {
 }
 
 int run_window(const std::filesystem::path& scene_path, std::optional<double> start_time,
-               const WindowOptions& options) {
+               const WindowOptions& options, const PostProcessing* post) {
     if (auto missing = missing_display()) {
         return fail("cannot open a window: " + *missing +
                     "; render to a file instead with --headless -o OUT.png");
@@ -265,6 +265,9 @@ int run_window(const std::filesystem::path& scene_path, std::optional<double> st
     menu.children = node_children(first);
     menu.view = default_view(first);
     menu.post.enabled = menu.post.enabled && !options.no_postfx;
+    if (post != nullptr) {
+        menu.post.settings = *post;
+    }
     CameraRig rig(pose_of(first.camera));
 
     scene::Frame frame;

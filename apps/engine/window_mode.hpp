@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <optional>
 
+#include "scene_bridge.hpp"
+
 namespace CLI {
 class App;
 }
@@ -32,9 +34,10 @@ struct WindowOptions {
 void add_window_options(CLI::App& app, WindowOptions& options);
 
 /// Opens the window on `scene` at time `time` (default 0) and runs until Esc or the window is
-/// closed. Returns 0, or 2 with a one-line message when the scene is bad or no window can be
-/// opened (no display: the message points to --headless).
+/// closed; the post-processing starts as `post` (the command line's --bloom, --exposure, ...;
+/// null: postfx's defaults). Returns 0, or 2 with a one-line message when the scene is bad or no
+/// window can be opened (no display: the message points to --headless).
 int run_window(const std::filesystem::path& scene, std::optional<double> time,
-               const WindowOptions& options);
+               const WindowOptions& options, const PostProcessing* post = nullptr);
 
 } // namespace orrery::engine

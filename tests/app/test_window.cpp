@@ -176,6 +176,14 @@ TEST_CASE("with post-processing too (the window's default: postfx's default sett
     check_same_frame("window_frame_postfx", "", &defaults);
     // The emissive red sphere went through the tone curve (1 - exp(-1), gamma 2.2: about 207)
     // and its bloom: still red, no longer the plain resolve's 255.
+    // The command line's post-processing flags set the window's start settings, as they do for
+    // --headless.
+    orrery::engine::PostProcessing flagged{};
+    flagged.bloom = orrery::postfx::BloomMode::PingPong;
+    flagged.exposure = 4.0f;
+    flagged.tone_mapper = orrery::postfx::ToneMapper::Reinhard;
+    check_same_frame("window_frame_flags", "--bloom pingpong --exposure 4 --tonemap reinhard",
+                     &flagged);
     const Image image = screenshot("window_postfx", "--no-menu --pause --time 1.5");
     const auto centre = image.at(sphere_x, sphere_y);
     CHECK(centre.r >= 180);
