@@ -60,7 +60,8 @@ TEST_CASE("plane(2, 1) is exactly the expected quad") {
     CHECK(m.positions == std::vector<glm::vec3>{{-1, 0, 1}, {1, 0, 1}, {-1, 0, -1}, {1, 0, -1}});
     CHECK(m.normals == std::vector<glm::vec3>(4, up));
     CHECK(m.uvs == std::vector<glm::vec2>{{0, 0}, {1, 0}, {0, 1}, {1, 1}});
-    CHECK(m.indices == std::vector<std::uint32_t>{0, 1, 3, 0, 3, 2});
+    // Split along the (1,0)-(0,1) diagonal, (1,0,1)-(-1,0,-1), as in the course's screenshots.
+    CHECK(m.indices == std::vector<std::uint32_t>{0, 1, 2, 1, 3, 2});
     CHECK(m.tangents.empty());
 }
 
@@ -87,7 +88,12 @@ TEST_CASE("box(2, 1) is exactly the expected 6 faces") {
                 CHECK(m.uvs[k] == glm::vec2(static_cast<float>(i), static_cast<float>(j)));
             }
         }
-        for (std::uint32_t x : {0u, 1u, 3u, 0u, 3u, 2u}) {
+        // Every diagonal runs along the sum of the face's world axes, (0,1,1), (1,0,1) or
+        // (1,1,0): corners (1,0)-(0,1) on +X, +Y, -Z and (0,0)-(1,1) on -X, -Y, +Z.
+        const bool rising = f == 1 || f == 3 || f == 4;
+        constexpr std::uint32_t rising_quad[6] = {0, 1, 3, 0, 3, 2};
+        constexpr std::uint32_t falling_quad[6] = {0, 1, 2, 1, 3, 2};
+        for (std::uint32_t x : rising ? rising_quad : falling_quad) {
             indices.push_back(4 * f + x);
         }
     }
@@ -137,8 +143,8 @@ TEST_CASE("cone(1, 2, 3, 1) is exactly the expected pyramid") {
 TEST_CASE("cylinder(1, 1, 3, 1) and torus(1, 3, 3, 3) have exactly the expected layout") {
     const geo::MeshData c = geo::cylinder(1.0f, 1.0f, 3, 1);
     REQUIRE(c.vertex_count() == 16);
-    CHECK(c.indices == std::vector<std::uint32_t>{0, 1, 5,  0,  5,  4,  1,  2,  6,  1,  6,  5,
-                                                  2, 3, 7,  2,  7,  6,  8,  10, 9,  8,  11, 10,
+    CHECK(c.indices == std::vector<std::uint32_t>{0, 1, 4,  1,  5,  4,  1,  2,  5,  2,  6,  5,
+                                                  2, 3, 6,  3,  7,  6,  8,  10, 9,  8,  11, 10,
                                                   8, 9, 11, 12, 13, 14, 12, 14, 15, 12, 15, 13});
     check_vertex(c, 0, {0, 0, 1}, {0, 0, 1}, {0, 0});
     check_vertex(c, 7, {0, 1, 1}, {0, 0, 1}, {1, 1});
@@ -155,8 +161,27 @@ TEST_CASE("cylinder(1, 1, 3, 1) and torus(1, 3, 3, 3) have exactly the expected 
     check_vertex(t, 4, {0, s, 1.5f}, {0, s, -0.5f}, {0, 1 / 3.0f});
     check_vertex(t, 12, {0, 0, 3}, {0, 0, 1}, {0, 1});
     CHECK(std::vector<std::uint32_t>(t.indices.begin(), t.indices.begin() + 6) ==
-          std::vector<std::uint32_t>{0, 1, 5, 0, 5, 4});
+          std::vector<std::uint32_t>{0, 1, 4, 1, 5, 4});
     CHECK(t.indices.size() == 54);
+}
+
+TEST_CASE("sphere, cone, plane grid cells split along the (i+1, j)-(i, j+1) diagonal") {
+    // sphere(1, 3, 3): south pole 0..2, rings at 3..6 and 7..10; its first grid cell follows the
+    // 3 south-cap triangles.
+    const geo::MeshData sp = geo::sphere(1.0f, 3, 3);
+    REQUIRE(sp.indices.size() >= 15);
+    CHECK(std::vector<std::uint32_t>(sp.indices.begin() + 9, sp.indices.begin() + 15) ==
+          std::vector<std::uint32_t>{3, 4, 7, 4, 8, 7});
+    // cone(1, 2, 3, 2): rings at 0..3 and 4..7; the side grid comes first.
+    const geo::MeshData co = geo::cone(1.0f, 2.0f, 3, 2);
+    REQUIRE(co.indices.size() >= 6);
+    CHECK(std::vector<std::uint32_t>(co.indices.begin(), co.indices.begin() + 6) ==
+          std::vector<std::uint32_t>{0, 1, 4, 1, 5, 4});
+    // plane(2, 2): the centre is vertex 4; cell (1, 1) is 4 5 7 8, split 5-7.
+    const geo::MeshData pl = geo::plane(2.0f, 2);
+    REQUIRE(pl.indices.size() == 24);
+    CHECK(std::vector<std::uint32_t>(pl.indices.begin() + 18, pl.indices.end()) ==
+          std::vector<std::uint32_t>{4, 5, 7, 5, 8, 7});
 }
 
 TEST_CASE("counts equal the documented formulas") {

@@ -231,23 +231,23 @@ void run_case(const Case& c) {
         run_case({phase, xml, reference, flags, min_f, max_colour});                               \
     }
 
-CONFORMANCE_CASE("phase1", "test_1_1.xml", "test_1_1.png", "--no-postfx --wireframe --axes", 0.93,
+CONFORMANCE_CASE("phase1", "test_1_1.xml", "test_1_1.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
-CONFORMANCE_CASE("phase1", "test_1_2.xml", "test_1_2.png", "--no-postfx --wireframe --axes", 0.86,
+CONFORMANCE_CASE("phase1", "test_1_2.xml", "test_1_2.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
-CONFORMANCE_CASE("phase1", "test_1_3.xml", "test_1_3.png", "--no-postfx --wireframe --axes", 0.83,
+CONFORMANCE_CASE("phase1", "test_1_3.xml", "test_1_3.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
-CONFORMANCE_CASE("phase1", "test_1_4.xml", "test_1_4.png", "--no-postfx --wireframe --axes", 0.71,
+CONFORMANCE_CASE("phase1", "test_1_4.xml", "test_1_4.png", "--no-postfx --wireframe --axes", 0.95,
                  255)
-CONFORMANCE_CASE("phase1", "test_1_5.xml", "test_1_5.png", "--no-postfx --wireframe --axes", 0.85,
+CONFORMANCE_CASE("phase1", "test_1_5.xml", "test_1_5.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
-CONFORMANCE_CASE("phase2", "test_2_1.xml", "test_2_1.png", "--no-postfx --wireframe --axes", 0.94,
+CONFORMANCE_CASE("phase2", "test_2_1.xml", "test_2_1.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
-CONFORMANCE_CASE("phase2", "test_2_2.xml", "test_2_2.png", "--no-postfx --wireframe --axes", 0.95,
+CONFORMANCE_CASE("phase2", "test_2_2.xml", "test_2_2.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
-CONFORMANCE_CASE("phase2", "test_2_3.xml", "test_2_3.png", "--no-postfx --wireframe --axes", 0.89,
+CONFORMANCE_CASE("phase2", "test_2_3.xml", "test_2_3.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
-CONFORMANCE_CASE("phase2", "test_2_4.xml", "test_2_4.png", "--no-postfx --wireframe --axes", 0.88,
+CONFORMANCE_CASE("phase2", "test_2_4.xml", "test_2_4.png", "--no-postfx --wireframe --axes", 0.97,
                  255)
 CONFORMANCE_CASE("phase3", "test_3_1.xml", "test_3_1.png",
                  "--no-postfx --wireframe --axes --curves --time " ORRERY_TEST_3_1_TIME, 0.82, 255)

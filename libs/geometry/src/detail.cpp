@@ -48,8 +48,24 @@ void resize(MeshData& out, MeshSizes sizes, Tangents tangents) {
 }
 
 std::uint32_t* grid_indices(std::uint32_t* out, std::uint32_t base, std::uint32_t nu,
-                            std::uint32_t nv) {
+                            std::uint32_t nv, Diagonal diagonal) {
     const std::uint32_t row = nu + 1;
+    if (diagonal == Diagonal::falling) {
+        for (std::uint32_t j = 0; j < nv; ++j) {
+            const std::uint32_t r0 = base + j * row;
+            const std::uint32_t r1 = r0 + row;
+            for (std::uint32_t i = 0; i < nu; ++i) {
+                out[0] = r0 + i;
+                out[1] = r0 + i + 1;
+                out[2] = r1 + i;
+                out[3] = r0 + i + 1;
+                out[4] = r1 + i + 1;
+                out[5] = r1 + i;
+                out += 6;
+            }
+        }
+        return out;
+    }
     for (std::uint32_t j = 0; j < nv; ++j) {
         const std::uint32_t r0 = base + j * row;
         const std::uint32_t r1 = r0 + row;

@@ -15,16 +15,22 @@ struct Face {
     float v_sign;
     int n_axis;
     float n_sign;
+    detail::Diagonal diagonal;
 };
 
-// u x v = n for every face, so the generic grid winding is counter-clockwise from outside.
+// u x v = n for every face, so the generic grid winding is counter-clockwise from outside. The
+// split of each cell follows the course's box (its reference screenshots): every diagonal runs
+// along the sum of the face's two in-plane axes, (0, 1, 1) on the X faces, (1, 0, 1) on the Y
+// faces, (1, 1, 0) on the Z faces, whichever way the face's u and v point.
+constexpr detail::Diagonal R = detail::Diagonal::rising;
+constexpr detail::Diagonal F = detail::Diagonal::falling;
 constexpr Face box_faces[6] = {
-    {2, -1.0f, 1, 1.0f, 0, 1.0f},  // +X: u = -Z, v = +Y
-    {2, 1.0f, 1, 1.0f, 0, -1.0f},  // -X: u = +Z, v = +Y
-    {0, 1.0f, 2, -1.0f, 1, 1.0f},  // +Y: u = +X, v = -Z
-    {0, 1.0f, 2, 1.0f, 1, -1.0f},  // -Y: u = +X, v = +Z
-    {0, 1.0f, 1, 1.0f, 2, 1.0f},   // +Z: u = +X, v = +Y
-    {0, -1.0f, 1, 1.0f, 2, -1.0f}, // -Z: u = -X, v = +Y
+    {2, -1.0f, 1, 1.0f, 0, 1.0f, F},  // +X: u = -Z, v = +Y
+    {2, 1.0f, 1, 1.0f, 0, -1.0f, R},  // -X: u = +Z, v = +Y
+    {0, 1.0f, 2, -1.0f, 1, 1.0f, F},  // +Y: u = +X, v = -Z
+    {0, 1.0f, 2, 1.0f, 1, -1.0f, R},  // -Y: u = +X, v = +Z
+    {0, 1.0f, 1, 1.0f, 2, 1.0f, R},   // +Z: u = +X, v = +Y
+    {0, -1.0f, 1, 1.0f, 2, -1.0f, F}, // -Z: u = -X, v = +Y
 };
 
 // Writes the (d+1)^2 vertices of one face starting at `first`. `steps` is symmetric, so
@@ -87,8 +93,8 @@ void plane_into(MeshData& out, float length, std::uint32_t divisions, Tangents t
     std::vector<float> steps;
     detail::symmetric_steps(steps, length, divisions);
     // The +Y face of a box, moved to y = 0.
-    write_face(out, 0, Face{0, 1.0f, 2, -1.0f, 1, 1.0f}, 0.0f, steps, divisions);
-    detail::grid_indices(out.indices.data(), 0, divisions, divisions);
+    write_face(out, 0, box_faces[2], 0.0f, steps, divisions);
+    detail::grid_indices(out.indices.data(), 0, divisions, divisions, box_faces[2].diagonal);
 }
 
 void box_into(MeshData& out, float length, std::uint32_t divisions, Tangents tangents) {
@@ -106,7 +112,7 @@ void box_into(MeshData& out, float length, std::uint32_t divisions, Tangents tan
         // steps[d] is exactly +length/2 and steps[0] exactly -length/2.
         const float offset = face.n_sign > 0 ? steps[divisions] : steps[0];
         write_face(out, std::size_t{f} * per_face, face, offset, steps, divisions);
-        idx = detail::grid_indices(idx, f * per_face, divisions, divisions);
+        idx = detail::grid_indices(idx, f * per_face, divisions, divisions, face.diagonal);
     }
 }
 

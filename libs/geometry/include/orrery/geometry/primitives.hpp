@@ -5,6 +5,12 @@
 //  - Right-handed, +Y up. Sizes are in model units, angles in radians.
 //  - Triangles are counter-clockwise seen from outside (from the side the normals face).
 //  - Normals are analytic (the surface normal at the vertex), never averaged from faces.
+//  - Grid cells are split as the course's generator splits them (its reference screenshots), so
+//    wireframes show the same lines. On the surfaces of revolution cell (i, j)..(i+1, j+1) (i along
+//    u, j along v) is split along its (i+1, j)-(i, j+1) diagonal into (i,j) (i+1,j) (i,j+1) and
+//    (i+1,j) (i+1,j+1) (i,j+1). On the plane and the box every diagonal runs along the sum of the
+//    face's two in-plane axes: (0, 1, 1) on the X faces, (1, 0, 1) on the Y faces and the plane,
+//    (1, 1, 0) on the Z faces.
 //  - Texture coordinates are in [0,1], (0,0) = bottom-left of the image. Where a texture wraps
 //    around a surface the seam vertices are duplicated (u = 0 and u = 1 both exist), so UVs never
 //    wrap backwards inside a triangle.
