@@ -1,10 +1,12 @@
 #include <orrery/render/test_pattern.hpp>
 
+#include <orrery/render/gl_object.hpp>
+#include <orrery/render/shader.hpp>
+
 #include <glad/gl.h>
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 namespace orrery::render {
 
@@ -22,79 +24,26 @@ out vec4 color;
 void main() { color = vec4(gl_FragCoord.xy * 4.0 / 255.0, 1.0, 1.0); }
 )";
 
-std::string info_log(GLuint object, bool is_program) {
-    GLint length = 0;
-    if (is_program) {
-        glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-    } else {
-        glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
-    }
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    if (is_program) {
-        glGetProgramInfoLog(object, length, nullptr, log.data());
-    } else {
-        glGetShaderInfoLog(object, length, nullptr, log.data());
-    }
-    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) {
-        log.pop_back();
-    }
-    return log;
-}
-
-GLuint compile(GLenum stage, const char* source, std::string& error) {
-    const GLuint shader = glCreateShader(stage);
-    glShaderSource(shader, 1, &source, nullptr);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok == GL_FALSE) {
-        error = info_log(shader, false);
-        glDeleteShader(shader);
-        return 0;
-    }
-    return shader;
-}
-
 } // namespace
 
 Status draw_test_pattern(int width, int height) {
-    std::string error;
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, error);
-    if (vs == 0) {
-        return Error{"test_pattern.vert", 0, "shader does not compile: " + error};
+    const ShaderSource stages[] = {{"test_pattern.vert", vertex_source},
+                                   {"test_pattern.frag", fragment_source}};
+    auto program = Program::from_sources(stages, {}, "test_pattern");
+    if (!program) {
+        return program.error();
     }
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, error);
-    if (fs == 0) {
-        glDeleteShader(vs);
-        return Error{"test_pattern.frag", 0, "shader does not compile: " + error};
-    }
-    const GLuint program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glLinkProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint linked = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &linked);
-    if (linked == GL_FALSE) {
-        const std::string log = info_log(program, true);
-        glDeleteProgram(program);
-        return Error{"test_pattern", 0, "program does not link: " + log};
-    }
-
-    GLuint vao = 0;
-    glGenVertexArrays(1, &vao); // core profile: a draw needs a bound vertex array
+    // Core profile: a draw needs a bound vertex array, even one without attributes.
+    const auto vertex_array = GlVertexArray::create("test_pattern");
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
     glClearColor(0.0f, 0.0f, 64.0f / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glUseProgram(program);
-    glBindVertexArray(vao);
+    program->use();
+    glBindVertexArray(vertex_array.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glUseProgram(0);
-    glDeleteVertexArrays(1, &vao);
-    glDeleteProgram(program);
     return Ok{};
 }
 
