@@ -12,7 +12,7 @@ option(ORRERY_BUILD_GL_TESTS "Build the GL tests (label gl, need OSMesa)" ON)
 option(ORRERY_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(ORRERY_BUILD_APPS "Build the programs in apps/" ON)
 option(ORRERY_WARNINGS_AS_ERRORS "Turn compiler warnings into errors (CI)" OFF)
-set(ORRERY_LIBS "geometry;scene;render;postfx" CACHE STRING
+set(ORRERY_LIBS "geometry;scene;render;postfx;stage;viewer;demo" CACHE STRING
     "Libraries to build; dependencies are added automatically (e.g. 'geometry' alone needs no GL or XML)")
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -20,17 +20,16 @@ include(OrreryWarnings)
 include(OrreryLibraries)
 include(OrreryTesting)
 
-# Resolve the dependency closure of the requested libraries (the napkin DAG:
-# geometry <- scene; geometry <- render <- postfx).
+# Resolve the dependency closure of the requested libraries (the napkin DAG, docs/ARCHITECTURE.md:
+# geometry <- scene; geometry <- render <- postfx; scene + postfx <- stage <- viewer;
+# render <- demo).
 orrery_resolve_libraries("${ORRERY_LIBS}" ORRERY_ENABLED_LIBS)
 message(STATUS "Orrery libraries: ${ORRERY_ENABLED_LIBS}")
 
 find_package(glm REQUIRED)
 
-foreach(lib IN ITEMS geometry scene render postfx)
-    if(lib IN_LIST ORRERY_ENABLED_LIBS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/libs/${lib}/CMakeLists.txt")
-        add_subdirectory(libs/${lib})
-    endif()
+foreach(lib IN LISTS ORRERY_ENABLED_LIBS)
+    add_subdirectory(libs/${lib})
 endforeach()
 
 if(ORRERY_BUILD_APPS)

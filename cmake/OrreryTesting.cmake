@@ -6,29 +6,37 @@ set(ORRERY_CONFORMANCE_DIR "${CMAKE_SOURCE_DIR}/../shared/conformance" CACHE PAT
     "Folder of the official course scenes (reference data, not part of the repository)")
 
 # orrery_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
-# One doctest executable, its test cases discovered into ctest.
+# One doctest executable, its test cases discovered into ctest, linked with orrery::test_support
+# (tests/support) and its main: gl_main.cpp for the labels gl and window (a GL error reported by
+# the driver fails the test), main.cpp otherwise. Targets are named <folder>_tests (CPU),
+# <folder>_gl_tests, <folder>_window_tests.
 function(orrery_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
     find_package(doctest REQUIRED)
     include("${doctest_DIR}/doctest.cmake") # doctestConfig.cmake adds its module path only once
-    add_executable(${name} ${ARG_SOURCES})
-    target_link_libraries(${name} PRIVATE ${ARG_LIBS} doctest::doctest orrery::warnings)
+    set(labels ${ARG_LABELS})
+    if(NOT labels)
+        set(labels cpu)
+    endif()
+    set(main "${ORRERY_TEST_MAIN}")
+    if("gl" IN_LIST labels OR "window" IN_LIST labels)
+        set(main "${ORRERY_TEST_GL_MAIN}")
+    endif()
+    add_executable(${name} ${ARG_SOURCES} ${main})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} orrery::test_support orrery::warnings)
     target_compile_definitions(${name} PRIVATE
         ORRERY_CONFORMANCE_DIR="${ORRERY_CONFORMANCE_DIR}"
         ORRERY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         ORRERY_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${name}-output")
     file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/${name}-output")
-    set(labels ${ARG_LABELS})
-    if(NOT labels)
-        set(labels cpu)
-    endif()
     doctest_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}"
         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
 
 # orrery_add_benchmark(NAME SOURCES ... LIBS ... [LABELS ...])
-# One Google Benchmark executable, plus a ctest entry (label 'benchmark' and LABELS) that runs every
-# case once with a tiny minimum time so benchmarks cannot rot. Full runs: scripts/bench.sh.
+# One Google Benchmark executable (named bench_<library>), plus a ctest entry (label 'benchmark'
+# and LABELS) that runs every case once with a tiny minimum time so benchmarks cannot rot. Full
+# runs: scripts/bench.sh.
 function(orrery_add_benchmark name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
     find_package(benchmark REQUIRED)

@@ -1,14 +1,14 @@
+# The test suite mirrors the house: tests/<lib>/ for each library, tests/apps/<program>/ for the
+# programs, tests/build/ for the build system; tests/support/ is what they share and tests/data/
+# the scene files more than one folder uses.
+add_subdirectory(support)
+add_subdirectory(data)
 foreach(lib IN LISTS ORRERY_ENABLED_LIBS)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt")
         add_subdirectory(${lib})
     endif()
 endforeach()
-# Apps and build-system checks (need the programs or the whole tree).
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt" AND ORRERY_BUILD_APPS)
+if(ORRERY_BUILD_APPS)
     add_subdirectory(apps)
 endif()
 add_subdirectory(build)
-# The programs' own logic: cameras, reload, demo assets, the window (label window, under Xvfb).
-if(ORRERY_BUILD_APPS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt")
-    add_subdirectory(app)
-endif()

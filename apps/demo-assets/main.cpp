@@ -12,9 +12,10 @@
 #include <CLI/CLI.hpp>
 
 #include <orrery/render/image.hpp>
+#include <orrery/stage/image_file.hpp>
 
-#include "belt.hpp"
-#include "procedural.hpp"
+#include <orrery/demo/belt.hpp>
+#include <orrery/demo/procedural.hpp>
 
 namespace fs = std::filesystem;
 
@@ -48,7 +49,7 @@ int make_textures(const fs::path& out, int width, int height, const fs::path& st
     int real = 0;
     for (const std::string& name : orrery::demo::procedural_texture_names()) {
         const auto procedural = orrery::demo::procedural_texture(name, width, height);
-        if (auto s = orrery::render::write_png(procedural, out / (name + "-procedural.png")); !s) {
+        if (auto s = orrery::stage::write_png(procedural, out / (name + "-procedural.png")); !s) {
             return fail(s.error().describe());
         }
         // NAME.png is the best map we have: Stellarium's, resampled to the common size (the
@@ -58,7 +59,7 @@ int make_textures(const fs::path& out, int width, int height, const fs::path& st
         if (const auto file = stellarium_files.find(name); !stellarium.empty() &&
                                                            file != stellarium_files.end() &&
                                                            fs::exists(stellarium / file->second)) {
-            auto image = orrery::render::read_image(stellarium / file->second);
+            auto image = orrery::stage::read_image(stellarium / file->second);
             if (!image) {
                 return fail(image.error().describe());
             }
@@ -66,7 +67,7 @@ int make_textures(const fs::path& out, int width, int height, const fs::path& st
             best = &loaded;
             ++real;
         }
-        if (auto s = orrery::render::write_png(*best, out / (name + ".png")); !s) {
+        if (auto s = orrery::stage::write_png(*best, out / (name + ".png")); !s) {
             return fail(s.error().describe());
         }
     }

@@ -18,11 +18,11 @@ namespace {
 
 const char* type_name(scene::LightType type) {
     switch (type) {
-    case scene::LightType::point:
+    case scene::LightType::Point:
         return "point";
-    case scene::LightType::directional:
+    case scene::LightType::Directional:
         return "directional";
-    case scene::LightType::spot:
+    case scene::LightType::Spot:
         return "spot";
     }
     return "point";
@@ -53,12 +53,13 @@ void write_frame(std::ostream& out, const scene::Scene& s, const scene::Frame& f
     json.end_object();
 
     json.key("camera").begin_object();
-    json.key("position").value(frame.camera.position);
-    json.key("lookAt").value(s.camera.look_at);
-    json.key("up").value(s.camera.up);
-    json.key("fov").value(s.camera.fov_degrees);
-    json.key("near").value(s.camera.z_near);
-    json.key("far").value(s.camera.z_far);
+    const scene::Camera& pose = frame.camera.pose;
+    json.key("position").value(pose.position);
+    json.key("lookAt").value(pose.look_at);
+    json.key("up").value(pose.up);
+    json.key("fov").value(pose.fov_degrees);
+    json.key("near").value(pose.z_near);
+    json.key("far").value(pose.z_far);
     json.key("view").value(frame.camera.view);
     json.key("projection").value(frame.camera.projection);
     json.end_object();
@@ -70,20 +71,20 @@ void write_frame(std::ostream& out, const scene::Scene& s, const scene::Frame& f
         json.begin_object();
         json.key("type").value(type_name(l.type));
         json.key("line").value(l.line);
-        if (l.type != scene::LightType::directional) {
+        if (l.type != scene::LightType::Directional) {
             json.key("position").value(l.position);
         }
-        if (l.type != scene::LightType::point) {
+        if (l.type != scene::LightType::Point) {
             json.key("direction").value(l.direction);
         }
-        if (l.type == scene::LightType::spot) {
+        if (l.type == scene::LightType::Spot) {
             json.key("cutoff").value(l.cutoff_degrees);
             json.key("outerCutoff").value(l.outer_cutoff_degrees);
         }
         json.key("diffuse").value(l.diffuse);
         json.key("specular").value(l.specular);
         json.key("ambient").value(l.ambient);
-        if (l.type != scene::LightType::directional) {
+        if (l.type != scene::LightType::Directional) {
             json.key("constant").value(l.constant);
             json.key("linear").value(l.linear);
             json.key("quadratic").value(l.quadratic);
@@ -161,8 +162,7 @@ int run_inspect(const Options& options) {
     std::cout << text.str();
     std::cout.flush();
     if (!std::cout) {
-        std::cerr << "engine: error: cannot write to stdout\n";
-        return exit_bad_input;
+        return fail("cannot write to stdout");
     }
     return 0;
 }

@@ -1,27 +1,32 @@
-// engine: reads a course XML scene and, depending on the mode, checks it or prints it evaluated.
-// This file only parses the command line into Options and dispatches; each mode is its own file.
+// engine: reads a course XML scene and, depending on the mode, checks it, prints it evaluated,
+// renders it off-screen to PNG or shows it in a window. This file only parses the command line
+// into Options and dispatches; each mode is its own file.
 #include "options.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#if ORRERY_ENGINE_WINDOW
-#include "window_mode.hpp"
-#endif
-
 namespace orrery::engine {
+
+void print_error(const Error& e) {
+    const std::string where = e.where();
+    std::cerr << (where.empty() ? std::string("engine") : where) << ": error: " << e.message
+              << '\n';
+}
 
 void print_errors(std::span<const Error> errors) {
     for (const Error& e : errors) {
-        std::string where = e.file;
-        if (!where.empty() && e.line > 0) {
-            where += ':' + std::to_string(e.line);
-        }
-        std::cerr << (where.empty() ? "" : where + ": ") << "error: " << e.message << '\n';
+        print_error(e);
     }
+}
+
+int fail(const std::string& message) {
+    print_error(Error{"", 0, message});
+    return exit_bad_input;
 }
 
 } // namespace orrery::engine
@@ -30,21 +35,14 @@ int main(int argc, char** argv) {
     using namespace orrery::engine;
     Options options;
     CLI::App app{"Orrery engine: reads a scene in the course's XML dialect (docs/scene-format.md) "
-                 "and checks it or prints it evaluated at an instant"
-#ifdef ORRERY_ENGINE_HEADLESS
-                 ", or renders it off-screen to PNG (--headless)"
-#endif
-                 ".\n"
+                 "and shows it in a window, checks it (--check), prints it evaluated at an "
+                 "instant (--inspect) or renders it off-screen to PNG (--headless).\n"
                  "Exit status: 0 on success, 2 on a bad scene, a missing file or a bad argument.",
                  "engine"};
     app.add_option("scene", options.scene, "The XML scene file")->required();
     app.add_option("--time", options.time,
-                   "The instant to evaluate, in seconds (default 0); used by --inspect, the "
-                   "window (its start time)"
-#ifdef ORRERY_ENGINE_HEADLESS
-                   " and --headless (the first frame's time)"
-#endif
-                   )
+                   "The instant to evaluate, in seconds (default 0): --inspect's instant, "
+                   "--headless's first frame, the window's start time")
         ->check([](const std::string& text) -> std::string {
             try {
                 std::size_t used = 0;
@@ -59,53 +57,34 @@ int main(int argc, char** argv) {
         });
     add_check_options(app, options);
     add_inspect_options(app, options);
-#if ORRERY_ENGINE_WINDOW
-    WindowOptions window_options; // no mode flag: the interactive window (window_mode.cpp)
-    add_window_options(app, window_options);
-#endif
-#ifdef ORRERY_ENGINE_HEADLESS
-    add_headless_options(app, options); // after the window's: it shares --frames
-#if ORRERY_ENGINE_POSTFX
+    add_headless_options(app, options);
+    add_window_options(app, options);
     add_postfx_options(app, options.postfx);
-#endif
-#endif
 
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : exit_bad_input;
+        if (e.get_exit_code() == 0) {
+            return app.exit(e); // --help
+        }
+        // One line in the engine's own format, instead of CLI11's two.
+        return fail(std::string(e.what()) + " (see engine --help)");
     }
 
-#ifdef ORRERY_ENGINE_HEADLESS
-    if (options.headless) {
-        if (options.check || options.inspect) {
-            std::cerr << "engine: error: choose one mode: --check, --inspect or --headless\n";
-            return exit_bad_input;
-        }
-        return run_headless(options);
-    }
-#endif
-#if ORRERY_ENGINE_WINDOW
-    if (!options.check && !options.inspect) {
-#if ORRERY_ENGINE_POSTFX
-        // The window starts with the post-processing the flags ask for, as --headless uses.
-        return run_window(options.scene, options.time, window_options, &options.postfx);
-#else
-        return run_window(options.scene, options.time, window_options);
-#endif
-    }
-#endif
-    if (options.check + options.inspect != 1) {
-        std::cerr << "engine: error: choose one mode: --check or --inspect (see --help)\n";
-        return exit_bad_input;
+    if (options.check + options.inspect + options.headless > 1) {
+        return fail("choose one mode: --check, --inspect or --headless (none: the window)");
     }
     if (options.check) {
         if (options.time) {
-            std::cerr << "engine: error: --time has no meaning with --check\n";
-            return exit_bad_input;
+            return fail("--time has no meaning with --check");
         }
         return run_check(options);
     }
-    return run_inspect(options);
+    if (options.inspect) {
+        return run_inspect(options);
+    }
+    if (options.headless) {
+        return run_headless(options);
+    }
+    return run_window(options);
 }

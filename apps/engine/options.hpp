@@ -1,6 +1,7 @@
 #pragma once
 // The engine's command line, parsed once in main.cpp and handed to the mode that runs.
-// Each mode lives in its own file (check_mode.cpp, inspect_mode.cpp, ...) and exposes
+// Each mode lives in its own file (check_mode.cpp, inspect_mode.cpp, headless_mode.cpp,
+// window_mode.cpp) and exposes
 //   void add_<mode>_options(CLI::App&, Options&);   (declares its flags, with --help text)
 //   int run_<mode>(const Options&);                 (0 = success, 2 = bad input)
 // main.cpp calls every add_*_options(), picks the selected mode and runs it.
@@ -11,9 +12,7 @@
 #include <string>
 
 #include <orrery/geometry/result.hpp>
-#if ORRERY_ENGINE_POSTFX
-#include "postfx_options.hpp"
-#endif
+#include <orrery/postfx/settings.hpp>
 
 namespace CLI {
 class App;
@@ -29,26 +28,32 @@ struct Options {
     std::optional<double> time;  ///< --time T: the instant to evaluate, seconds
     bool check = false;          ///< --check
     bool inspect = false;        ///< --inspect
+    bool headless = false;       ///< --headless
 
-    // --headless (headless_mode.cpp; only in builds with the render library)
-    bool headless = false;        ///< --headless
-    std::filesystem::path output; ///< -o OUT.png, or a pattern with one %d for --frames
-    std::string size;             ///< --size WxH; empty = the scene's window
-    int frames = 1;               ///< --frames N
-    double fps = 25.0;            ///< --fps F: frame i is at time + i / F
-    bool wireframe = false;       ///< --wireframe
-    bool axes = false;            ///< --axes
-    bool curves = false;          ///< --curves
-    bool normals = false;         ///< --normals
-    double explode = 0.0;         ///< --explode K
-    bool no_postfx = false;       ///< --no-postfx: the plain sRGB resolve instead of postfx
-#if ORRERY_ENGINE_POSTFX
-    postfx::Settings postfx; ///< --bloom, --exposure, --tonemap, ... (postfx_options.cpp)
-#endif
+    // Pictures (--headless and the window).
+    int frames = 0;                   ///< --frames N; 0 = not given
+    bool no_postfx = false;           ///< --no-postfx: the plain sRGB resolve instead of postfx
+    postfx::Settings postfx;          ///< --bloom, --exposure, --tonemap, ... (postfx_options.cpp)
+    std::filesystem::path output;     ///< --headless -o OUT.png, or a pattern with one %d
+    std::string size;                 ///< --headless --size WxH; empty = the scene's window
+    double fps = 25.0;                ///< --headless --fps F: frame i is at time + i / F
+    bool wireframe = false;           ///< --wireframe
+    bool axes = false;                ///< --axes
+    bool curves = false;              ///< --curves
+    bool normals = false;             ///< --normals
+    double explode = 0.0;             ///< --explode K
+    bool pause = false;               ///< window --pause
+    bool no_vsync = false;            ///< window --no-vsync
+    bool no_menu = false;             ///< window --no-menu
+    std::filesystem::path screenshot; ///< window --screenshot FILE (with --frames)
 };
 
-/// Prints `file:line: error: message` (or `file: error: message`) to stderr, one line each.
+/// Prints each error on one line to stderr: `file:line: error: message` when it names a file,
+/// `engine: error: message` otherwise. The engine's only error format.
 void print_errors(std::span<const Error> errors);
+void print_error(const Error& error);
+/// An error that belongs to no file, e.g. a bad argument: `engine: error: message`.
+int fail(const std::string& message);
 
 void add_check_options(CLI::App& app, Options& options);
 int run_check(const Options& options);
@@ -56,9 +61,12 @@ int run_check(const Options& options);
 void add_inspect_options(CLI::App& app, Options& options);
 int run_inspect(const Options& options);
 
-#ifdef ORRERY_ENGINE_HEADLESS
 void add_headless_options(CLI::App& app, Options& options);
 int run_headless(const Options& options);
-#endif
+
+void add_window_options(CLI::App& app, Options& options);
+int run_window(const Options& options);
+
+void add_postfx_options(CLI::App& app, postfx::Settings& settings);
 
 } // namespace orrery::engine

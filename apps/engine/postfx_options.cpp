@@ -1,4 +1,4 @@
-#include "postfx_options.hpp"
+#include "options.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -41,7 +41,8 @@ CLI::Validator number_at_least(float min, bool strict) {
 
 void add_postfx_options(CLI::App& app, postfx::Settings& s) {
     const postfx::Settings d = s;
-    const std::string group = "Post-processing (--headless; off with --no-postfx; docs/postfx.md)";
+    const std::string group = "Post-processing (--headless, and the window's start; off with "
+                              "--no-postfx; docs/postfx.md)";
     app.add_option_function<std::string>(
            "--bloom", [&s](const std::string& name) { s.bloom = *postfx::parse_bloom_mode(name); },
            "Bloom: chain (mip chain, fast), pingpong (the report's Gaussian) or off [" +

@@ -240,7 +240,7 @@ int run(int argc, char** argv) {
     if (out_path.empty()) {
         throw UsageError{"OUT must not be empty"};
     }
-    const geo::Tangents t = tangents ? geo::Tangents::yes : geo::Tangents::no;
+    const geo::Tangents t = tangents ? geo::Tangents::Yes : geo::Tangents::No;
     geo::MeshData mesh;
     if (name == "plane" || name == "box") {
         const float length = size_arg(param(0), arg(0));

@@ -2,6 +2,7 @@
 // the quickest way to see that headless rendering works.
 #include <orrery/render/headless_context.hpp>
 #include <orrery/render/test_pattern.hpp>
+#include <orrery/stage/image_file.hpp>
 
 #include <cstdio>
 #include <cstring>
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
     if (argc > 1) {
         const auto drawn = orrery::render::draw_test_pattern(64, 64);
         const auto written =
-            drawn ? orrery::render::write_png(context->read_default_framebuffer(), argv[1]) : drawn;
+            drawn ? orrery::stage::write_png(context->read_default_framebuffer(), argv[1]) : drawn;
         if (!written) {
             std::fprintf(stderr, "orrery-glinfo: error: %s\n", written.error().describe().c_str());
             return 2;

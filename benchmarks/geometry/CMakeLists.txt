@@ -1,1 +1,1 @@
-orrery_add_benchmark(geometry_benchmarks SOURCES bench_geometry.cpp LIBS orrery::geometry)
+orrery_add_benchmark(bench_geometry SOURCES bench_geometry.cpp LIBS orrery::geometry)

@@ -103,7 +103,7 @@ void BM_torus(benchmark::State& state) {
 }
 void BM_sphere_tangents(benchmark::State& state) {
     const std::uint32_t t = root(state.range(0), 2.0);
-    run(state, [t](geo::MeshData& m) { geo::sphere_into(m, 1.0f, 2 * t, t, geo::Tangents::yes); });
+    run(state, [t](geo::MeshData& m) { geo::sphere_into(m, 1.0f, 2 * t, t, geo::Tangents::Yes); });
 }
 
 void BM_teapot(benchmark::State& state) {

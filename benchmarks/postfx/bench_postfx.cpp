@@ -21,12 +21,15 @@
 #include <string>
 #include <vector>
 
+#include <orrery/postfx/detail/passes.hpp>
 #include <orrery/postfx/pipeline.hpp>
 #include <orrery/render/framebuffer.hpp>
 #include <orrery/render/headless_context.hpp>
 
 using namespace orrery;
 using namespace orrery::postfx;
+using detail::Pass;
+using detail::run_pass;
 
 namespace {
 
@@ -39,6 +42,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Size {
     Pipeline pipeline;
+    render::RenderTarget hdr;    // the scene, RGBA16F, filled once
     render::RenderTarget output; // RGBA8, as a window's back buffer
     double copy_seconds = 0.0;
 };
@@ -94,22 +98,31 @@ Size& size_for(int height) {
         return *found->second;
     }
     const int width = height * 16 / 9;
-    auto pipeline = Pipeline::create(width, height);
-    auto output = render::RenderTarget::create(
-        {width, height, {render::ColorFormat::Rgba8}, false, false, "output"});
-    if (!pipeline || !output) {
+    auto pipeline = Pipeline::create();
+    auto hdr = render::RenderTarget::create({.width = width,
+                                             .height = height,
+                                             .colors = {render::ColorFormat::Rgba16F},
+                                             .depth = false,
+                                             .label = "scene"});
+    auto output = render::RenderTarget::create({.width = width,
+                                                .height = height,
+                                                .colors = {render::ColorFormat::Rgba8},
+                                                .depth = false,
+                                                .linear_filter = false,
+                                                .label = "output"});
+    if (!pipeline || !hdr || !output) {
         fail("pipeline setup failed at " + std::to_string(width) + "x" + std::to_string(height));
     }
-    auto size =
-        std::make_unique<Size>(Size{std::move(pipeline).value(), std::move(output).value(), 0.0});
-    fill_scene(size->pipeline.hdr_target());
+    auto size = std::make_unique<Size>(
+        Size{std::move(pipeline).value(), std::move(hdr).value(), std::move(output).value(), 0.0});
+    fill_scene(size->hdr);
     const Settings defaults;
-    size->pipeline.run_pass(Pass::Copy, defaults); // warm-up
+    run_pass(size->pipeline, Pass::Copy, defaults, size->hdr); // warm-up
     glFinish();
     constexpr int copies = 100;
     const auto start = Clock::now();
     for (int i = 0; i < copies; ++i) {
-        size->pipeline.run_pass(Pass::Copy, defaults);
+        run_pass(size->pipeline, Pass::Copy, defaults, size->hdr);
         glFinish();
     }
     size->copy_seconds = std::chrono::duration<double>(Clock::now() - start).count() / copies;
@@ -135,17 +148,17 @@ void run(benchmark::State& state, Body&& body) {
     state.counters["x_copy"] =
         seconds / static_cast<double>(state.iterations()) / size.copy_seconds;
     state.counters["copy_ms"] = size.copy_seconds * 1e3;
-    state.SetItemsProcessed(state.iterations() * size.pipeline.width() * size.pipeline.height());
+    state.SetItemsProcessed(state.iterations() * size.hdr.width() * size.hdr.height());
     state.SetLabel(label());
 }
 
 void pass_case(benchmark::State& state, Pass pass) {
-    run(state, [pass](Size& size) { size.pipeline.run_pass(pass, Settings{}); });
+    run(state, [pass](Size& size) { run_pass(size.pipeline, pass, Settings{}, size.hdr); });
 }
 
 void apply_case(benchmark::State& state, const Settings& settings) {
     run(state, [&settings](Size& size) {
-        const Status status = size.pipeline.apply(settings, size.output.framebuffer());
+        const Status status = size.pipeline.apply(settings, size.hdr, size.output.framebuffer());
         benchmark::DoNotOptimize(status.ok());
     });
 }
@@ -217,13 +230,14 @@ void BM_BloomRatio(benchmark::State& state) {
     const Settings settings[3] = {off(), pingpong(10, false), Settings{}};
     double seconds[3] = {0.0, 0.0, 0.0};
     for (const Settings& s : settings) { // warm-up
-        (void)size.pipeline.apply(s, size.output.framebuffer());
+        (void)size.pipeline.apply(s, size.hdr, size.output.framebuffer());
     }
     glFinish();
     for (auto _ : state) {
         for (int i = 0; i < 3; ++i) {
             const auto start = Clock::now();
-            const Status status = size.pipeline.apply(settings[i], size.output.framebuffer());
+            const Status status =
+                size.pipeline.apply(settings[i], size.hdr, size.output.framebuffer());
             benchmark::DoNotOptimize(status.ok());
             glFinish();
             seconds[i] += std::chrono::duration<double>(Clock::now() - start).count();

@@ -45,7 +45,11 @@ Gl& gl() {
             std::exit(2);
         }
         auto renderer = Renderer::create();
-        auto hdr = RenderTarget::create({width, height, {ColorFormat::Rgba16F}, true, true, "hdr"});
+        auto hdr = RenderTarget::create({.width = width,
+                                         .height = height,
+                                         .colors = {ColorFormat::Rgba16F},
+                                         .depth = true,
+                                         .label = "hdr"});
         if (!renderer || !hdr) {
             std::fprintf(stderr, "renderer setup failed\n");
             std::exit(2);

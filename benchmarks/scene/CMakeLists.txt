@@ -7,7 +7,7 @@ else()
     pkg_check_modules(BENCH_TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
     set(_bench_tinyxml2 PkgConfig::BENCH_TINYXML2)
 endif()
-orrery_add_benchmark(scene_benchmarks
+orrery_add_benchmark(bench_scene
     SOURCES bench_scene.cpp
     LIBS orrery::scene ${_bench_tinyxml2}
     LABELS cpu)

@@ -1,12 +1,14 @@
-# orrery::postfx: HDR target, bright pass, bloom (ping-pong Gaussian or mip chain), composite with
-# tone mapping and gamma. Depends on render (GL infrastructure, Program, RenderTarget).
+# orrery::postfx: bright pass, bloom (ping-pong Gaussian or mip chain), composite with
+# tone mapping and gamma: a render::ResolvePass. Depends on render (GL infrastructure, Program,
+# RenderTarget, ResolvePass) and fmt.
 include(OrreryShaders)
+find_package(fmt CONFIG REQUIRED)
 
 orrery_add_library(postfx SOURCES
     src/formulas.cpp
     src/pipeline.cpp
     src/settings.cpp)
-target_link_libraries(orrery_postfx PUBLIC orrery::render glm::glm PRIVATE orrery::glad)
+target_link_libraries(orrery_postfx PUBLIC orrery::render glm::glm PRIVATE orrery::glad fmt::fmt)
 
 # Shaders are files under shaders/, embedded into the library (see cmake/OrreryShaders.cmake).
 # The full-screen triangle vertex shader is render's fullscreen.vert.

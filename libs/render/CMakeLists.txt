@@ -1,6 +1,8 @@
-# orrery::render: OpenGL 4.5 core rendering. Depends on geometry, GLM, glad (generated), stb, OSMesa.
+# orrery::render: OpenGL 4.5 core rendering. Depends on geometry, GLM, glad (generated), stb (image
+# resizing only: render opens no file), OSMesa, fmt.
 include(OrreryGlad)
 include(OrreryShaders)
+find_package(fmt CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -8,6 +10,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 orrery_add_library(render SOURCES
     src/buffer.cpp
     src/color.cpp
+    src/debug_output.cpp
     src/framebuffer.cpp
     src/gl_object.cpp
     src/headless_context.cpp
@@ -15,11 +18,16 @@ orrery_add_library(render SOURCES
     src/mesh.cpp
     src/renderer.cpp
     src/shader.cpp
+    src/srgb_resolve.cpp
     src/test_pattern.cpp
     src/texture_array.cpp)
 target_link_libraries(orrery_render
     PUBLIC orrery::geometry glm::glm orrery::glad
-    PRIVATE PkgConfig::OSMESA PkgConfig::STB)
+    PRIVATE PkgConfig::OSMESA PkgConfig::STB fmt::fmt)
+# GL debug output on in every configuration but Release (the dev, asan and ci presets):
+# <orrery/render/debug_output.hpp>.
+target_compile_definitions(orrery_render PRIVATE
+    ORRERY_GL_DEBUG_DEFAULT=$<IF:$<CONFIG:Release>,0,1>)
 
 # Shaders are files under shaders/, embedded into the library (see cmake/OrreryShaders.cmake).
 orrery_embed_shaders(TARGET orrery_render

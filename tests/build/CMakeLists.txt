@@ -21,3 +21,28 @@ add_test(NAME "build: scene configures without GL packages"
         "-DFORBIDDEN=OSMESA|IMGUI|GLFW|glfw3|OPENGL|OpenGL|ORRERY_GLAD|GLSLANG"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/configure_without.cmake)
 set_tests_properties("build: scene configures without GL packages" PROPERTIES LABELS "cpu;build")
+
+# Every public header of every library compiles on its own (it includes what it uses), and twice
+# (#pragma once holds): one generated translation unit per header, all in one object library that
+# is part of the normal build. The test rebuilds it, so a header made dependent on its includer
+# fails here even when every .cpp happens to include something first.
+set(_header_sources "")
+foreach(lib IN LISTS ORRERY_ENABLED_LIBS)
+    file(GLOB_RECURSE _headers RELATIVE "${CMAKE_SOURCE_DIR}/libs/${lib}/include"
+         CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/libs/${lib}/include/*.hpp")
+    foreach(header IN LISTS _headers)
+        string(MAKE_C_IDENTIFIER "${header}" _id)
+        set(_tu "${CMAKE_CURRENT_BINARY_DIR}/headers/${_id}.cpp")
+        file(CONFIGURE OUTPUT "${_tu}"
+             CONTENT "#include <${header}>\n#include <${header}>\n" @ONLY)
+        list(APPEND _header_sources "${_tu}")
+    endforeach()
+endforeach()
+add_library(orrery_header_check OBJECT ${_header_sources})
+foreach(lib IN LISTS ORRERY_ENABLED_LIBS)
+    target_link_libraries(orrery_header_check PRIVATE orrery::${lib})
+endforeach()
+target_link_libraries(orrery_header_check PRIVATE orrery::warnings)
+add_test(NAME "build: every public header compiles alone"
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target orrery_header_check)
+set_tests_properties("build: every public header compiles alone" PROPERTIES LABELS "cpu;build")

@@ -1,4 +1,4 @@
 orrery_add_test(geometry_tests
-    SOURCES main.cpp mesh_checks.cpp test_primitives.cpp test_bezier.cpp test_model_file.cpp
+    SOURCES mesh_checks.cpp test_primitives.cpp test_bezier.cpp test_model_file.cpp
     LIBS orrery::geometry
     LABELS cpu)

@@ -166,7 +166,7 @@ TEST_CASE("teapot at level 10: 6400 triangles, unit outward normals, finite ever
     if (!load_teapot(teapot)) {
         return;
     }
-    const geo::MeshData m = geo::tessellate(teapot, 10, geo::Tangents::yes);
+    const geo::MeshData m = geo::tessellate(teapot, 10, geo::Tangents::Yes);
     CHECK(m.triangle_count() == 32 * 2 * 10 * 10);
     CHECK(m.vertex_count() == 32 * 11 * 11);
     const std::string attributes = check_attributes(m);
@@ -238,7 +238,7 @@ TEST_CASE("every teapot patch faces outward: a ray along its normal leaves the t
 }
 
 TEST_CASE("Bezier tangents follow +u with a right-handed frame") {
-    const geo::MeshData m = geo::tessellate(bumpy_patch(), 6, geo::Tangents::yes);
+    const geo::MeshData m = geo::tessellate(bumpy_patch(), 6, geo::Tangents::Yes);
     CHECK(check_attributes(m).empty());
     const std::string frame = check_tangent_frame(m);
     CHECK_MESSAGE(frame.empty(), frame);

@@ -107,8 +107,8 @@ TEST_CASE(".3d: write then read is bit-exact for every primitive, tangents and t
         geo::box(2, 3),
         geo::sphere(1, 10, 10),
         geo::cone(1, 2, 4, 3),
-        geo::cylinder(0.3f, 7, 9, 2, geo::Tangents::yes),
-        geo::torus(0.25f, 1.75f, 12, 8, geo::Tangents::yes),
+        geo::cylinder(0.3f, 7, 9, 2, geo::Tangents::Yes),
+        geo::torus(0.25f, 1.75f, 12, 8, geo::Tangents::Yes),
         awkward_mesh(),
         geo::MeshData{},
     };
@@ -158,7 +158,7 @@ TEST_CASE("OBJ: write then read gives the same mesh (tangents are not stored)") 
         REQUIRE_MESSAGE(read.ok(), (read.ok() ? "" : read.error().describe()));
         CHECK(bit_identical(*read, meshes[k]));
     }
-    geo::MeshData with_tangents = geo::sphere(1, 4, 3, geo::Tangents::yes);
+    geo::MeshData with_tangents = geo::sphere(1, 4, 3, geo::Tangents::Yes);
     REQUIRE(geo::write_model(with_tangents, dir / "t.obj").ok());
     with_tangents.tangents.clear();
     CHECK(*geo::read_model(dir / "t.obj") == with_tangents);

@@ -360,12 +360,12 @@ TEST_CASE("area and volume converge to the analytic values") {
 
 TEST_CASE("tangents: along +u, right-handed, and nothing else changes") {
     const std::vector<std::pair<geo::MeshData, geo::MeshData>> pairs = {
-        {geo::plane(2, 3, geo::Tangents::yes), geo::plane(2, 3)},
-        {geo::box(2, 3, geo::Tangents::yes), geo::box(2, 3)},
-        {geo::sphere(1, 7, 5, geo::Tangents::yes), geo::sphere(1, 7, 5)},
-        {geo::cone(1, 2, 7, 3, geo::Tangents::yes), geo::cone(1, 2, 7, 3)},
-        {geo::cylinder(1, 2, 7, 3, geo::Tangents::yes), geo::cylinder(1, 2, 7, 3)},
-        {geo::torus(1, 2, 7, 5, geo::Tangents::yes), geo::torus(1, 2, 7, 5)},
+        {geo::plane(2, 3, geo::Tangents::Yes), geo::plane(2, 3)},
+        {geo::box(2, 3, geo::Tangents::Yes), geo::box(2, 3)},
+        {geo::sphere(1, 7, 5, geo::Tangents::Yes), geo::sphere(1, 7, 5)},
+        {geo::cone(1, 2, 7, 3, geo::Tangents::Yes), geo::cone(1, 2, 7, 3)},
+        {geo::cylinder(1, 2, 7, 3, geo::Tangents::Yes), geo::cylinder(1, 2, 7, 3)},
+        {geo::torus(1, 2, 7, 5, geo::Tangents::Yes), geo::torus(1, 2, 7, 5)},
     };
     for (const auto& [with, without] : pairs) {
         REQUIRE(with.has_tangents());
@@ -385,8 +385,8 @@ TEST_CASE("*_into reuses the output and gives the same mesh as the plain functio
     geo::sphere_into(out, 2.0f, 16, 8); // smaller: no reallocation
     CHECK(out == geo::sphere(2.0f, 16, 8));
     CHECK(out.positions.data() == storage);
-    geo::torus_into(out, 1.0f, 2.0f, 5, 4, geo::Tangents::yes);
-    CHECK(out == geo::torus(1.0f, 2.0f, 5, 4, geo::Tangents::yes));
+    geo::torus_into(out, 1.0f, 2.0f, 5, 4, geo::Tangents::Yes);
+    CHECK(out == geo::torus(1.0f, 2.0f, 5, 4, geo::Tangents::Yes));
     geo::plane_into(out, 1.0f, 2);
     CHECK(out == geo::plane(1.0f, 2));
     geo::box_into(out, 1.0f, 2);

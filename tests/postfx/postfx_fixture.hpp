@@ -1,7 +1,7 @@
 #pragma once
-// Shared helpers for the postfx GL tests: a headless context, a pipeline, HDR content uploaded
-// straight into the pipeline's RGBA16F target, and an RGBA32F output so composite results are
-// read back without 8-bit quantisation.
+// Shared helpers for the postfx GL tests: a headless context, a pipeline, an RGBA16F scene target
+// with HDR content uploaded straight into it, and an RGBA32F output so composite results are read
+// back without 8-bit quantisation.
 //
 // Precision: RGBA16F keeps 11 significant bits. Rounded to nearest, a store errs by at most 2^-11
 // relative; Mesa's llvmpipe truncates instead when a shader's output is stored to an RGBA16F
@@ -29,6 +29,7 @@
 #include <orrery/render/framebuffer.hpp>
 #include <orrery/render/headless_context.hpp>
 #include <orrery/render/image.hpp>
+#include <orrery/testing/png.hpp>
 
 namespace orrery::postfx::testing {
 
@@ -52,7 +53,8 @@ struct Hdr {
 struct PostfxFixture {
     explicit PostfxFixture(int w, int h = 0)
         : width(w), height(h > 0 ? h : w), context(make_context(width, height)),
-          pipeline(make_pipeline(width, height)),
+          pipeline(make_pipeline()),
+          hdr(make_target(width, height, render::ColorFormat::Rgba16F, "scene", true)),
           output(make_target(width, height, render::ColorFormat::Rgba32F, "output")),
           output8(make_target(width, height, render::ColorFormat::Rgba8, "output8")) {}
 
@@ -68,9 +70,9 @@ struct PostfxFixture {
                     glm::vec4(image.at(x, y), 1.0f);
             }
         }
-        glTextureSubImage2D(pipeline.hdr_target().color_texture(), 0, 0, 0, width, height, GL_RGBA,
-                            GL_FLOAT, bottom_up.data());
-        const std::vector<glm::vec4> stored = pipeline.hdr_target().read_float();
+        glTextureSubImage2D(hdr.color_texture(), 0, 0, 0, width, height, GL_RGBA, GL_FLOAT,
+                            bottom_up.data());
+        const std::vector<glm::vec4> stored = hdr.read_float();
         Hdr result(width, height);
         for (std::size_t i = 0; i < stored.size(); ++i) {
             result.pixels[i] = glm::vec3(stored[i]);
@@ -80,7 +82,7 @@ struct PostfxFixture {
 
     /// Runs the pipeline into the RGBA32F output and reads it (rows top to bottom).
     Hdr apply(const Settings& settings) {
-        const Status status = pipeline.apply(settings, output.framebuffer());
+        const Status status = pipeline.apply(settings, hdr, output.framebuffer());
         REQUIRE_MESSAGE(status.ok(), status.error().describe());
         const std::vector<glm::vec4> pixels = output.read_float();
         Hdr result(width, height);
@@ -91,7 +93,7 @@ struct PostfxFixture {
     }
     /// Runs the pipeline into the RGBA8 output and reads it.
     render::Image apply8(const Settings& settings) {
-        const Status status = pipeline.apply(settings, output8.framebuffer());
+        const Status status = pipeline.apply(settings, hdr, output8.framebuffer());
         REQUIRE_MESSAGE(status.ok(), status.error().describe());
         return output8.read_rgba8();
     }
@@ -100,6 +102,7 @@ struct PostfxFixture {
     int height;
     render::HeadlessContext context;
     Pipeline pipeline;
+    render::RenderTarget hdr; ///< the scene the pipeline reads (RGBA16F, with depth)
     render::RenderTarget output;
     render::RenderTarget output8;
 
@@ -109,15 +112,19 @@ private:
         REQUIRE_MESSAGE(context.ok(), context.error().describe());
         return std::move(context).value();
     }
-    static Pipeline make_pipeline(int w, int h) {
-        auto pipeline = Pipeline::create(w, h);
+    static Pipeline make_pipeline() {
+        auto pipeline = Pipeline::create();
         REQUIRE_MESSAGE(pipeline.ok(), pipeline.error().describe());
         return std::move(pipeline).value();
     }
     static render::RenderTarget make_target(int w, int h, render::ColorFormat format,
-                                            std::string label) {
-        auto target =
-            render::RenderTarget::create({w, h, {format}, false, false, std::move(label)});
+                                            std::string label, bool depth = false) {
+        auto target = render::RenderTarget::create({.width = w,
+                                                    .height = h,
+                                                    .colors = {format},
+                                                    .depth = depth,
+                                                    .linear_filter = depth,
+                                                    .label = std::move(label)});
         REQUIRE_MESSAGE(target.ok(), target.error().describe());
         return std::move(target).value();
     }
@@ -169,7 +176,8 @@ inline void save(const Hdr& image, const std::string& name, float scale = 1.0f) 
                      static_cast<std::uint8_t>(std::lround(c.b * 255.0f)), 255});
         }
     }
-    (void)render::write_png(out, std::string(ORRERY_TEST_OUTPUT_DIR) + "/" + name + ".png");
+    (void)orrery::testing::write_png(out,
+                                     std::string(ORRERY_TEST_OUTPUT_DIR) + "/" + name + ".png");
 }
 
 } // namespace orrery::postfx::testing

@@ -76,8 +76,8 @@ TEST_CASE("the chain's radius grows with its level count") {
         CHECK(r > previous * 1.3);
         previous = r;
     }
-    CHECK(gl.pipeline.chain_levels(6) == 6);
-    CHECK(gl.pipeline.chain_levels(16) == 8); // 256 -> 128 ... 1
+    CHECK(chain_levels(gl.width, gl.height, 6) == 6);
+    CHECK(chain_levels(gl.width, gl.height, 16) == 8); // 256 -> 128 ... 1
 }
 
 TEST_CASE("without the Karis average the chain conserves energy; with it, fireflies shrink") {

@@ -8,6 +8,7 @@
 #include <orrery/geometry/primitives.hpp>
 #include <orrery/postfx/formulas.hpp>
 #include <orrery/render/renderer.hpp>
+#include <orrery/render/srgb_resolve.hpp>
 
 using namespace orrery::postfx;
 using namespace orrery::postfx::testing;
@@ -60,7 +61,7 @@ TEST_CASE("bloom off, no tone curve, exposure 1 and gamma 0 reproduce render's s
     gl.upload(scene);
     auto resolve = orrery::render::SrgbResolve::create();
     REQUIRE(resolve.ok());
-    REQUIRE(resolve->resolve(gl.pipeline.hdr_target(), gl.output.framebuffer(), 32, 24).ok());
+    REQUIRE(resolve->resolve(gl.hdr, gl.output.framebuffer(), 32, 24).ok());
     const std::vector<glm::vec4> plain = gl.output.read_float();
     Settings s;
     s.bloom = BloomMode::Off;
@@ -165,7 +166,7 @@ TEST_CASE("a rendered emissive sphere glows past its edge with bloom, not withou
     material.emissive = {8.0f, 5.0f, 1.5f};
     frame.draws.push_back({sun, glm::mat4(1.0f), material});
     frame.clear_color = {0.01f, 0.01f, 0.03f, 1.0f};
-    REQUIRE(renderer->render(frame, {}, gl.pipeline.hdr_target()).ok());
+    REQUIRE(renderer->render(frame, {}, gl.hdr).ok());
 
     Settings s;
     // The default 6 levels are meant for 720p (the last level is 1/64 of the size); on 128 px
@@ -173,13 +174,13 @@ TEST_CASE("a rendered emissive sphere glows past its edge with bloom, not withou
     s.chain_levels = 4;
     s.bloom = BloomMode::Off;
     const orrery::render::Image plain = gl.apply8(s);
-    (void)orrery::render::write_png(plain, ORRERY_TEST_OUTPUT_DIR "/sun_off.png");
+    (void)orrery::testing::write_png(plain, ORRERY_TEST_OUTPUT_DIR "/sun_off.png");
     for (const BloomMode mode : {BloomMode::Chain, BloomMode::PingPong}) {
         CAPTURE(to_string(mode));
         s.bloom = mode;
         const orrery::render::Image glow = gl.apply8(s);
-        (void)orrery::render::write_png(glow, std::string(ORRERY_TEST_OUTPUT_DIR) + "/sun_" +
-                                                  std::string(to_string(mode)) + ".png");
+        (void)orrery::testing::write_png(glow, std::string(ORRERY_TEST_OUTPUT_DIR) + "/sun_" +
+                                                   std::string(to_string(mode)) + ".png");
         // The sphere's radius on screen: 0.5 / (6 tan(22.5 deg)) of the half-height = ~0.20,
         // ~13 px. Just outside it, bloom adds light; far away, much less.
         const auto near_edge = [&](const orrery::render::Image& image) {

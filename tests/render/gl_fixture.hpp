@@ -14,6 +14,7 @@
 #include <orrery/render/framebuffer.hpp>
 #include <orrery/render/headless_context.hpp>
 #include <orrery/render/renderer.hpp>
+#include <orrery/render/srgb_resolve.hpp>
 
 namespace orrery::render::testing {
 
@@ -123,7 +124,12 @@ private:
         return std::move(renderer).value();
     }
     static RenderTarget make_target(int size, ColorFormat format, std::string label) {
-        auto target = RenderTarget::create({size, size, {format}, true, false, std::move(label)});
+        auto target = RenderTarget::create({.width = size,
+                                            .height = size,
+                                            .colors = {format},
+                                            .depth = true,
+                                            .linear_filter = false,
+                                            .label = std::move(label)});
         REQUIRE_MESSAGE(target.ok(), target.error().describe());
         return std::move(target).value();
     }

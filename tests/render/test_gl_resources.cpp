@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include <orrery/render/buffer.hpp>
+#include <orrery/render/debug_output.hpp>
 #include <orrery/render/framebuffer.hpp>
 #include <orrery/render/gl_object.hpp>
 #include <orrery/render/headless_context.hpp>
@@ -140,7 +141,12 @@ TEST_CASE("a texture buffer round-trips vec4 texels through texelFetch, and grow
     };
     const auto program = Program::from_sources(sources);
     REQUIRE_MESSAGE(program.ok(), program.error().describe());
-    auto target = RenderTarget::create({8, 8, {ColorFormat::Rgba32F}, false, false, "t"});
+    auto target = RenderTarget::create({.width = 8,
+                                        .height = 8,
+                                        .colors = {ColorFormat::Rgba32F},
+                                        .depth = false,
+                                        .linear_filter = false,
+                                        .label = "t"});
     REQUIRE(target.ok());
     TextureBuffer buffer = TextureBuffer::create("texels");
     std::vector<glm::vec4> texels(64);
@@ -170,8 +176,11 @@ TEST_CASE("a texture buffer round-trips vec4 texels through texelFetch, and grow
 
 TEST_CASE("render targets are complete, clear, and keep HDR values above 1") {
     auto ctx = context();
-    auto target = RenderTarget::create(
-        {5, 3, {ColorFormat::Rgba16F, ColorFormat::Rgba8}, true, true, "two attachments"});
+    auto target = RenderTarget::create({.width = 5,
+                                        .height = 3,
+                                        .colors = {ColorFormat::Rgba16F, ColorFormat::Rgba8},
+                                        .depth = true,
+                                        .label = "two attachments"});
     REQUIRE_MESSAGE(target.ok(), target.error().describe());
     CHECK(target->color_count() == 2);
     target->clear({4.0f, 0.5f, -1.0f, 1.0f});
@@ -180,21 +189,24 @@ TEST_CASE("render targets are complete, clear, and keep HDR values above 1") {
     CHECK(hdr[7] == glm::vec4(4.0f, 0.5f, -1.0f, 1.0f));
     const Image ldr = target->read_rgba8(1);
     CHECK(ldr.at(4, 2) == Image::Pixel{255, 128, 0, 255});
-    CHECK_THROWS_AS((void)RenderTarget::create({0, 4}), PreconditionError);
+    CHECK_THROWS_AS((void)RenderTarget::create({.width = 0, .height = 4}), PreconditionError);
     CHECK_THROWS_AS((void)target->color_texture(2), PreconditionError);
 }
 
-TEST_CASE("a texture that does not decode is an error naming the file") {
-    const std::filesystem::path dir = ORRERY_TEST_OUTPUT_DIR;
-    const std::filesystem::path bad = dir / "not_an_image.png";
-    std::ofstream(bad) << "this is not a PNG";
-    const auto decoded = decode_texture_file(bad);
-    REQUIRE_FALSE(decoded.ok());
-    CHECK(decoded.error().file == bad.string());
-    CHECK(decoded.error().message.find("cannot decode texture") != std::string::npos);
-    const auto missing = decode_texture_file(dir / "missing.jpg");
-    REQUIRE_FALSE(missing.ok());
-    CHECK(missing.error().file.find("missing.jpg") != std::string::npos);
+TEST_CASE("GL debug output reports a GL error where it happens, and take_gl_errors() empties") {
+    auto ctx = context();
+    if (!gl_debug_default()) {
+        MESSAGE("skipped: debug output is off in Release builds");
+        return;
+    }
+    REQUIRE(take_gl_errors().empty());
+    // Binding a texture name that was never generated is GL_INVALID_OPERATION in a core context.
+    glBindTexture(GL_TEXTURE_2D, 987654u);
+    const std::vector<std::string> errors = take_gl_errors();
+    REQUIRE(errors.size() == 1);
+    CHECK(errors[0].find("api") != std::string::npos);
+    CHECK(take_gl_errors().empty()); // taken: gl_main.cpp will not fail this test for it
+    CHECK(glGetError() == GL_INVALID_OPERATION);
 }
 
 TEST_CASE("resize_srgb averages in linear light") {

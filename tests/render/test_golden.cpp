@@ -12,7 +12,7 @@
 // then look at the new images before committing them.
 
 #include "gl_fixture.hpp"
-#include "image_compare.hpp"
+#include <orrery/testing/golden.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -23,38 +23,17 @@
 using namespace orrery;
 using namespace orrery::render;
 using namespace orrery::render::testing;
+using namespace orrery::testing;
 
 namespace {
 
 constexpr int golden_size = 128;
 
 void check_golden(const Image& actual, const std::string& name) {
-    const std::filesystem::path golden =
-        std::filesystem::path(ORRERY_SOURCE_DIR) / "tests/render/golden" / (name + ".png");
-    const std::filesystem::path out_dir = std::filesystem::path(ORRERY_TEST_OUTPUT_DIR) / "golden";
-    std::filesystem::create_directories(out_dir);
-    const char* bless = std::getenv("ORRERY_BLESS");
-    if (bless != nullptr && std::string(bless) == "1") {
-        const Status written = write_png(actual, golden);
-        REQUIRE_MESSAGE(written.ok(), written.error().describe());
-        MESSAGE("blessed " << golden.string());
-        return;
-    }
-    const auto expected = read_image(golden);
-    REQUIRE_MESSAGE(expected.ok(), "missing golden " << golden.string()
-                                                     << " (bless with ORRERY_BLESS=1): "
-                                                     << expected.error().describe());
-    REQUIRE(expected->width == actual.width);
-    REQUIRE(expected->height == actual.height);
-    const ImageDiff diff = compare_images(actual, *expected);
-    const bool pass = diff.max <= 48 && diff.mean <= 0.5 && diff.over_16 <= 0.005;
-    if (!pass) {
-        (void)write_png(actual, out_dir / (name + ".actual.png"));
-        (void)write_png(diff.difference, out_dir / (name + ".diff.png"));
-    }
-    INFO(name << ": max " << diff.max << ", mean " << diff.mean << ", over 16: "
-              << diff.over_16 * 100.0 << " % (images in " << out_dir.string() << ")");
-    CHECK(pass);
+    orrery::testing::check_golden(
+        actual, std::filesystem::path(ORRERY_SOURCE_DIR) / "tests/render/golden" / (name + ".png"),
+        {.max = 48, .mean = 0.5, .over_16 = 0.005},
+        std::filesystem::path(ORRERY_TEST_OUTPUT_DIR) / "golden");
 }
 
 Camera look(glm::vec3 eye, glm::vec3 at = glm::vec3(0.0f)) {

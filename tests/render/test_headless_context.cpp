@@ -52,38 +52,3 @@ TEST_CASE("a triangle drawn by a shader reads back pixel for pixel") {
     CHECK(image.at(1, 0) == Image::Pixel{6, 254, 255, 255});
     CHECK(image.at(size - 1, size - 1) == Image::Pixel{0, 0, 64, 255});
 }
-
-TEST_CASE("PNG write and read round-trip exactly, and leave no temporary file") {
-    Image image(5, 3);
-    for (int y = 0; y < 3; ++y) {
-        for (int x = 0; x < 5; ++x) {
-            image.set(x, y,
-                      {static_cast<std::uint8_t>(40 * x), static_cast<std::uint8_t>(80 * y), 7,
-                       static_cast<std::uint8_t>(255 - x)});
-        }
-    }
-    const std::filesystem::path dir = ORRERY_TEST_OUTPUT_DIR;
-    const auto path = dir / "roundtrip.png";
-    const auto written = write_png(image, path);
-    REQUIRE_MESSAGE(written.ok(), written.error().describe());
-    const auto back = read_image(path);
-    REQUIRE_MESSAGE(back.ok(), back.error().describe());
-    CHECK(*back == image);
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-        CHECK(entry.path().string().find(".tmp") == std::string::npos);
-    }
-}
-
-TEST_CASE("writing a PNG into a missing folder is an error naming the file") {
-    const auto status = write_png(Image(2, 2), "/nonexistent-folder/x.png");
-    REQUIRE_FALSE(status.ok());
-    CHECK(status.error().file == "/nonexistent-folder/x.png");
-    CHECK(status.error().message.find("cannot write") == 0);
-}
-
-TEST_CASE("reading a file that is not an image names the file") {
-    const auto result = read_image(ORRERY_SOURCE_DIR "/CMakeLists.txt");
-    REQUIRE_FALSE(result.ok());
-    CHECK(result.error().describe().find("CMakeLists.txt: cannot decode image") !=
-          std::string::npos);
-}

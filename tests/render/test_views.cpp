@@ -2,13 +2,14 @@
 // instancing does not change a pixel, wireframe/axes/paths/normals draw what they promise.
 
 #include "gl_fixture.hpp"
-#include "image_compare.hpp"
+#include <orrery/testing/image_compare.hpp>
 
 #include <orrery/geometry/primitives.hpp>
 
 using namespace orrery;
 using namespace orrery::render;
 using namespace orrery::render::testing;
+using namespace orrery::testing;
 
 namespace {
 

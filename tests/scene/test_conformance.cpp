@@ -161,7 +161,7 @@ TEST_CASE("conformance: test_4_3's box sits at world (0.5, 0.2, -0.5)") {
     CHECK(f.draws[4].material.specular == glm::vec3(1.0F));
     CHECK(f.draws[4].material.shininess == 128.0F);
     REQUIRE(f.lights.size() == 2);
-    CHECK(f.lights[0].type == LightType::point);
+    CHECK(f.lights[0].type == LightType::Point);
     CHECK(f.lights[0].position == glm::vec3(2, 2, -2));
 }
 
@@ -171,14 +171,14 @@ TEST_CASE("conformance: phase 4 lights and the default material") {
     }
     const Scene one = load_official("phase4/test_4_1.xml");
     REQUIRE(one.lights.size() == 1);
-    CHECK(one.lights[0].type == LightType::directional);
+    CHECK(one.lights[0].type == LightType::Directional);
     CHECK(near(one.lights[0].direction, glm::normalize(glm::vec3(1, 0.7F, 0.5F))));
     CHECK(one.instances[0].material.diffuse == glm::vec3(200.0F / 255, 200.0F / 255, 0));
     const Scene two = load_official("phase4/test_4_2.xml");
     CHECK(two.instances[0].material.emissive == glm::vec3(1, 0, 0));
     const Scene spot = load_official("phase4/test_4_5.xml");
     REQUIRE(spot.lights.size() == 1);
-    CHECK(spot.lights[0].type == LightType::spot);
+    CHECK(spot.lights[0].type == LightType::Spot);
     CHECK(spot.lights[0].cutoff_degrees == 10.0F);
     CHECK(spot.lights[0].outer_cutoff_degrees == 10.0F); // hard edge by default
     CHECK(near(spot.lights[0].direction, glm::normalize(glm::vec3(0, -2, -4))));

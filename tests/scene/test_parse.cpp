@@ -93,7 +93,7 @@ TEST_CASE("parse: the course's spellings - case, spot/spotlight, True, CRLF, spa
     REQUIRE(s.lights.size() == 3);
     // Report extensions default: white diffuse and specular, black ambient, no attenuation,
     // a hard-edged cone.
-    CHECK(s.lights[0].type == LightType::spot);
+    CHECK(s.lights[0].type == LightType::Spot);
     CHECK(s.lights[0].line == 6);
     CHECK(s.lights[0].diffuse == glm::vec3(1));
     CHECK(s.lights[0].specular == glm::vec3(1));
@@ -111,7 +111,7 @@ TEST_CASE("parse: the course's spellings - case, spot/spotlight, True, CRLF, spa
     CHECK(s.lights[1].diffuse == glm::vec3(1.0F, 128.0F / 255.0F, 0.0F));
     CHECK(s.lights[1].ambient == glm::vec3(10.0F, 20.0F, 30.0F) / 255.0F);
     CHECK(s.lights[1].specular == glm::vec3(0));
-    CHECK(s.lights[2].type == LightType::directional);
+    CHECK(s.lights[2].type == LightType::Directional);
     CHECK(s.lights[2].direction == glm::vec3(0, 1, 0)); // towards the light, normalised
     // Missing <color> children keep their defaults.
     const Material& m = s.instances[0].material;
@@ -190,7 +190,7 @@ TEST_CASE("evaluate: camera matrices follow gluLookAt and gluPerspective") {
                       "<up x=\"0\" y=\"1\" z=\"0\"/><projection fov=\"45\" near=\"0.5\" "
                       "far=\"50\"/></camera><group/></world>";
     const Frame f = evaluate(parse_ok(xml, dir), 0.0);
-    CHECK(f.camera.position == glm::vec3(3, 2, 1));
+    CHECK(f.camera.pose.position == glm::vec3(3, 2, 1));
     CHECK(f.camera.view == glm::lookAt(glm::vec3(3, 2, 1), glm::vec3(0), glm::vec3(0, 1, 0)));
     CHECK(f.camera.projection == glm::perspective(glm::radians(45.0F), 2.0F, 0.5F, 50.0F));
     // The view takes the look-at point onto the -Z axis.

@@ -43,14 +43,14 @@ void resize(MeshData& out, MeshSizes sizes, Tangents tangents) {
     out.positions.resize(n);
     out.normals.resize(n);
     out.uvs.resize(n);
-    out.tangents.resize(tangents == Tangents::yes ? n : 0);
+    out.tangents.resize(tangents == Tangents::Yes ? n : 0);
     out.indices.resize(static_cast<std::size_t>(sizes.indices));
 }
 
 std::uint32_t* grid_indices(std::uint32_t* out, std::uint32_t base, std::uint32_t nu,
                             std::uint32_t nv, Diagonal diagonal) {
     const std::uint32_t row = nu + 1;
-    if (diagonal == Diagonal::falling) {
+    if (diagonal == Diagonal::Falling) {
         for (std::uint32_t j = 0; j < nv; ++j) {
             const std::uint32_t r0 = base + j * row;
             const std::uint32_t r1 = r0 + row;

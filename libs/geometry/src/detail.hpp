@@ -32,17 +32,17 @@ void resize(MeshData& out, MeshSizes sizes, Tangents tangents);
 /// Which diagonal splits each grid cell (i, j)..(i+1, j+1).
 enum class Diagonal {
     /// (i,j)-(i+1,j+1): triangles (i,j) (i+1,j) (i+1,j+1) and (i,j) (i+1,j+1) (i,j+1).
-    rising,
+    Rising,
     /// (i+1,j)-(i,j+1), the course's split: triangles (i,j) (i+1,j) (i,j+1) and
     /// (i+1,j) (i+1,j+1) (i,j+1).
-    falling,
+    Falling,
 };
 
 /// Indices of a (nu x nv)-cell grid whose vertex (i, j) is base + j (nu + 1) + i, i along u, j
 /// along v, each cell split along `diagonal`. Every triangle is counter-clockwise seen from the
 /// side cross(dP/du, dP/dv) points to. Returns one past the last index written.
 std::uint32_t* grid_indices(std::uint32_t* out, std::uint32_t base, std::uint32_t nu,
-                            std::uint32_t nv, Diagonal diagonal = Diagonal::rising);
+                            std::uint32_t nv, Diagonal diagonal = Diagonal::Rising);
 
 /// sin and cos of 2 pi k / n for k = 0..n, with the k = n entry an exact copy of k = 0 so seam
 /// vertices coincide bit for bit. Computed in double, stored as float.

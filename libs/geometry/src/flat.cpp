@@ -22,8 +22,8 @@ struct Face {
 // split of each cell follows the course's box (its reference screenshots): every diagonal runs
 // along the sum of the face's two in-plane axes, (0, 1, 1) on the X faces, (1, 0, 1) on the Y
 // faces, (1, 1, 0) on the Z faces, whichever way the face's u and v point.
-constexpr detail::Diagonal R = detail::Diagonal::rising;
-constexpr detail::Diagonal F = detail::Diagonal::falling;
+constexpr detail::Diagonal R = detail::Diagonal::Rising;
+constexpr detail::Diagonal F = detail::Diagonal::Falling;
 constexpr Face box_faces[6] = {
     {2, -1.0f, 1, 1.0f, 0, 1.0f, F},  // +X: u = -Z, v = +Y
     {2, 1.0f, 1, 1.0f, 0, -1.0f, R},  // -X: u = +Z, v = +Y

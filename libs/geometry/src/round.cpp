@@ -145,7 +145,7 @@ void sphere_into(MeshData& out, float radius, std::uint32_t slices, std::uint32_
         idx[2] = first_ring + i;
         idx += 3;
     }
-    idx = detail::grid_indices(idx, first_ring, s, stacks - 2, detail::Diagonal::falling);
+    idx = detail::grid_indices(idx, first_ring, s, stacks - 2, detail::Diagonal::Falling);
     for (std::uint32_t i = 0; i < s; ++i) { // north cap: the grid's top row collapsed
         idx[0] = last_ring + i;
         idx[1] = last_ring + i + 1;
@@ -183,7 +183,7 @@ void cone_into(MeshData& out, float radius, float height, std::uint32_t slices,
     write_tip(out, apex, glm::vec3(0.0f, height, 0.0f), nr, ny, 1.0f, mid, s);
 
     std::uint32_t* idx =
-        detail::grid_indices(out.indices.data(), 0, s, stacks - 1, detail::Diagonal::falling);
+        detail::grid_indices(out.indices.data(), 0, s, stacks - 1, detail::Diagonal::Falling);
     const std::uint32_t top_ring = apex - (s + 1);
     for (std::uint32_t i = 0; i < s; ++i) {
         idx[0] = top_ring + i;
@@ -213,7 +213,7 @@ void cylinder_into(MeshData& out, float radius, float height, std::uint32_t slic
         write_ring(out, j * (s + 1), y, radius, 1.0f, 0.0f, static_cast<float>(t), ring, s);
     }
     std::uint32_t* idx =
-        detail::grid_indices(out.indices.data(), 0, s, stacks, detail::Diagonal::falling);
+        detail::grid_indices(out.indices.data(), 0, s, stacks, detail::Diagonal::Falling);
     const std::uint32_t caps = (stacks + 1) * (s + 1);
     idx = write_cap(out, caps, 0.0f, radius, false, ring, s, idx);
     write_cap(out, caps + s + 1, height, radius, true, ring, s, idx);
@@ -245,7 +245,7 @@ void torus_into(MeshData& out, float inner_radius, float outer_radius, std::uint
         write_ring(out, j * (s + 1), a * sp, centre + a * cp, cp, sp,
                    static_cast<float>(j) / static_cast<float>(stacks), around, s);
     }
-    detail::grid_indices(out.indices.data(), 0, s, stacks, detail::Diagonal::falling);
+    detail::grid_indices(out.indices.data(), 0, s, stacks, detail::Diagonal::Falling);
 }
 
 MeshData sphere(float radius, std::uint32_t slices, std::uint32_t stacks, Tangents tangents) {

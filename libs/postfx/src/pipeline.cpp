@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include <orrery/postfx/detail/passes.hpp>
 #include <orrery/postfx/formulas.hpp>
 #include <orrery/render/shader.hpp>
 
@@ -44,7 +47,12 @@ Result<Program> fullscreen_program(std::string_view fragment,
 
 Result<RenderTarget> color_target(int width, int height, std::string label,
                                   std::vector<ColorFormat> colors = {ColorFormat::Rgba16F}) {
-    return RenderTarget::create({width, height, std::move(colors), false, true, std::move(label)});
+    return RenderTarget::create({.width = width,
+                                 .height = height,
+                                 .colors = std::move(colors),
+                                 .depth = false,
+                                 .linear_filter = true,
+                                 .label = std::move(label)});
 }
 
 void draw_fullscreen(unsigned vao) {
@@ -69,16 +77,13 @@ int chain_level_count(int width, int height, int requested) {
     return levels;
 }
 
-std::string size_text(int width, int height) {
-    return std::to_string(width) + "x" + std::to_string(height);
-}
-
 } // namespace
 
 struct Pipeline::Impl {
+    // The size of the scene targets seen last: the bloom targets below are made for it.
     int width = 0;
     int height = 0;
-    RenderTarget hdr;
+    Settings settings;
 
     Program copy;
     Program copy_mrt;
@@ -100,6 +105,8 @@ struct Pipeline::Impl {
     std::optional<RenderTarget> mrt;  // full size, two attachments (Pass::Copy measurement)
     std::vector<RenderTarget> chain;  // level i: (w >> (i+1)) x (h >> (i+1))
 
+    // Drops the bloom targets when the scene size changes (they are remade at first use).
+    void ensure_size(int scene_width, int scene_height);
     Status ensure_pingpong();
     Status ensure_chain(int levels);
     // Runs the bloom stage reading `scene`; returns the bloom texture (0 when off) and the
@@ -118,7 +125,7 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 Pipeline::~Pipeline() = default;
 
-Result<Pipeline> Pipeline::create(int width, int height) {
+Result<Pipeline> Pipeline::create() {
     auto impl = std::make_unique<Impl>();
     struct Spec {
         Program* program;
@@ -147,50 +154,34 @@ Result<Pipeline> Pipeline::create(int width, int height) {
         *spec.program = std::move(program).value();
     }
     impl->vao = render::GlVertexArray::create("postfx full-screen triangle");
-    Pipeline pipeline(std::move(impl));
-    Status sized = pipeline.resize(width, height);
-    if (!sized) {
-        return sized.error();
-    }
-    return pipeline;
+    return Pipeline(std::move(impl));
 }
 
-Status Pipeline::resize(int width, int height) {
-    if (width < 1 || height < 1) {
-        throw PreconditionError("postfx::Pipeline::resize(): expected a size >= 1x1, got " +
-                                size_text(width, height));
+void Pipeline::Impl::ensure_size(int scene_width, int scene_height) {
+    if (scene_width == width && scene_height == height) {
+        return;
     }
-    Impl& p = *impl_;
-    if (width == p.width && height == p.height) {
-        return Ok{};
-    }
-    Result<RenderTarget> hdr =
-        RenderTarget::create({width, height, {ColorFormat::Rgba16F}, true, true, "postfx hdr"});
-    if (!hdr) {
-        return hdr.error();
-    }
-    p.hdr = std::move(hdr).value();
-    p.width = width;
-    p.height = height;
-    p.ping.reset();
-    p.pong.reset();
-    p.mrt.reset();
-    p.chain.clear();
-    return Ok{};
+    width = scene_width;
+    height = scene_height;
+    ping.reset();
+    pong.reset();
+    mrt.reset();
+    chain.clear();
 }
 
-int Pipeline::width() const noexcept {
-    return impl_->width;
-}
-int Pipeline::height() const noexcept {
-    return impl_->height;
-}
-const RenderTarget& Pipeline::hdr_target() const noexcept {
-    return impl_->hdr;
+void Pipeline::set_settings(const Settings& settings) {
+    if (Status valid = validate(settings); !valid) {
+        throw PreconditionError("postfx::Pipeline::set_settings(): " + valid.error().message);
+    }
+    impl_->settings = settings;
 }
 
-int Pipeline::chain_levels(int requested) const noexcept {
-    return chain_level_count(impl_->width, impl_->height, requested);
+const Settings& Pipeline::settings() const noexcept {
+    return impl_->settings;
+}
+
+int chain_levels(int width, int height, int requested) noexcept {
+    return chain_level_count(width, height, requested);
 }
 
 Status Pipeline::Impl::ensure_pingpong() {
@@ -210,7 +201,7 @@ Status Pipeline::Impl::ensure_chain(int levels) {
     while (static_cast<int>(chain.size()) < levels) {
         const int shift = static_cast<int>(chain.size()) + 1;
         Result<RenderTarget> target =
-            color_target(width >> shift, height >> shift, "postfx chain " + std::to_string(shift));
+            color_target(width >> shift, height >> shift, fmt::format("postfx chain {}", shift));
         if (!target) {
             return target.error();
         }
@@ -234,13 +225,13 @@ void Pipeline::Impl::blur_pass(const Settings& s, const RenderTarget& source,
     if (linear) {
         const LinearTaps taps = linear_taps();
         for (std::size_t i = 0; i < taps.weights.size(); ++i) {
-            program.set("u_Weights[" + std::to_string(i) + "]", taps.weights[i]);
-            program.set("u_Offsets[" + std::to_string(i) + "]", taps.offsets[i]);
+            program.set(fmt::format("u_Weights[{}]", i), taps.weights[i]);
+            program.set(fmt::format("u_Offsets[{}]", i), taps.offsets[i]);
         }
     } else {
         for (std::size_t i = 0; i < gaussian_weights.size(); ++i) {
-            program.set("u_Weights[" + std::to_string(i) + "]", gaussian_weights[i]);
-            program.set("u_Offsets[" + std::to_string(i) + "]", static_cast<float>(i));
+            program.set(fmt::format("u_Weights[{}]", i), gaussian_weights[i]);
+            program.set(fmt::format("u_Offsets[{}]", i), static_cast<float>(i));
         }
     }
     draw_fullscreen(vao.id());
@@ -323,20 +314,20 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
     return std::pair<const RenderTarget*, int>{&chain[0], levels};
 }
 
-Status Pipeline::apply(const Settings& settings, unsigned destination) {
-    return apply(settings, impl_->hdr, destination);
+Status Pipeline::apply(const Settings& settings, const RenderTarget& scene, unsigned destination) {
+    set_settings(settings);
+    return resolve(scene, destination, scene.width(), scene.height());
 }
 
-Status Pipeline::apply(const Settings& s, const RenderTarget& scene, unsigned destination) {
-    if (Status valid = validate(s); !valid) {
-        throw PreconditionError("postfx::Pipeline::apply(): " + valid.error().message);
+Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int width, int height) {
+    if (width != scene.width() || height != scene.height()) {
+        throw PreconditionError(
+            fmt::format("postfx::Pipeline::resolve(): scene is {}x{}, destination {}x{}",
+                        scene.width(), scene.height(), width, height));
     }
     Impl& p = *impl_;
-    if (scene.width() != p.width || scene.height() != p.height) {
-        throw PreconditionError("postfx::Pipeline::apply(): scene is " +
-                                size_text(scene.width(), scene.height()) + ", pipeline " +
-                                size_text(p.width, p.height));
-    }
+    const Settings& s = p.settings;
+    p.ensure_size(width, height);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -370,25 +361,28 @@ Status Pipeline::apply(const Settings& s, const RenderTarget& scene, unsigned de
     return Ok{};
 }
 
-void Pipeline::run_pass(Pass pass, const Settings& s) {
-    Impl& p = *impl_;
+namespace detail {
+
+void run_pass(Pipeline& pipeline, Pass pass, const Settings& s, const RenderTarget& scene) {
+    Pipeline::Impl& p = *PipelineAccess::impl(pipeline);
+    p.ensure_size(scene.width(), scene.height());
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     auto check = [](const Status& status) {
         if (!status) {
-            throw PreconditionError("postfx::Pipeline::run_pass(): " + status.error().describe());
+            throw PreconditionError("postfx::detail::run_pass(): " + status.error().describe());
         }
     };
     check(p.ensure_pingpong());
     switch (pass) {
     case Pass::Copy:
         bind_target(*p.ping);
-        glBindTextureUnit(0, p.hdr.color_texture());
+        glBindTextureUnit(0, scene.color_texture());
         p.copy.use();
         draw_fullscreen(p.vao.id());
         break;
     case Pass::BrightPass:
-        p.bright_pass(s, p.hdr);
+        p.bright_pass(s, scene);
         break;
     case Pass::CopyWithBright: {
         if (!p.mrt) {
@@ -398,7 +392,7 @@ void Pipeline::run_pass(Pass pass, const Settings& s) {
             p.mrt = std::move(target).value();
         }
         bind_target(*p.mrt);
-        glBindTextureUnit(0, p.hdr.color_texture());
+        glBindTextureUnit(0, scene.color_texture());
         p.copy_mrt.use();
         p.copy_mrt.set("u_Threshold", s.threshold);
         draw_fullscreen(p.vao.id());
@@ -409,7 +403,7 @@ void Pipeline::run_pass(Pass pass, const Settings& s) {
         Settings one = s;
         one.linear_taps = pass == Pass::Blur5;
         one.tap_offset = 1.0f;
-        p.blur_pass(one, p.hdr, *p.ping, true);
+        p.blur_pass(one, scene, *p.ping, true);
         break;
     }
     case Pass::FirstDownsample:
@@ -419,7 +413,7 @@ void Pipeline::run_pass(Pass pass, const Settings& s) {
     case Pass::FirstDownsamplePrefilter:
         check(p.ensure_chain(1));
         bind_target(p.chain[0]);
-        glBindTextureUnit(0, p.hdr.color_texture());
+        glBindTextureUnit(0, scene.color_texture());
         p.down_prefilter_karis.use();
         p.down_prefilter_karis.set("u_InvSource", inverse_size(p.width, p.height));
         p.down_prefilter_karis.set("u_Threshold", s.threshold);
@@ -429,5 +423,7 @@ void Pipeline::run_pass(Pass pass, const Settings& s) {
     }
     glBindVertexArray(0);
 }
+
+} // namespace detail
 
 } // namespace orrery::postfx

@@ -1,5 +1,7 @@
 #include <orrery/postfx/settings.hpp>
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -16,8 +18,7 @@ std::string number(double value) {
 }
 
 Error range_error(std::string_view flag, std::string_view expected, double got) {
-    return Error{
-        "", 0, std::string(flag) + ": expected " + std::string(expected) + ", got " + number(got)};
+    return Error{"", 0, fmt::format("{}: expected {}, got {}", flag, expected, number(got))};
 }
 
 } // namespace

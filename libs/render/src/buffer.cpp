@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <fmt/format.h>
+
 #include <string>
 
 #include <orrery/geometry/result.hpp>
@@ -57,9 +59,9 @@ void TextureBuffer::update(std::span<const glm::vec4> texels) {
         GLint max_texels = 0;
         glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
         if (texels.size() > static_cast<std::size_t>(max_texels)) {
-            throw PreconditionError(
-                "render::TextureBuffer::update(): " + std::to_string(texels.size()) +
-                " texels exceed " + "GL_MAX_TEXTURE_BUFFER_SIZE = " + std::to_string(max_texels));
+            throw PreconditionError(fmt::format("render::TextureBuffer::update(): {} texels exceed "
+                                                "GL_MAX_TEXTURE_BUFFER_SIZE = {}",
+                                                texels.size(), max_texels));
         }
         std::size_t capacity = capacity_ == 0 ? 1024 : capacity_;
         while (capacity < bytes) {

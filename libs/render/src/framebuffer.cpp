@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,7 +34,7 @@ std::string status_name(GLenum status) {
     case GL_FRAMEBUFFER_UNSUPPORTED:
         return "GL_FRAMEBUFFER_UNSUPPORTED";
     default:
-        return "status " + std::to_string(status);
+        return fmt::format("status {}", status);
     }
 }
 
@@ -42,14 +44,14 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
     if (desc.width < 1 || desc.height < 1 || desc.width > max_size || desc.height > max_size) {
-        throw PreconditionError("render::RenderTarget::create(): expected a size in [1, " +
-                                std::to_string(max_size) + "], got " + std::to_string(desc.width) +
-                                "x" + std::to_string(desc.height));
+        throw PreconditionError(
+            fmt::format("render::RenderTarget::create(): expected a size in [1, {}], got {}x{}",
+                        max_size, desc.width, desc.height));
     }
     if (desc.colors.empty() || desc.colors.size() > 8) {
-        throw PreconditionError(
-            "render::RenderTarget::create(): expected 1 to 8 colour attachments, got " +
-            std::to_string(desc.colors.size()));
+        throw PreconditionError(fmt::format(
+            "render::RenderTarget::create(): expected 1 to 8 colour attachments, got {}",
+            desc.colors.size()));
     }
     RenderTarget target;
     target.width_ = desc.width;
@@ -59,7 +61,7 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
     std::vector<GLenum> draw_buffers;
     for (std::size_t i = 0; i < desc.colors.size(); ++i) {
         GlTexture texture =
-            GlTexture::create(desc.label + " colour " + std::to_string(i), GL_TEXTURE_2D);
+            GlTexture::create(fmt::format("{} colour {}", desc.label, i), GL_TEXTURE_2D);
         glTextureStorage2D(texture.id(), 1, internal_format(desc.colors[i]), desc.width,
                            desc.height);
         const GLint filter = desc.linear_filter ? GL_LINEAR : GL_NEAREST;
@@ -83,23 +85,24 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
     }
     const GLenum status = glCheckNamedFramebufferStatus(target.framebuffer_.id(), GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-        return Error{"", 0, desc.label + ": framebuffer incomplete (" + status_name(status) + ")"};
+        return Error{
+            "", 0, fmt::format("{}: framebuffer incomplete ({})", desc.label, status_name(status))};
     }
     return target;
 }
 
 unsigned RenderTarget::color_texture(std::size_t index) const {
     if (index >= colors_.size()) {
-        throw PreconditionError("render::RenderTarget::color_texture(): index " +
-                                std::to_string(index) + " >= " + std::to_string(colors_.size()));
+        throw PreconditionError(fmt::format("render::RenderTarget::color_texture(): index {} >= {}",
+                                            index, colors_.size()));
     }
     return colors_[index].id();
 }
 
 ColorFormat RenderTarget::color_format(std::size_t index) const {
     if (index >= formats_.size()) {
-        throw PreconditionError("render::RenderTarget::color_format(): index " +
-                                std::to_string(index) + " >= " + std::to_string(formats_.size()));
+        throw PreconditionError(fmt::format("render::RenderTarget::color_format(): index {} >= {}",
+                                            index, formats_.size()));
     }
     return formats_[index];
 }

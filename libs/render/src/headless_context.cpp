@@ -6,6 +6,10 @@
 #include <GL/osmesa.h>
 
 #include <string>
+
+#include <fmt/format.h>
+
+#include <orrery/render/debug_output.hpp>
 #include <vector>
 
 namespace orrery::render {
@@ -45,9 +49,9 @@ HeadlessContext::~HeadlessContext() = default;
 
 Result<HeadlessContext> HeadlessContext::create(int width, int height) {
     if (width < 1 || height < 1 || width > 16384 || height > 16384) {
-        throw PreconditionError(
-            "render::HeadlessContext::create(): expected a size in [1, 16384], got " +
-            std::to_string(width) + "x" + std::to_string(height));
+        throw PreconditionError(fmt::format(
+            "render::HeadlessContext::create(): expected a size in [1, 16384], got {}x{}", width,
+            height));
     }
     auto impl = std::make_unique<Impl>();
     // Newest first: OSMesa returns a context of at least the requested version or nothing.
@@ -82,8 +86,7 @@ Result<HeadlessContext> HeadlessContext::create(int width, int height) {
     if (OSMesaMakeCurrent(impl->context, impl->buffer.data(), GL_UNSIGNED_BYTE, width, height) ==
         GL_FALSE) {
         return Error{"", 0,
-                     "OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
-                         std::to_string(height) + " buffer"};
+                     fmt::format("OSMesaMakeCurrent failed for a {}x{} buffer", width, height)};
     }
     const int loaded = gladLoadGL(osmesa_load);
     if (loaded == 0) {
@@ -91,6 +94,9 @@ Result<HeadlessContext> HeadlessContext::create(int width, int height) {
                      "glad could not load the OpenGL functions through OSMesaGetProcAddress"};
     }
     impl->version = GLAD_VERSION_MAJOR(loaded) * 10 + GLAD_VERSION_MINOR(loaded);
+    if (gl_debug_default() && GLAD_GL_VERSION_4_3 != 0) {
+        enable_gl_debug_output();
+    }
     // OSMesa's buffer is bottom-up like GL's; keep y pointing up so readback is uniform.
     OSMesaPixelStore(OSMESA_Y_UP, 1);
     glViewport(0, 0, width, height);

@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <fmt/format.h>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -10,12 +12,12 @@ namespace orrery::render {
 
 GpuMesh upload_mesh(const geometry::MeshData& mesh, std::string_view label) {
     if (const Status valid = geometry::validate(mesh); !valid) {
-        throw PreconditionError("render::upload_mesh(): invalid mesh '" + std::string(label) +
-                                "': " + valid.error().describe());
+        throw PreconditionError(fmt::format("render::upload_mesh(): invalid mesh '{}': {}", label,
+                                            valid.error().describe()));
     }
     if (mesh.vertex_count() >= 0xFFFFFFFFu) {
-        throw PreconditionError("render::upload_mesh(): too many vertices (" +
-                                std::to_string(mesh.vertex_count()) + ")");
+        throw PreconditionError(
+            fmt::format("render::upload_mesh(): too many vertices ({})", mesh.vertex_count()));
     }
     std::vector<GpuVertex> vertices(mesh.vertex_count());
     for (std::size_t i = 0; i < vertices.size(); ++i) {

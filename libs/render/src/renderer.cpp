@@ -10,7 +10,8 @@
 #include <cmath>
 #include <numeric>
 #include <string>
-#include <unordered_map>
+
+#include <fmt/format.h>
 
 #include <orrery/render/buffer.hpp>
 #include <orrery/render/mesh.hpp>
@@ -67,7 +68,7 @@ glm::vec4 rgb(glm::vec3 c, float w = 0.0f) {
 }
 
 std::string define_max_lights() {
-    return "MAX_LIGHTS " + std::to_string(max_lights_per_kind);
+    return fmt::format("MAX_LIGHTS {}", max_lights_per_kind);
 }
 
 } // namespace
@@ -77,7 +78,6 @@ struct Renderer::Impl {
     std::vector<GpuMesh> meshes;
 
     std::vector<Image> textures; // resized to options.texture_size, kept to rebuild the array
-    std::unordered_map<std::string, int> texture_by_path;
     TextureArray texture_array;
     bool textures_dirty = true;
 
@@ -93,6 +93,16 @@ struct Renderer::Impl {
     std::vector<LineVertex> line_data;
     LightBlock light_block{};
     RenderStats stats;
+
+    [[nodiscard]] Status validate(const FrameInput& frame) const;
+    void pack_objects(const FrameInput& frame);
+    void pack_lights(const FrameInput& frame);
+    void begin_target(const FrameInput& frame, const RenderTarget& target) const;
+    template <class DrawRun>
+    void for_each_run(const FrameInput& frame, DrawRun&& draw_run) const;
+    void draw_meshes(const FrameInput& frame, const ViewOptions& view);
+    void draw_normals(const FrameInput& frame, const ViewOptions& view);
+    void draw_lines(const FrameInput& frame, const ViewOptions& view);
 
     void rebuild_texture_array() {
         const int size = options.texture_size;
@@ -117,9 +127,9 @@ Renderer::~Renderer() = default;
 
 Result<Renderer> Renderer::create(const RendererOptions& options) {
     if (options.texture_size < 1 || (options.texture_size & (options.texture_size - 1)) != 0) {
-        throw PreconditionError("render::Renderer::create(): expected a power-of-two "
-                                "texture_size, got " +
-                                std::to_string(options.texture_size));
+        throw PreconditionError(
+            fmt::format("render::Renderer::create(): expected a power-of-two texture_size, got {}",
+                        options.texture_size));
     }
     auto impl = std::make_unique<Impl>();
     impl->options = options;
@@ -178,26 +188,17 @@ std::size_t Renderer::mesh_count() const noexcept {
     return impl_->meshes.size();
 }
 
-Result<int> Renderer::add_texture(const std::filesystem::path& path) {
-    std::error_code ec;
-    std::filesystem::path key = std::filesystem::weakly_canonical(path, ec);
-    if (ec) {
-        key = path;
-    }
-    const auto found = impl_->texture_by_path.find(key.string());
-    if (found != impl_->texture_by_path.end()) {
-        return found->second;
-    }
-    Result<Image> image = decode_texture_file(path);
-    if (!image) {
-        return image.error();
-    }
-    const int layer = add_texture(*image, path.filename().string());
-    impl_->texture_by_path.emplace(key.string(), layer);
-    return layer;
-}
-
 int Renderer::add_texture(const Image& image, std::string_view /*label*/) {
+    if (image.width < 1 || image.height < 1 || image.width > max_texture_size ||
+        image.height > max_texture_size) {
+        throw PreconditionError(fmt::format("render::Renderer::add_texture(): expected an image of "
+                                            "1 to {} pixels a side, got {}x{}",
+                                            max_texture_size, image.width, image.height));
+    }
+    if (impl_->textures.size() >= static_cast<std::size_t>(max_texture_layers)) {
+        throw PreconditionError(fmt::format(
+            "render::Renderer::add_texture(): expected at most {} textures", max_texture_layers));
+    }
     const int size = impl_->options.texture_size;
     impl_->textures.push_back(resize_srgb(image, size, size));
     impl_->textures_dirty = true;
@@ -212,13 +213,13 @@ const RenderStats& Renderer::stats() const noexcept {
     return impl_->stats;
 }
 
-Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
-                        const RenderTarget& target) {
-    Impl& r = *impl_;
+// The steps of one frame, in the order render() runs them.
+
+Status Renderer::Impl::validate(const FrameInput& frame) const {
     const auto too_many = [](std::string_view kind, std::size_t n) {
-        return Error{"", 0,
-                     std::to_string(n) + " " + std::string(kind) + " lights exceed the limit of " +
-                         std::to_string(max_lights_per_kind)};
+        return Error{
+            "", 0,
+            fmt::format("{} {} lights exceed the limit of {}", n, kind, max_lights_per_kind)};
     };
     if (frame.point_lights.size() > max_lights_per_kind) {
         return too_many("point", frame.point_lights.size());
@@ -231,48 +232,45 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     }
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
         const DrawItem& draw = frame.draws[i];
-        if (draw.mesh >= r.meshes.size()) {
+        if (draw.mesh >= meshes.size()) {
             return Error{"", 0,
-                         "draw " + std::to_string(i) + " names mesh " + std::to_string(draw.mesh) +
-                             " but " + std::to_string(r.meshes.size()) + " are loaded"};
+                         fmt::format("draw {} names mesh {} but {} are loaded", i, draw.mesh,
+                                     meshes.size())};
         }
         if (draw.material.texture_layer < -1 ||
-            draw.material.texture_layer >= static_cast<int>(r.textures.size())) {
+            draw.material.texture_layer >= static_cast<int>(textures.size())) {
             return Error{"", 0,
-                         "draw " + std::to_string(i) + " names texture layer " +
-                             std::to_string(draw.material.texture_layer) + " but " +
-                             std::to_string(r.textures.size()) + " are loaded"};
+                         fmt::format("draw {} names texture layer {} but {} are loaded", i,
+                                     draw.material.texture_layer, textures.size())};
         }
     }
     for (const SpotLight& spot : frame.spot_lights) {
         if (!(spot.inner_cutoff >= 0.0f && spot.inner_cutoff <= spot.outer_cutoff &&
               spot.outer_cutoff <= 90.0f)) {
-            throw PreconditionError("render::Renderer::render(): expected 0 <= inner_cutoff <= "
-                                    "outer_cutoff <= 90, got " +
-                                    std::to_string(spot.inner_cutoff) + " and " +
-                                    std::to_string(spot.outer_cutoff));
+            throw PreconditionError(
+                fmt::format("render::Renderer::render(): expected 0 <= inner_cutoff <= "
+                            "outer_cutoff <= 90, got {} and {}",
+                            spot.inner_cutoff, spot.outer_cutoff));
         }
     }
-    if (r.textures_dirty) {
-        r.rebuild_texture_array();
-    }
+    return Ok{};
+}
 
+void Renderer::Impl::pack_objects(const FrameInput& frame) {
     const glm::mat4& view_matrix = frame.camera.view;
-    const glm::mat3 view3(view_matrix);
-
     // Objects sorted by mesh (stable: equal meshes keep submission order), so each mesh is one
     // contiguous run of per-object texels: one instanced draw per run.
     const std::size_t count = frame.draws.size();
-    r.order.resize(count);
-    std::iota(r.order.begin(), r.order.end(), 0u);
-    std::stable_sort(r.order.begin(), r.order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    order.resize(count);
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
         return frame.draws[a].mesh < frame.draws[b].mesh;
     });
-    r.transform_data.resize(count * transform_texels);
-    r.material_data.resize(count * material_texels);
+    transform_data.resize(count * transform_texels);
+    material_data.resize(count * material_texels);
     for (std::size_t slot = 0; slot < count; ++slot) {
-        const DrawItem& draw = frame.draws[r.order[slot]];
-        glm::vec4* t = &r.transform_data[slot * transform_texels];
+        const DrawItem& draw = frame.draws[order[slot]];
+        glm::vec4* t = &transform_data[slot * transform_texels];
         for (int c = 0; c < 4; ++c) {
             t[c] = draw.world[c];
         }
@@ -281,19 +279,23 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
             t[4 + c] = glm::vec4(normal_matrix[c], 0.0f);
         }
         const Material& m = draw.material;
-        glm::vec4* mt = &r.material_data[slot * material_texels];
+        glm::vec4* mt = &material_data[slot * material_texels];
         mt[0] = rgb(m.diffuse, m.shininess);
         mt[1] = rgb(m.ambient, static_cast<float>(m.texture_layer));
         mt[2] = rgb(m.specular);
         mt[3] = rgb(m.emissive);
     }
     if (count > 0) {
-        r.transforms.update(r.transform_data);
-        r.materials.update(r.material_data);
+        transforms.update(transform_data);
+        materials.update(material_data);
     }
+}
 
-    // Lights to view space once per frame.
-    LightBlock& lb = r.light_block;
+void Renderer::Impl::pack_lights(const FrameInput& frame) {
+    // Lights go to view space once per frame, not once per fragment.
+    const glm::mat4& view_matrix = frame.camera.view;
+    const glm::mat3 view3(view_matrix);
+    LightBlock& lb = light_block;
     lb.counts = glm::ivec4(static_cast<int>(frame.point_lights.size()),
                            static_cast<int>(frame.directional_lights.size()),
                            static_cast<int>(frame.spot_lights.size()), 0);
@@ -327,8 +329,10 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
                        attenuation(l.attenuation),
                        glm::vec4(inner, outer, 0.0f, 0.0f)};
     }
-    r.lights.write(std::as_bytes(std::span(&lb, 1)));
+    lights.write(std::as_bytes(std::span(&lb, 1)));
+}
 
+void Renderer::Impl::begin_target(const FrameInput& frame, const RenderTarget& target) const {
     target.bind();
     target.clear(frame.clear_color);
     glEnable(GL_DEPTH_TEST);
@@ -338,14 +342,29 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     glDisable(GL_BLEND);
+}
 
-    r.stats = RenderStats{};
-    r.stats.objects = count;
+template <class DrawRun>
+void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) const {
+    const std::size_t count = frame.draws.size();
+    std::size_t begin = 0;
+    while (begin < count) {
+        const MeshId mesh = frame.draws[order[begin]].mesh;
+        std::size_t end = begin + 1;
+        while (end < count && frame.draws[order[end]].mesh == mesh) {
+            ++end;
+        }
+        draw_run(meshes[mesh], begin, end);
+        begin = end;
+    }
+}
+
+void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
     const Program& program =
-        view.wireframe ? (explode ? r.unlit_explode : r.unlit) : (explode ? r.lit_explode : r.lit);
+        view.wireframe ? (explode ? unlit_explode : unlit) : (explode ? lit_explode : lit);
     program.use();
-    program.set("u_View", view_matrix);
+    program.set("u_View", frame.camera.view);
     program.set("u_Projection", frame.camera.projection);
     if (explode) {
         program.set("u_Explode", view.explode);
@@ -354,151 +373,112 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         program.set("u_UnlitColor", view.wireframe_color);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
-    r.transforms.bind(unit_transforms);
-    r.materials.bind(unit_materials);
-    r.texture_array.bind(unit_textures);
-    r.lights.bind_uniform(binding_lights);
+    transforms.bind(unit_transforms);
+    materials.bind(unit_materials);
+    texture_array.bind(unit_textures);
+    lights.bind_uniform(binding_lights);
     const int base_location = program.uniform_location("u_ObjectBase");
-
-    // Runs of equal meshes in the sorted order.
-    const auto for_each_run = [&](auto&& draw_run) {
-        std::size_t begin = 0;
-        while (begin < count) {
-            const MeshId mesh = frame.draws[r.order[begin]].mesh;
-            std::size_t end = begin + 1;
-            while (end < count && frame.draws[r.order[end]].mesh == mesh) {
-                ++end;
-            }
-            draw_run(r.meshes[mesh], begin, end);
-            begin = end;
-        }
-    };
-    for_each_run([&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
+    for_each_run(frame, [&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
         glBindVertexArray(mesh.vertex_array());
         const auto indices = static_cast<GLsizei>(mesh.index_count());
-        r.stats.triangles += (end - begin) * mesh.index_count() / 3;
+        stats.triangles += (end - begin) * mesh.index_count() / 3;
         if (view.instancing) {
             glProgramUniform1i(program.id(), base_location, static_cast<GLint>(begin));
             glDrawElementsInstanced(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr,
                                     static_cast<GLsizei>(end - begin));
-            ++r.stats.mesh_draw_calls;
+            ++stats.mesh_draw_calls;
         } else {
             for (std::size_t i = begin; i < end; ++i) {
                 glProgramUniform1i(program.id(), base_location, static_cast<GLint>(i));
                 glDrawElements(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr);
-                ++r.stats.mesh_draw_calls;
+                ++stats.mesh_draw_calls;
             }
         }
     });
     if (view.wireframe) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
+}
 
-    if (view.normals && count > 0) {
-        const Program& np = r.normals;
-        np.use();
-        np.set("u_View", view_matrix);
-        np.set("u_Projection", frame.camera.projection);
-        np.set("u_Length", view.normal_length);
-        np.set("u_Color", view.normal_color);
-        const int normals_base = np.uniform_location("u_ObjectBase");
-        for_each_run([&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
-            glBindVertexArray(mesh.vertex_array());
-            glProgramUniform1i(np.id(), normals_base, static_cast<GLint>(begin));
-            glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertex_count()),
-                                  static_cast<GLsizei>(end - begin));
-        });
+void Renderer::Impl::draw_normals(const FrameInput& frame, const ViewOptions& view) {
+    if (!view.normals || frame.draws.empty()) {
+        return;
     }
+    const Program& np = normals;
+    np.use();
+    np.set("u_View", frame.camera.view);
+    np.set("u_Projection", frame.camera.projection);
+    np.set("u_Length", view.normal_length);
+    np.set("u_Color", view.normal_color);
+    const int normals_base = np.uniform_location("u_ObjectBase");
+    for_each_run(frame, [&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
+        glBindVertexArray(mesh.vertex_array());
+        glProgramUniform1i(np.id(), normals_base, static_cast<GLint>(begin));
+        glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertex_count()),
+                              static_cast<GLsizei>(end - begin));
+    });
+}
 
+void Renderer::Impl::draw_lines(const FrameInput& frame, const ViewOptions& view) {
     // Axes and paths: one vertex buffer, unlit, depth-tested.
-    r.line_data.clear();
+    line_data.clear();
     if (view.axes) {
         const float a = view.axis_length;
         const glm::vec3 red{1, 0, 0}, green{0, 1, 0}, blue{0, 0, 1};
-        r.line_data.insert(r.line_data.end(), {{{-a, 0, 0}, red},
-                                               {{a, 0, 0}, red},
-                                               {{0, -a, 0}, green},
-                                               {{0, a, 0}, green},
-                                               {{0, 0, -a}, blue},
-                                               {{0, 0, a}, blue}});
+        line_data.insert(line_data.end(), {{{-a, 0, 0}, red},
+                                           {{a, 0, 0}, red},
+                                           {{0, -a, 0}, green},
+                                           {{0, a, 0}, green},
+                                           {{0, 0, -a}, blue},
+                                           {{0, 0, a}, blue}});
     }
-    const std::size_t axes_vertices = r.line_data.size();
+    const std::size_t axes_vertices = line_data.size();
     if (view.paths) {
         for (const Path& path : frame.paths) {
             for (const glm::vec3& p : path.points) {
-                r.line_data.push_back({p, path.color});
+                line_data.push_back({p, path.color});
             }
         }
     }
-    if (!r.line_data.empty()) {
-        r.line_vertices.write(std::as_bytes(std::span(r.line_data)));
-        glVertexArrayVertexBuffer(r.line_vao.id(), 0, r.line_vertices.id(), 0, sizeof(LineVertex));
-        glBindVertexArray(r.line_vao.id());
-        r.lines.use();
-        r.lines.set("u_ViewProjection", frame.camera.projection * view_matrix);
-        if (axes_vertices > 0) {
-            glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(axes_vertices));
-        }
-        GLint first = static_cast<GLint>(axes_vertices);
-        if (view.paths) {
-            for (const Path& path : frame.paths) {
-                const auto n = static_cast<GLsizei>(path.points.size());
-                if (n >= 2) {
-                    glDrawArrays(path.closed ? GL_LINE_LOOP : GL_LINE_STRIP, first, n);
-                }
-                first += n;
+    if (line_data.empty()) {
+        return;
+    }
+    line_vertices.write(std::as_bytes(std::span(line_data)));
+    glVertexArrayVertexBuffer(line_vao.id(), 0, line_vertices.id(), 0, sizeof(LineVertex));
+    glBindVertexArray(line_vao.id());
+    lines.use();
+    lines.set("u_ViewProjection", frame.camera.projection * frame.camera.view);
+    if (axes_vertices > 0) {
+        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(axes_vertices));
+    }
+    GLint first = static_cast<GLint>(axes_vertices);
+    if (view.paths) {
+        for (const Path& path : frame.paths) {
+            const auto n = static_cast<GLsizei>(path.points.size());
+            if (n >= 2) {
+                glDrawArrays(path.closed ? GL_LINE_LOOP : GL_LINE_STRIP, first, n);
             }
+            first += n;
         }
     }
-    glBindVertexArray(0);
-    return Ok{};
 }
 
-// ---- SrgbResolve ----
-
-struct SrgbResolve::Impl {
-    Program program;
-    GlVertexArray empty_vao;
-    float gamma = 0.0f;
-};
-
-SrgbResolve::SrgbResolve(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-SrgbResolve::SrgbResolve(SrgbResolve&&) noexcept = default;
-SrgbResolve& SrgbResolve::operator=(SrgbResolve&&) noexcept = default;
-SrgbResolve::~SrgbResolve() = default;
-
-Result<SrgbResolve> SrgbResolve::create(float gamma) {
-    auto impl = std::make_unique<Impl>();
-    Result<Program> program =
-        Program::compile(render_shaders(), {"fullscreen.vert", "resolve.frag"}, {}, "resolve");
-    if (!program) {
-        return program.error();
+Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
+                        const RenderTarget& target) {
+    Impl& r = *impl_;
+    if (Status valid = r.validate(frame); !valid) {
+        return valid;
     }
-    impl->program = std::move(program).value();
-    impl->empty_vao = GlVertexArray::create("fullscreen triangle");
-    impl->gamma = gamma;
-    return SrgbResolve(std::move(impl));
-}
-
-Status SrgbResolve::resolve(const RenderTarget& scene, unsigned destination, int width,
-                            int height) {
-    if (width != scene.width() || height != scene.height()) {
-        throw PreconditionError("render::SrgbResolve::resolve(): scene is " +
-                                std::to_string(scene.width()) + "x" +
-                                std::to_string(scene.height()) + ", destination " +
-                                std::to_string(width) + "x" + std::to_string(height));
+    if (r.textures_dirty) {
+        r.rebuild_texture_array();
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, destination);
-    glViewport(0, 0, width, height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glBindTextureUnit(0, scene.color_texture(0));
-    impl_->program.use();
-    impl_->program.set("u_Gamma", impl_->gamma);
-    glBindVertexArray(impl_->empty_vao.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    r.pack_objects(frame);
+    r.pack_lights(frame);
+    r.stats = RenderStats{.objects = frame.draws.size()};
+    r.begin_target(frame, target);
+    r.draw_meshes(frame, view);
+    r.draw_normals(frame, view);
+    r.draw_lines(frame, view);
     glBindVertexArray(0);
     return Ok{};
 }

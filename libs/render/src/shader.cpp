@@ -2,6 +2,8 @@
 
 #include <glad/gl.h>
 
+#include <fmt/format.h>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -143,8 +145,7 @@ std::string detail::rewrite_shader_log(std::string_view log, std::string_view fi
             if (first_line == 0) {
                 first_line = line_number;
             }
-            out += std::string(file) + ":" + std::to_string(line_number) + ": " + prefix +
-                   std::string(rest.substr(pos));
+            out += fmt::format("{}:{}: {}{}", file, line_number, prefix, rest.substr(pos));
         } else {
             out += std::string(line);
         }
@@ -221,8 +222,9 @@ Result<Program> Program::compile(const ShaderLibrary& library,
     for (std::string_view file : files) {
         const ShaderSource* source = library.find(file);
         if (source == nullptr) {
-            throw PreconditionError("render::Program::compile(): no shader '" + std::string(file) +
-                                    "' in library '" + std::string(library.name()) + "'");
+            throw PreconditionError(
+                fmt::format("render::Program::compile(): no shader '{}' in library '{}'", file,
+                            library.name()));
         }
         names.push_back(std::string(library.name()) + "/" + std::string(file));
     }

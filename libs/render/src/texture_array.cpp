@@ -2,7 +2,8 @@
 
 #include <glad/gl.h>
 
-#include <stb_image.h>
+#include <fmt/format.h>
+
 #include <stb_image_resize.h>
 
 #include <algorithm>
@@ -12,27 +13,11 @@
 
 namespace orrery::render {
 
-Result<Image> decode_texture_file(const std::filesystem::path& path) {
-    int width = 0;
-    int height = 0;
-    int channels = 0;
-    stbi_uc* pixels = stbi_load(path.string().c_str(), &width, &height, &channels, 4);
-    if (pixels == nullptr) {
-        const char* reason = stbi_failure_reason();
-        return Error{path.string(), 0,
-                     std::string("cannot decode texture: ") + (reason ? reason : "unknown error")};
-    }
-    Image image(width, height);
-    std::memcpy(image.rgba.data(), pixels, image.rgba.size());
-    stbi_image_free(pixels);
-    return image;
-}
-
 Image resize_srgb(const Image& image, int width, int height) {
     if (width < 1 || height < 1 || image.width < 1 || image.height < 1) {
-        throw PreconditionError("render::resize_srgb(): expected sizes >= 1, got " +
-                                std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                " -> " + std::to_string(width) + "x" + std::to_string(height));
+        throw PreconditionError(
+            fmt::format("render::resize_srgb(): expected sizes >= 1, got {}x{} -> {}x{}",
+                        image.width, image.height, width, height));
     }
     if (image.width == width && image.height == height) {
         return image;
@@ -50,10 +35,9 @@ TextureArray TextureArray::create(int width, int height, int layers, std::string
     glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &max_layers);
     if (width < 1 || height < 1 || width > max_size || height > max_size || layers < 1 ||
         layers > max_layers) {
-        throw PreconditionError("render::TextureArray::create(): expected size in [1, " +
-                                std::to_string(max_size) + "] and layers in [1, " +
-                                std::to_string(max_layers) + "], got " + std::to_string(width) +
-                                "x" + std::to_string(height) + "x" + std::to_string(layers));
+        throw PreconditionError(fmt::format("render::TextureArray::create(): expected size in [1, "
+                                            "{}] and layers in [1, {}], got {}x{}x{}",
+                                            max_size, max_layers, width, height, layers));
     }
     TextureArray array;
     array.width_ = width;
@@ -72,8 +56,8 @@ TextureArray TextureArray::create(int width, int height, int layers, std::string
 
 void TextureArray::upload(int layer, const Image& image) {
     if (layer < 0 || layer >= layers_) {
-        throw PreconditionError("render::TextureArray::upload(): layer " + std::to_string(layer) +
-                                " outside [0, " + std::to_string(layers_) + ")");
+        throw PreconditionError(fmt::format(
+            "render::TextureArray::upload(): layer {} outside [0, {})", layer, layers_));
     }
     const Image sized = resize_srgb(image, width_, height_);
     // GL's first row is the bottom one.

@@ -1,5 +1,8 @@
 #include <orrery/scene/frame.hpp>
 
+#include <cmath>
+#include <string>
+
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 
@@ -10,15 +13,10 @@ namespace orrery::scene {
 namespace {
 
 CameraFrame evaluate_camera(const Scene& scene, float aspect_override) {
-    const Camera& c = scene.camera;
-    CameraFrame out;
-    out.position = c.position;
-    out.view = glm::lookAt(c.position, c.look_at, c.up);
     const float aspect = aspect_override > 0.0F ? aspect_override
                                                 : static_cast<float>(scene.window.width) /
                                                       static_cast<float>(scene.window.height);
-    out.projection = glm::perspective(glm::radians(c.fov_degrees), aspect, c.z_near, c.z_far);
-    return out;
+    return camera_frame(scene.camera, aspect);
 }
 
 void sample_curve(const CurveTranslate& curve, const glm::mat4& base, std::uint32_t samples,
@@ -31,6 +29,18 @@ void sample_curve(const CurveTranslate& curve, const glm::mat4& base, std::uint3
 }
 
 } // namespace
+
+CameraFrame camera_frame(const Camera& pose, float aspect) {
+    if (!(aspect > 0.0F) || !std::isfinite(aspect)) {
+        throw PreconditionError("scene::camera_frame(): expected a finite aspect > 0, got " +
+                                std::to_string(aspect));
+    }
+    return {.pose = pose,
+            .aspect = aspect,
+            .view = glm::lookAt(pose.position, pose.look_at, pose.up),
+            .projection =
+                glm::perspective(glm::radians(pose.fov_degrees), aspect, pose.z_near, pose.z_far)};
+}
 
 void evaluate_into(const Scene& scene, double t, Frame& out, const EvaluateOptions& options) {
     out.time = t;

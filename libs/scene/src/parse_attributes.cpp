@@ -108,23 +108,23 @@ std::optional<float> Parser::number(const XMLElement* e, std::string_view name,
     float value = 0.0F;
     const std::string_view text = a->Value();
     const NumberStatus status = parse_float(text, value);
-    if (status == NumberStatus::ok) {
+    if (status == NumberStatus::Ok) {
         return value;
     }
     const std::string what = "attribute " + quote(a->Name()) + " of " + tag(e->Name());
     switch (status) {
-    case NumberStatus::ok:
+    case NumberStatus::Ok:
         break;
-    case NumberStatus::empty:
+    case NumberStatus::Empty:
         fail(a->GetLineNum(), what + " is empty; expected a number");
         break;
-    case NumberStatus::invalid:
+    case NumberStatus::Invalid:
         fail(a->GetLineNum(), what + " must be a number, got " + quote(text));
         break;
-    case NumberStatus::non_finite:
+    case NumberStatus::NonFinite:
         fail(a->GetLineNum(), what + " must be a finite number, got " + quote(text));
         break;
-    case NumberStatus::out_of_range:
+    case NumberStatus::OutOfRange:
         fail(a->GetLineNum(), what + " is out of range, got " + quote(text));
         break;
     }

@@ -38,11 +38,11 @@ void Parser::parse_light(const XMLElement* e) {
     }
     const std::string_view type_name = trim(type->Value());
     if (iequals(type_name, "point")) {
-        light.type = LightType::point;
+        light.type = LightType::Point;
     } else if (iequals(type_name, "directional")) {
-        light.type = LightType::directional;
+        light.type = LightType::Directional;
     } else if (iequals(type_name, "spot") || iequals(type_name, "spotlight")) {
-        light.type = LightType::spot;
+        light.type = LightType::Spot;
     } else {
         constexpr std::string_view types[] = {"point", "directional", "spot", "spotlight"};
         std::string message = "unknown light type " + quote(type->Value());
@@ -55,8 +55,8 @@ void Parser::parse_light(const XMLElement* e) {
         return;
     }
     bool valid = true;
-    const bool positioned = light.type != LightType::directional;
-    const bool aimed = light.type != LightType::point;
+    const bool positioned = light.type != LightType::Directional;
+    const bool aimed = light.type != LightType::Point;
     // Attributes that belong to another light type get their own message.
     for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
         const std::string n = to_lower(a->Name());
@@ -65,23 +65,23 @@ void Parser::parse_light(const XMLElement* e) {
         const bool spot_only = n == "cutoff" || n == "outercutoff";
         const bool attenuation = n == "constant" || n == "linear" || n == "quadratic";
         if ((pos && !positioned) || (dir && !aimed) ||
-            (spot_only && light.type != LightType::spot) || (attenuation && !positioned)) {
+            (spot_only && light.type != LightType::Spot) || (attenuation && !positioned)) {
             fail(a->GetLineNum(), "attribute " + quote(a->Name()) + " does not apply to a " +
                                       std::string(type_name) + " light");
             valid = false;
         }
     }
     switch (light.type) {
-    case LightType::point:
+    case LightType::Point:
         valid &=
             check_attributes(e, {"type", "posx", "posy", "posz", "constant", "linear", "quadratic",
                                  "dirx", "diry", "dirz", "cutoff", "outerCutoff"});
         break;
-    case LightType::directional:
+    case LightType::Directional:
         valid &= check_attributes(e, {"type", "dirx", "diry", "dirz", "posx", "posy", "posz",
                                       "cutoff", "outerCutoff", "constant", "linear", "quadratic"});
         break;
-    case LightType::spot:
+    case LightType::Spot:
         valid &= check_attributes(e, {"type", "posx", "posy", "posz", "dirx", "diry", "dirz",
                                       "cutoff", "outerCutoff", "constant", "linear", "quadratic"});
         break;
@@ -120,7 +120,7 @@ void Parser::parse_light(const XMLElement* e) {
             valid = false;
         }
     }
-    if (light.type == LightType::spot) {
+    if (light.type == LightType::Spot) {
         auto cutoff = number(e, "cutoff");
         if (cutoff && !(*cutoff > 0.0F && *cutoff <= 90.0F)) {
             const XMLAttribute* a = find(e, "cutoff");

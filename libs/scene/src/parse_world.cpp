@@ -164,7 +164,7 @@ void Parser::parse_window(const XMLElement* e) {
             return;
         }
         int value = 0;
-        if (parse_int(a->Value(), value) != NumberStatus::ok || value < 1 || value > max_size) {
+        if (parse_int(a->Value(), value) != NumberStatus::Ok || value < 1 || value > max_size) {
             fail(a->GetLineNum(), "attribute " + quote(a->Name()) +
                                       " of <window> must be a whole number of pixels in [1, " +
                                       std::to_string(max_size) + "], got " + quote(a->Value()));

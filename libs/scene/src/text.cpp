@@ -52,7 +52,7 @@ std::string_view trim(std::string_view s) noexcept {
 NumberStatus parse_float(std::string_view text, float& out) noexcept {
     text = trim(text);
     if (text.empty()) {
-        return NumberStatus::empty;
+        return NumberStatus::Empty;
     }
     // from_chars rejects a leading '+', which people do write.
     if (text.front() == '+' && text.size() > 1 && text[1] != '-' && text[1] != '+') {
@@ -62,25 +62,25 @@ NumberStatus parse_float(std::string_view text, float& out) noexcept {
     const auto [ptr, ec] =
         std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
     if (ec == std::errc::result_out_of_range) {
-        return NumberStatus::out_of_range;
+        return NumberStatus::OutOfRange;
     }
     if (ec != std::errc() || ptr != text.data() + text.size()) {
-        return NumberStatus::invalid;
+        return NumberStatus::Invalid;
     }
     if (!std::isfinite(value)) {
-        return NumberStatus::non_finite;
+        return NumberStatus::NonFinite;
     }
     if (std::fabs(value) > static_cast<double>(std::numeric_limits<float>::max())) {
-        return NumberStatus::out_of_range;
+        return NumberStatus::OutOfRange;
     }
     out = static_cast<float>(value);
-    return NumberStatus::ok;
+    return NumberStatus::Ok;
 }
 
 NumberStatus parse_int(std::string_view text, int& out) noexcept {
     text = trim(text);
     if (text.empty()) {
-        return NumberStatus::empty;
+        return NumberStatus::Empty;
     }
     if (text.front() == '+' && text.size() > 1 && text[1] != '-' && text[1] != '+') {
         text.remove_prefix(1);
@@ -88,13 +88,13 @@ NumberStatus parse_int(std::string_view text, int& out) noexcept {
     int value = 0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value, 10);
     if (ec == std::errc::result_out_of_range) {
-        return NumberStatus::out_of_range;
+        return NumberStatus::OutOfRange;
     }
     if (ec != std::errc() || ptr != text.data() + text.size()) {
-        return NumberStatus::invalid;
+        return NumberStatus::Invalid;
     }
     out = value;
-    return NumberStatus::ok;
+    return NumberStatus::Ok;
 }
 
 std::optional<bool> parse_bool(std::string_view text) noexcept {

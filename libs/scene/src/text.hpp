@@ -22,7 +22,7 @@ namespace orrery::scene::detail {
     return "<" + std::string(s) + ">";
 }
 
-enum class NumberStatus { ok, empty, invalid, non_finite, out_of_range };
+enum class NumberStatus { Ok, Empty, Invalid, NonFinite, OutOfRange };
 
 /// A decimal number (optional sign, optional exponent, surrounding whitespace allowed) that fits
 /// a finite float. Never depends on the C locale.

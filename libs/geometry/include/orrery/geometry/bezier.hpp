@@ -69,8 +69,8 @@ struct PatchSample {
 /// the side cross(dS/du, dS/dv) faces: outside, for the Utah teapot.
 /// Preconditions: level >= 1, every index < points.size(), the mesh fits 32-bit indices.
 [[nodiscard]] MeshData tessellate(const PatchSet& set, std::uint32_t level,
-                                  Tangents tangents = Tangents::no);
+                                  Tangents tangents = Tangents::No);
 void tessellate_into(MeshData& out, const PatchSet& set, std::uint32_t level,
-                     Tangents tangents = Tangents::no);
+                     Tangents tangents = Tangents::No);
 
 } // namespace orrery::geometry

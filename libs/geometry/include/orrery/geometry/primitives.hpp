@@ -41,14 +41,14 @@ struct MeshSizes {
 };
 
 /// Whether to also generate the optional per-vertex tangents.
-enum class Tangents : bool { no = false, yes = true };
+enum class Tangents : bool { No = false, Yes = true };
 
 /// Square in the XZ plane, centred at the origin, side `length`, facing +Y, split into
 /// `divisions` x `divisions` cells. UV: u = (x + length/2) / length, v = (length/2 - z) / length
 /// (the image is upright seen from above with -Z up the screen).
 /// Vertices: (d+1)^2. Indices: 6 d^2 (2 d^2 triangles). d = divisions >= 1, length > 0.
-[[nodiscard]] MeshData plane(float length, std::uint32_t divisions, Tangents = Tangents::no);
-void plane_into(MeshData& out, float length, std::uint32_t divisions, Tangents = Tangents::no);
+[[nodiscard]] MeshData plane(float length, std::uint32_t divisions, Tangents = Tangents::No);
+void plane_into(MeshData& out, float length, std::uint32_t divisions, Tangents = Tangents::No);
 [[nodiscard]] MeshSizes plane_sizes(std::uint32_t divisions);
 
 /// Axis-aligned cube centred at the origin, side `length`. Each of the 6 faces is its own
@@ -56,8 +56,8 @@ void plane_into(MeshData& out, float length, std::uint32_t divisions, Tangents =
 /// texture, upright: on the four side faces v runs along +Y; on the top face v runs along -Z, on
 /// the bottom face along +Z (as if the side image were folded over the front edge, +Z face).
 /// Vertices: 6 (d+1)^2. Indices: 36 d^2. d = divisions >= 1, length > 0.
-[[nodiscard]] MeshData box(float length, std::uint32_t divisions, Tangents = Tangents::no);
-void box_into(MeshData& out, float length, std::uint32_t divisions, Tangents = Tangents::no);
+[[nodiscard]] MeshData box(float length, std::uint32_t divisions, Tangents = Tangents::No);
+void box_into(MeshData& out, float length, std::uint32_t divisions, Tangents = Tangents::No);
 [[nodiscard]] MeshSizes box_sizes(std::uint32_t divisions);
 
 /// Sphere centred at the origin. Latitude rings j = 0..stacks from the south pole (v = 0) to the
@@ -68,9 +68,9 @@ void box_into(MeshData& out, float length, std::uint32_t divisions, Tangents = T
 /// Vertices: 2 s + (t - 1)(s + 1). Indices: 6 s (t - 1) (2 s (t - 1) triangles).
 /// s = slices >= 3, t = stacks >= 2, radius > 0.
 [[nodiscard]] MeshData sphere(float radius, std::uint32_t slices, std::uint32_t stacks,
-                              Tangents = Tangents::no);
+                              Tangents = Tangents::No);
 void sphere_into(MeshData& out, float radius, std::uint32_t slices, std::uint32_t stacks,
-                 Tangents = Tangents::no);
+                 Tangents = Tangents::No);
 [[nodiscard]] MeshSizes sphere_sizes(std::uint32_t slices, std::uint32_t stacks);
 
 /// Cone with its base disc (radius `radius`) on the XZ plane and its apex at (0, height, 0).
@@ -83,9 +83,9 @@ void sphere_into(MeshData& out, float radius, std::uint32_t slices, std::uint32_
 /// Vertices: stacks (s + 1) + s + (s + 1). Indices: 6 s stacks (2 s stacks triangles).
 /// s = slices >= 3, stacks >= 1, radius > 0, height > 0.
 [[nodiscard]] MeshData cone(float radius, float height, std::uint32_t slices, std::uint32_t stacks,
-                            Tangents = Tangents::no);
+                            Tangents = Tangents::No);
 void cone_into(MeshData& out, float radius, float height, std::uint32_t slices,
-               std::uint32_t stacks, Tangents = Tangents::no);
+               std::uint32_t stacks, Tangents = Tangents::No);
 [[nodiscard]] MeshSizes cone_sizes(std::uint32_t slices, std::uint32_t stacks);
 
 /// Cylinder of radius `radius` around the Y axis from y = 0 (base on the XZ plane) to y = height.
@@ -96,9 +96,9 @@ void cone_into(MeshData& out, float radius, float height, std::uint32_t slices,
 /// Vertices: (stacks + 1)(s + 1) + 2 (s + 1). Indices: 6 s stacks + 6 s.
 /// s = slices >= 3, stacks >= 1, radius > 0, height > 0.
 [[nodiscard]] MeshData cylinder(float radius, float height, std::uint32_t slices,
-                                std::uint32_t stacks, Tangents = Tangents::no);
+                                std::uint32_t stacks, Tangents = Tangents::No);
 void cylinder_into(MeshData& out, float radius, float height, std::uint32_t slices,
-                   std::uint32_t stacks, Tangents = Tangents::no);
+                   std::uint32_t stacks, Tangents = Tangents::No);
 [[nodiscard]] MeshSizes cylinder_sizes(std::uint32_t slices, std::uint32_t stacks);
 
 /// Torus around the Y axis: tube radius a = (outer - inner) / 2, tube centre circle of radius
@@ -110,9 +110,9 @@ void cylinder_into(MeshData& out, float radius, float height, std::uint32_t slic
 /// Vertices: (s + 1)(t + 1). Indices: 6 s t. s = slices >= 3, t = stacks >= 3,
 /// 0 < inner < outer.
 [[nodiscard]] MeshData torus(float inner_radius, float outer_radius, std::uint32_t slices,
-                             std::uint32_t stacks, Tangents = Tangents::no);
+                             std::uint32_t stacks, Tangents = Tangents::No);
 void torus_into(MeshData& out, float inner_radius, float outer_radius, std::uint32_t slices,
-                std::uint32_t stacks, Tangents = Tangents::no);
+                std::uint32_t stacks, Tangents = Tangents::No);
 [[nodiscard]] MeshSizes torus_sizes(std::uint32_t slices, std::uint32_t stacks);
 
 } // namespace orrery::geometry

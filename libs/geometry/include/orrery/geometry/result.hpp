@@ -26,15 +26,20 @@ struct Error {
     int line = 0;     ///< 1-based line in `file`; 0 when unknown or not applicable
     std::string message; ///< what is wrong, lower case, no trailing period
 
+    /// `file:line`, `file` or nothing, as available.
+    [[nodiscard]] std::string where() const {
+        std::string out = file;
+        if (!file.empty() && line > 0) {
+            out += ':';
+            out += std::to_string(line);
+        }
+        return out;
+    }
+
     /// `file:line: message`, `file: message` or `message`, as available.
     [[nodiscard]] std::string describe() const {
-        std::string out;
-        if (!file.empty()) {
-            out += file;
-            if (line > 0) {
-                out += ':';
-                out += std::to_string(line);
-            }
+        std::string out = where();
+        if (!out.empty()) {
             out += ": ";
         }
         out += message;

@@ -45,7 +45,7 @@ struct Settings {
     bool linear_taps = true;
 
     /// Chain: number of half-size levels (the first is half the HDR size), in [1, 16]. A chain
-    /// stops early when a level would be narrower than one pixel (Pipeline::chain_levels()).
+    /// stops early when a level would be narrower than one pixel (postfx::chain_levels()).
     int chain_levels = 6;
     /// Chain: weight the first downsample's five 2x2 groups by 1 / (1 + luminance) (Karis) so
     /// that single very bright pixels do not flicker into large blobs.

@@ -1,8 +1,9 @@
 #pragma once
-// 8-bit RGBA images on the CPU: what a framebuffer reads back into and what PNG files hold.
+// 8-bit RGBA images on the CPU: what a framebuffer reads back into and what textures are made
+// from. The render library does no file I/O: decoding and encoding image files is the stage
+// library's job (<orrery/stage/image_file.hpp>).
 
 #include <cstdint>
-#include <filesystem>
 #include <vector>
 
 #include <orrery/geometry/result.hpp>
@@ -28,12 +29,5 @@ struct Image {
 
     friend bool operator==(const Image&, const Image&) = default;
 };
-
-/// Writes `image` as a PNG. The file appears whole or not at all: it is written to a temporary file
-/// in the same folder and renamed over `path`.
-[[nodiscard]] Status write_png(const Image& image, const std::filesystem::path& path);
-
-/// Reads a PNG (or any format stb_image decodes) as RGBA8.
-[[nodiscard]] Result<Image> read_image(const std::filesystem::path& path);
 
 } // namespace orrery::render

@@ -1,14 +1,14 @@
 #pragma once
 // The scene renderer: draws a frame described by plain input structs (no scene-graph types) into
 // a caller-provided HDR RenderTarget, in linear colour. Turning that into displayable pixels is a
-// separate, pluggable ResolvePass (SrgbResolve here; postfx provides bloom + tone mapping).
+// separate, pluggable ResolvePass (<orrery/render/resolve_pass.hpp>: SrgbResolve here, postfx's
+// Pipeline for bloom and tone mapping). It takes decoded meshes and images only; it opens no file.
 //
 // Conventions: right-handed world, positions in world units, colours linear RGB (convert display
 // colours with srgb_to_linear()), angles in degrees, counter-clockwise front faces; back faces are
 // culled in every mode.
 
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -20,11 +20,17 @@
 #include <orrery/geometry/mesh.hpp>
 #include <orrery/geometry/result.hpp>
 #include <orrery/render/framebuffer.hpp>
+#include <orrery/render/image.hpp>
 
 namespace orrery::render {
 
 /// Most lights of each kind (point, directional, spot) one frame may hold.
 inline constexpr int max_lights_per_kind = 16;
+/// Most textures one renderer holds: GL 4.5's guaranteed minimum of GL_MAX_ARRAY_TEXTURE_LAYERS.
+inline constexpr int max_texture_layers = 2048;
+/// Largest width or height of an image add_texture() takes: GL 4.5's guaranteed minimum of
+/// GL_MAX_TEXTURE_SIZE (the image is resized to RendererOptions::texture_size anyway).
+inline constexpr int max_texture_size = 16384;
 
 struct Camera {
     glm::mat4 view{1.0f};       ///< world -> view; must be rigid (rotation + translation)
@@ -152,11 +158,9 @@ public:
     MeshId add_mesh(const geometry::MeshData& mesh, std::string_view label = "mesh");
     [[nodiscard]] std::size_t mesh_count() const noexcept;
 
-    /// Decodes an image file into the next texture layer; the same path (after
-    /// weakly_canonical) returns the layer it already has, so each image is loaded once. An
-    /// image that does not decode is an Error naming the file.
-    [[nodiscard]] Result<int> add_texture(const std::filesystem::path& path);
-    /// Adds an image already in memory as the next layer.
+    /// Adds a decoded image as the next texture layer (0, 1, 2, ... in call order); it is resized
+    /// to RendererOptions::texture_size. Precondition: width and height in [1,
+    /// max_texture_size], fewer than max_texture_layers textures so far.
     int add_texture(const Image& image, std::string_view label = "texture");
     [[nodiscard]] int texture_count() const noexcept;
 
@@ -171,35 +175,6 @@ public:
 private:
     struct Impl;
     explicit Renderer(std::unique_ptr<Impl> impl);
-    std::unique_ptr<Impl> impl_;
-};
-
-/// Turns the renderer's HDR target into display pixels in another framebuffer. The renderer
-/// never calls it: the application runs render() then resolve(), so postfx can replace this step.
-class ResolvePass {
-public:
-    virtual ~ResolvePass() = default;
-    /// Reads `scene` (the HDR target the renderer drew) and writes display-referred colour into
-    /// framebuffer `destination` (0 = default framebuffer) over a width x height viewport.
-    [[nodiscard]] virtual Status resolve(const RenderTarget& scene, unsigned destination, int width,
-                                         int height) = 0;
-};
-
-/// The plain resolve: clamp to [0, 1], then encode with the exact sRGB curve (gamma <= 0, the
-/// default) or a power 1/gamma. No tone mapping. Sizes of scene and destination must match.
-class SrgbResolve final : public ResolvePass {
-public:
-    [[nodiscard]] static Result<SrgbResolve> create(float gamma = 0.0f);
-    SrgbResolve(SrgbResolve&&) noexcept;
-    SrgbResolve& operator=(SrgbResolve&&) noexcept;
-    ~SrgbResolve() override;
-
-    [[nodiscard]] Status resolve(const RenderTarget& scene, unsigned destination, int width,
-                                 int height) override;
-
-private:
-    struct Impl;
-    explicit SrgbResolve(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };
 

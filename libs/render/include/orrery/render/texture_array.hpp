@@ -2,7 +2,6 @@
 // All of a scene's textures in one GL_TEXTURE_2D_ARRAY of GL_SRGB8_ALPHA8 layers (sampled as
 // linear colour, mipmapped, trilinear, repeat wrapping), so one sampler serves every material.
 
-#include <filesystem>
 #include <string_view>
 #include <vector>
 
@@ -11,10 +10,6 @@
 #include <orrery/render/image.hpp>
 
 namespace orrery::render {
-
-/// Decodes an image file (PNG, JPEG, ... as stb_image reads them) into RGBA8, rows top to bottom.
-/// A file that is missing or does not decode is an Error naming the file and stb's reason.
-[[nodiscard]] Result<Image> decode_texture_file(const std::filesystem::path& path);
 
 /// Resizes `image` to width x height with sRGB-correct filtering (stbir_resize_uint8_srgb; alpha
 /// linear). Returns a copy when the size already matches. Precondition: sizes >= 1.

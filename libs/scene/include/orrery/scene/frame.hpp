@@ -13,14 +13,20 @@
 
 namespace orrery::scene {
 
-/// The camera at time t. OpenGL clip conventions (right-handed eye space looking down −Z, depth
-/// in [−1, 1]): view = lookAt(position, look_at, up), projection = perspective(fov, w/h, near,
-/// far).
+/// A camera ready to draw with: its pose (the scene's `<camera>`, or the pose an interactive
+/// camera produced) and the matrices made from it. OpenGL clip conventions (right-handed eye space
+/// looking down −Z, depth in [−1, 1]): view = lookAt(position, look_at, up), projection =
+/// perspective(fov, aspect, near, far).
 struct CameraFrame {
-    glm::vec3 position{0.0F};
+    Camera pose;
+    float aspect = 1.0F; ///< width / height the projection was made for
     glm::mat4 view{1.0F};
     glm::mat4 projection{1.0F};
 };
+
+/// The one conversion from a camera pose to matrices, used for the scene's camera (evaluate())
+/// and for every interactive camera alike. Precondition: aspect > 0 and finite.
+[[nodiscard]] CameraFrame camera_frame(const Camera& pose, float aspect);
 
 /// One model to draw.
 struct Draw {
@@ -56,7 +62,7 @@ struct EvaluateOptions {
     bool curves = true;                ///< fill Frame::curves and Frame::curve_points
     std::uint32_t curve_samples = 100; ///< points per loop, evenly spaced in the lap parameter
     /// width / height for the projection; 0 = the scene's <window> (set it when rendering to a
-    /// target of another shape, e.g. `--size`)
+    /// target of another shape, e.g. `--size` or a resized window)
     float aspect = 0.0F;
 };
 

@@ -39,11 +39,11 @@ struct Camera {
     friend bool operator==(const Camera&, const Camera&) = default;
 };
 
-enum class LightType { point, directional, spot };
+enum class LightType { Point, Directional, Spot };
 
 /// A `<light>`, in world space. Colours are linear RGB in [0, 1] (the XML's 0–255 divided by 255).
 struct Light {
-    LightType type = LightType::point;
+    LightType type = LightType::Point;
     glm::vec3 position{0.0F};    ///< point and spot lights
     glm::vec3 direction{0.0F};   ///< unit length. directional: TOWARDS the light; spot: where the
                                  ///< cone points. Zero for point lights.

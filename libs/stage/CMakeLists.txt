@@ -1,0 +1,22 @@
+# orrery::stage: the road from a scene file to a picture. Loads a scene with its models and
+# decoded textures (the only place image files are read), builds the renderer's input from each
+# evaluated frame (one colour rule, one camera conversion), presents the one HDR target through
+# postfx or the plain resolve, draws offscreen and renders sequences; the interactive cameras.
+# Depends on scene, render, postfx, stb (image files) and fmt. docs/ARCHITECTURE.md draws the road.
+find_package(fmt CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+orrery_add_library(stage SOURCES
+    src/atomic_file.cpp
+    src/camera.cpp
+    src/frame_builder.cpp
+    src/image_file.cpp
+    src/loaded_scene.cpp
+    src/offscreen.cpp
+    src/presenter.cpp
+    src/sequence.cpp
+    src/stage.cpp)
+target_link_libraries(orrery_stage
+    PUBLIC orrery::scene orrery::render orrery::postfx glm::glm
+    PRIVATE PkgConfig::STB fmt::fmt)

@@ -1,0 +1,34 @@
+#pragma once
+// Image files at the edge of the library stack: textures are decoded here (the renderer takes
+// decoded images only) and pictures are written here, atomically.
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <string_view>
+
+#include <orrery/geometry/result.hpp>
+#include <orrery/render/image.hpp>
+
+namespace orrery::stage {
+
+/// Largest width or height an image file may have to be decoded (render::max_texture_size).
+inline constexpr int max_image_side = 16384;
+
+/// Decodes an image held in memory (PNG, JPEG, BMP, TGA, GIF, PSD, HDR, PIC, PNM: what stb_image
+/// reads) into RGBA8, rows top to bottom. `name` is the file the bytes came from, for messages.
+/// A truncated or malformed image, or one larger than max_image_side a side, is an Error naming
+/// `name` and saying what is wrong.
+[[nodiscard]] Result<render::Image> decode_image(std::span<const std::byte> bytes,
+                                                 std::string_view name);
+
+/// Reads and decodes an image file, as decode_image(). A missing file, a folder or another
+/// non-regular file is an Error naming the file.
+[[nodiscard]] Result<render::Image> read_image(const std::filesystem::path& path);
+
+/// Writes `image` as a PNG. The file appears whole or not at all: it is written to a temporary
+/// file in the same folder and renamed over `path`. Fails (naming `path`) on an empty image, an
+/// unwritable folder or a full disk.
+[[nodiscard]] Status write_png(const render::Image& image, const std::filesystem::path& path);
+
+} // namespace orrery::stage

@@ -1,0 +1,45 @@
+#pragma once
+// A scene with everything it names read and decoded: the XML (libs/scene), every model's mesh and
+// every texture's pixels. This is where files are read; the renderer only ever sees the decoded
+// meshes and images. Loading checks everything the renderer would refuse later (its per-kind light
+// limit, its texture limits), so a scene that loads is a scene that renders.
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <orrery/geometry/mesh.hpp>
+#include <orrery/geometry/result.hpp>
+#include <orrery/render/image.hpp>
+#include <orrery/scene/scene.hpp>
+
+namespace orrery::stage {
+
+struct LoadedScene {
+    scene::Scene scene;
+    std::vector<geometry::MeshData> meshes; ///< one per Scene::models entry, same order
+    std::vector<render::Image> textures;    ///< one per Scene::textures entry, same order
+};
+
+/// Every problem a scene has, and the loaded scene when there is none.
+struct LoadReport {
+    std::optional<LoadedScene> scene; ///< set exactly when errors is empty
+    /// Each names the scene file and the line of the element at fault (a model's or texture's
+    /// own reader message follows), sorted by line.
+    std::vector<Error> errors;
+    [[nodiscard]] bool ok() const noexcept { return errors.empty(); }
+};
+
+/// Reads the scene, its models and its textures (decoded on all cores) and checks the renderer's
+/// limits; reports every problem found (what `engine --check` prints).
+[[nodiscard]] LoadReport load_scene_report(const std::filesystem::path& xml);
+
+/// As load_scene_report(), failing with the first problem (by line).
+[[nodiscard]] Result<LoadedScene> load_scene(const std::filesystem::path& xml);
+
+/// What the renderer would refuse in a scene whose files are read: more than
+/// render::max_lights_per_kind lights of one kind (the error is at the first light over the
+/// limit), more than render::max_texture_layers textures. Image sizes are checked when decoding.
+[[nodiscard]] std::vector<Error> check_renderer_limits(const scene::Scene& scene);
+
+} // namespace orrery::stage

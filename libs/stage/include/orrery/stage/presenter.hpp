@@ -1,0 +1,40 @@
+#pragma once
+// The HDR target a frame is drawn into, and the step that turns it into display pixels: the
+// postfx pipeline (bloom, tone curve, gamma) or the renderer's plain sRGB resolve. There is one
+// HDR target per Presenter, and nothing else in the library stack allocates one.
+
+#include <optional>
+
+#include <orrery/geometry/result.hpp>
+#include <orrery/postfx/pipeline.hpp>
+#include <orrery/postfx/settings.hpp>
+#include <orrery/render/framebuffer.hpp>
+#include <orrery/render/srgb_resolve.hpp>
+
+namespace orrery::stage {
+
+class Presenter {
+public:
+    /// Compiles both resolve passes and creates the width x height RGBA16F target (with depth).
+    /// Needs a current GL 4.5 context. Precondition: width, height >= 1.
+    [[nodiscard]] static Result<Presenter> create(int width, int height);
+
+    /// A new target for a new size (no-op when unchanged). Precondition: width, height >= 1.
+    [[nodiscard]] Status resize(int width, int height);
+    [[nodiscard]] const render::RenderTarget& hdr_target() const noexcept { return hdr_; }
+    [[nodiscard]] int width() const noexcept { return hdr_.width(); }
+    [[nodiscard]] int height() const noexcept { return hdr_.height(); }
+
+    /// Writes hdr_target() as display colour into framebuffer `destination` (0 = the default
+    /// framebuffer, which must be width() x height()): through postfx with `post`, or the plain
+    /// sRGB resolve when `post` is empty. Precondition: postfx::validate(*post) is ok.
+    [[nodiscard]] Status present(const std::optional<postfx::Settings>& post, unsigned destination);
+
+private:
+    Presenter(render::SrgbResolve srgb, postfx::Pipeline pipeline);
+    render::RenderTarget hdr_;
+    render::SrgbResolve srgb_;
+    postfx::Pipeline pipeline_;
+};
+
+} // namespace orrery::stage

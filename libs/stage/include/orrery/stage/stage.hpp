@@ -1,0 +1,80 @@
+#pragma once
+// The one frame loop: a loaded scene on the GPU, drawn at an instant from its own camera or an
+// interactive one, through the presenter into any framebuffer. The window, `engine --headless`,
+// the tests and the benchmarks all draw with Stage::draw(), so they show the same picture of the
+// same instant.
+//
+//   auto loaded = stage::load_scene("scene.xml").value();
+//   auto stage = stage::Stage::create(loaded, 800, 600).value();   // needs a current GL context
+//   stage.draw({.time = 2.5}, 0);                                   // into the default framebuffer
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <orrery/geometry/result.hpp>
+#include <orrery/postfx/settings.hpp>
+#include <orrery/render/framebuffer.hpp>
+#include <orrery/render/renderer.hpp>
+#include <orrery/scene/frame.hpp>
+#include <orrery/scene/scene.hpp>
+#include <orrery/stage/frame_builder.hpp>
+#include <orrery/stage/loaded_scene.hpp>
+
+namespace orrery::stage {
+
+/// One frame to draw.
+struct FrameRequest {
+    double time = 0.0; ///< scene time, seconds
+    /// The camera pose to draw from (an interactive camera's); empty: the scene's <camera>.
+    std::optional<scene::Camera> camera;
+    /// Debug views; empty: default_view(scene) (wireframe for an unlit scene).
+    std::optional<render::ViewOptions> view;
+    FrameSwitches switches;
+    /// Post-processing (bloom, tone curve, gamma); empty: the plain sRGB resolve.
+    std::optional<postfx::Settings> post = postfx::Settings{};
+};
+
+struct StageOptions {
+    render::RendererOptions renderer;
+};
+
+class Stage {
+public:
+    /// Compiles the shaders, uploads every mesh and texture of `scene` and creates width x height
+    /// targets. Keeps `scene` by reference: it must outlive the Stage. Needs a current GL 4.5
+    /// context. Precondition: width, height >= 1.
+    [[nodiscard]] static Result<Stage> create(const LoadedScene& scene, int width, int height,
+                                              const StageOptions& options = {});
+    Stage(Stage&&) noexcept;
+    Stage& operator=(Stage&&) noexcept;
+    ~Stage();
+
+    /// New targets for a new size (no-op when unchanged). Precondition: width, height >= 1.
+    [[nodiscard]] Status resize(int width, int height);
+    [[nodiscard]] int width() const noexcept;
+    [[nodiscard]] int height() const noexcept;
+
+    /// Evaluates the scene at request.time, builds the renderer's input, draws it into the HDR
+    /// target and presents it into framebuffer `destination` (0 = the default framebuffer, which
+    /// must be width() x height()). No readback: the GL work may still be queued.
+    /// Precondition: request.post, when set, passes postfx::validate().
+    [[nodiscard]] Status draw(const FrameRequest& request, unsigned destination);
+
+    /// The HDR target draw() renders into before presenting (linear colour, RGBA16F).
+    [[nodiscard]] const render::RenderTarget& hdr_target() const noexcept;
+    /// The frame the last draw() evaluated (its camera is the one drawn from).
+    [[nodiscard]] const scene::Frame& frame() const noexcept;
+    /// What the last draw() drew.
+    [[nodiscard]] const render::RenderStats& stats() const noexcept;
+    [[nodiscard]] const LoadedScene& scene() const noexcept;
+    /// The renderer layer of each Scene::textures entry.
+    [[nodiscard]] const std::vector<int>& texture_layers() const noexcept;
+
+private:
+    struct Impl;
+    explicit Stage(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace orrery::stage

@@ -1,0 +1,125 @@
+#include <orrery/stage/sequence.hpp>
+
+#include <set>
+
+#include <fmt/format.h>
+
+#include <orrery/stage/image_file.hpp>
+
+namespace orrery::stage {
+
+Result<FramePattern> FramePattern::parse(std::string_view pattern, bool sequence) {
+    FramePattern out;
+    out.sequence_ = sequence;
+    if (pattern.empty()) {
+        return Error{"", 0, "-o: the output path is empty"};
+    }
+    if (!sequence) {
+        out.prefix_ = std::string(pattern);
+        return out;
+    }
+    const auto bad = [&](std::string_view why) {
+        return Error{"", 0,
+                     fmt::format("-o: a sequence of frames needs exactly one %d or %0Nd (N <= "
+                                 "{}) in the file name, e.g. out_%04d.png; {}: '{}'",
+                                 max_pattern_width, why, pattern)};
+    };
+    int conversions = 0;
+    std::string* part = &out.prefix_;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '%') {
+            *part += pattern[i];
+            continue;
+        }
+        ++i;
+        if (i < pattern.size() && pattern[i] == '%') {
+            *part += '%';
+            continue;
+        }
+        const std::size_t digits_begin = i;
+        while (i < pattern.size() && pattern[i] >= '0' && pattern[i] <= '9') {
+            ++i;
+        }
+        if (i >= pattern.size() || pattern[i] != 'd') {
+            return bad("only %d, %0Nd and %% may follow a percent sign");
+        }
+        const std::string_view digits = pattern.substr(digits_begin, i - digits_begin);
+        if (!digits.empty() && digits.front() != '0') {
+            return bad("the width must be written %0Nd");
+        }
+        // At most two digits after the 0, so the number cannot overflow.
+        if (digits.size() > 3 ||
+            (digits.size() > 1 && std::stoi(std::string(digits.substr(1))) > max_pattern_width)) {
+            return bad("the width is too large");
+        }
+        const int width = digits.size() > 1 ? std::stoi(std::string(digits.substr(1))) : 0;
+        if (++conversions > 1) {
+            return bad("it has more than one");
+        }
+        out.width_ = width;
+        part = &out.suffix_;
+    }
+    if (conversions == 0) {
+        return bad("it has none");
+    }
+    return out;
+}
+
+std::filesystem::path FramePattern::path(long long index) const {
+    if (!sequence_) {
+        return prefix_;
+    }
+    return prefix_ + fmt::format("{:0{}}", index, width_) + suffix_;
+}
+
+Status FramePattern::check_folders(long long first, long long count) const {
+    // Usually the index is in the file name alone and one folder serves every frame; a pattern
+    // such as `take_%d/frame.png` puts each frame in a folder of its own.
+    const bool one_folder = !sequence_ || suffix_.find('/') == std::string::npos;
+    std::set<std::filesystem::path> checked;
+    for (long long i = first; i < first + (one_folder ? 1 : count); ++i) {
+        const std::filesystem::path file = path(i);
+        const std::filesystem::path folder =
+            file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+        if (!checked.insert(folder).second) {
+            continue;
+        }
+        std::error_code ec;
+        if (!std::filesystem::is_directory(folder, ec)) {
+            return Error{file.string(), 0,
+                         fmt::format("output folder '{}' does not exist", folder.string())};
+        }
+    }
+    return Ok{};
+}
+
+Status PngSequence::write(long long index, const render::Image& image) {
+    return write_png(image, pattern_.path(index));
+}
+
+Status render_sequence(OffscreenRenderer& renderer, const Sequence& sequence, FrameSink& sink) {
+    if (!(sequence.fps > 0.0) || sequence.first < 0 || sequence.count < 1 ||
+        sequence.count > max_sequence_frames) {
+        throw PreconditionError(fmt::format(
+            "stage::render_sequence(): expected fps > 0, first >= 0 and count in [1, {}], got "
+            "fps {}, first {}, count {}",
+            max_sequence_frames, sequence.fps, sequence.first, sequence.count));
+    }
+    FrameRequest request = sequence.frame;
+    for (long long k = 0; k < sequence.count; ++k) {
+        const long long index = sequence.first + k;
+        request.time = sequence.start_time + static_cast<double>(index) / sequence.fps;
+        if (Status drawn = renderer.draw(request); !drawn) {
+            return drawn;
+        }
+        if (Status written = sink.write(index, renderer.read()); !written) {
+            return written;
+        }
+        if (sequence.progress) {
+            sequence.progress(k + 1, sequence.count);
+        }
+    }
+    return sink.finish();
+}
+
+} // namespace orrery::stage

@@ -1,0 +1,49 @@
+# The engine program end to end (the real binary, its exit status, stdout and stderr):
+#   engine_tests              --check, --inspect, the command line (label cpu)
+#   engine_gl_tests           --headless with the post-processing flags; conformance with the
+#                             course's screenshots (label gl; skip without the course's data)
+#   engine_window_tests       the window program around libs/viewer (label window)
+set(_engine_defs
+    ORRERY_PROGRAM_ENGINE="$<TARGET_FILE:engine>"
+    ORRERY_STAGED_CONFORMANCE_DIR="${ORRERY_STAGED_CONFORMANCE_DIR}"
+    ORRERY_WINDOW_SCENE="${ORRERY_WINDOW_SCENE}")
+set(_engine_deps engine)
+foreach(_needed IN ITEMS orrery_conformance_data orrery_window_scene)
+    if(TARGET ${_needed})
+        list(APPEND _engine_deps ${_needed})
+    endif()
+endforeach()
+
+orrery_add_test(engine_tests
+    SOURCES test_cli.cpp
+    LIBS orrery::geometry
+    LABELS cpu)
+target_compile_definitions(engine_tests PRIVATE ${_engine_defs})
+add_dependencies(engine_tests ${_engine_deps})
+
+# The demo as the build assembles it (scenes/CMakeLists.txt) passes the engine's own check.
+if(TARGET demo-scene)
+    foreach(_demo IN ITEMS solar_system solar_system_procedural)
+        add_test(NAME "engine: demo ${_demo}.xml passes --check"
+            COMMAND engine "${ORRERY_DEMO_DIR}/${_demo}.xml" --check)
+        set_tests_properties("engine: demo ${_demo}.xml passes --check" PROPERTIES LABELS cpu)
+    endforeach()
+endif()
+
+if(ORRERY_BUILD_GL_TESTS)
+    orrery_add_test(engine_gl_tests
+        SOURCES test_postfx_flags.cpp test_conformance.cpp
+        LIBS orrery::render
+        LABELS gl)
+    target_compile_definitions(engine_gl_tests PRIVATE ${_engine_defs}
+        # The frame time of the test_3_1 screenshot is unknown: docs/CONFORMANCE.md, "test_3_1".
+        ORRERY_TEST_3_1_TIME="26.85")
+    add_dependencies(engine_gl_tests ${_engine_deps})
+
+    orrery_add_test(engine_window_tests
+        SOURCES test_window.cpp
+        LIBS orrery::render
+        LABELS window)
+    target_compile_definitions(engine_window_tests PRIVATE ${_engine_defs})
+    add_dependencies(engine_window_tests ${_engine_deps})
+endif()

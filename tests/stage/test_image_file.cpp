@@ -1,0 +1,169 @@
+// Image files at the edge: decoding (PNG and JPEG as other tools write them: the course's
+// textures, made by Photoshop and web tools), the refusals, and the atomic PNG writer.
+#include <orrery/stage/image_file.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <sys/stat.h>
+
+namespace fs = std::filesystem;
+using orrery::render::Image;
+using namespace orrery::stage;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(ORRERY_TEST_OUTPUT_DIR) / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<std::byte> bytes_of(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<char> chars{std::istreambuf_iterator<char>(in),
+                                  std::istreambuf_iterator<char>()};
+    std::vector<std::byte> out(chars.size());
+    std::memcpy(out.data(), chars.data(), chars.size());
+    return out;
+}
+
+Image gradient(int w, int h) {
+    Image image(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            image.set(x, y,
+                      {static_cast<std::uint8_t>(40 * x), static_cast<std::uint8_t>(80 * y), 7,
+                       static_cast<std::uint8_t>(255 - x)});
+        }
+    }
+    return image;
+}
+
+} // namespace
+
+TEST_CASE("PNG write and read round-trip exactly, and leave no temporary file") {
+    const fs::path dir = scratch("roundtrip");
+    const Image image = gradient(5, 3);
+    const auto written = write_png(image, dir / "roundtrip.png");
+    REQUIRE_MESSAGE(written.ok(), written.error().describe());
+    const auto back = read_image(dir / "roundtrip.png");
+    REQUIRE_MESSAGE(back.ok(), back.error().describe());
+    CHECK(*back == image);
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        (void)entry;
+        ++files;
+    }
+    CHECK(files == 1);
+    // The usual permissions, not the temporary file's 0600.
+    struct stat info {};
+    REQUIRE(::stat((dir / "roundtrip.png").c_str(), &info) == 0);
+    CHECK((info.st_mode & 0044) == 0044);
+}
+
+TEST_CASE("a PNG name of NAME_MAX characters is written (the temporary name is short)") {
+    const fs::path dir = scratch("long_name");
+    const std::string name = std::string(251, 'a') + ".png"; // 255 characters
+    const auto written = write_png(gradient(2, 2), dir / name);
+    REQUIRE_MESSAGE(written.ok(), written.error().describe());
+    CHECK(fs::is_regular_file(dir / name));
+}
+
+TEST_CASE("writing a PNG into a missing folder is an error naming the file and the reason") {
+    const auto status = write_png(Image(2, 2), "/nonexistent-folder/x.png");
+    REQUIRE_FALSE(status.ok());
+    CHECK(status.error().file == "/nonexistent-folder/x.png");
+    CHECK(status.error().message == "cannot write: No such file or directory");
+}
+
+TEST_CASE("write_png replaces a regular file but refuses a FIFO, a folder or a device") {
+    const fs::path dir = scratch("special_targets");
+    std::ofstream(dir / "old.png") << "old contents";
+    REQUIRE(write_png(gradient(2, 2), dir / "old.png").ok());
+    CHECK(read_image(dir / "old.png").ok());
+    REQUIRE(::mkfifo((dir / "fifo.png").c_str(), 0600) == 0);
+    fs::create_directory(dir / "folder.png");
+    for (const fs::path& target : {dir / "fifo.png", dir / "folder.png", fs::path("/dev/null")}) {
+        CAPTURE(target.string());
+        const auto status = write_png(gradient(2, 2), target);
+        REQUIRE_FALSE(status.ok());
+        CHECK(status.error().message == "cannot write: it exists and is not a regular file");
+    }
+    CHECK(fs::is_fifo(dir / "fifo.png"));
+    CHECK(fs::is_directory(dir / "folder.png"));
+}
+
+TEST_CASE("reading a file that is not an image, or is missing, or is a folder, names the file") {
+    const auto text = read_image(ORRERY_SOURCE_DIR "/CMakeLists.txt");
+    REQUIRE_FALSE(text.ok());
+    CHECK(text.error().describe().find("CMakeLists.txt: not a readable image") !=
+          std::string::npos);
+    const auto missing = read_image("/nonexistent/missing.jpg");
+    REQUIRE_FALSE(missing.ok());
+    CHECK(missing.error().describe() ==
+          "/nonexistent/missing.jpg: cannot read image: No such file or directory");
+    const auto folder = read_image(ORRERY_SOURCE_DIR);
+    REQUIRE_FALSE(folder.ok());
+    CHECK(folder.error().message == "cannot read image: not a regular file");
+}
+
+TEST_CASE("a truncated PNG is refused, not decoded into a partial picture") {
+    const fs::path dir = scratch("truncated");
+    REQUIRE(write_png(gradient(64, 64), dir / "whole.png").ok());
+    std::vector<std::byte> bytes = bytes_of(dir / "whole.png");
+    REQUIRE(bytes.size() > 100);
+    for (const std::size_t keep : {bytes.size() / 2, std::size_t(40), std::size_t(8)}) {
+        CAPTURE(keep);
+        const auto decoded = decode_image(std::span(bytes).first(keep), "cut.png");
+        REQUIRE_FALSE(decoded.ok());
+        CHECK(decoded.error().file == "cut.png");
+    }
+    CHECK(decode_image(bytes, "whole.png").ok());
+}
+
+TEST_CASE("an image larger than the renderer takes is named as such before it is decoded") {
+    // A valid PNG signature and IHDR chunk for 20000 x 10 pixels, and nothing else: the header
+    // alone says the size.
+    const unsigned char header[] = {0x89, 'P',  'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0,    0, 0,
+                                    0x0d, 'I',  'H', 'D', 'R',  0,    0,    0x4e, 0x20, 0, 0,
+                                    0,    0x0a, 8,   6,   0,    0,    0,    0,    0,    0, 0};
+    const auto decoded = decode_image(std::as_bytes(std::span(header)), "huge.png");
+    REQUIRE_FALSE(decoded.ok());
+    CHECK(decoded.error().message ==
+          "image is 20000x10; at most 16384 pixels a side are supported");
+}
+
+TEST_CASE("the course's textures, JPEGs written by other tools, decode to their sizes") {
+    const fs::path dir = fs::path(ORRERY_CONFORMANCE_DIR) / "phase4";
+    if (!fs::is_directory(dir)) {
+        MESSAGE("skipped: the course's data is not at " << dir.string());
+        return;
+    }
+    // relva.jpg: Photoshop Elements, EXIF; teapot.jpg: EXIF little-endian; earth.jpg: 2:1 map.
+    const struct {
+        const char* file;
+        int width, height;
+    } cases[] = {{"relva.jpg", 512, 512},
+                 {"teapot.jpg", 1300, 1300},
+                 {"earth.jpg", 2000, 1000},
+                 {"box.jpg", 225, 225}};
+    for (const auto& c : cases) {
+        CAPTURE(c.file);
+        const auto image = read_image(dir / c.file);
+        REQUIRE_MESSAGE(image.ok(), image.error().describe());
+        CHECK(image->width == c.width);
+        CHECK(image->height == c.height);
+        // Opaque, and not one flat colour.
+        CHECK(image->at(0, 0).a == 255);
+        CHECK_FALSE(image->at(0, 0) == image->at(c.width / 2, c.height / 2));
+    }
+}
