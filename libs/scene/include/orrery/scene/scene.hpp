@@ -41,7 +41,9 @@ struct Camera {
 
 enum class LightType { Point, Directional, Spot };
 
-/// A `<light>`, in world space. Colours are linear RGB in [0, 1] (the XML's 0–255 divided by 255).
+/// A `<light>`, in world space. Colours are the XML's 0–255 divided by 255: display values, as the
+/// course's engine showed them (the renderer decodes them to linear: docs/scene-format.md, "The
+/// colour rule").
 struct Light {
     LightType type = LightType::Point;
     glm::vec3 position{0.0F};    ///< point and spot lights
@@ -60,7 +62,8 @@ struct Light {
     friend bool operator==(const Light&, const Light&) = default;
 };
 
-/// A model's `<color>`: linear RGB in [0, 1] (0–255 / 255) and the Phong exponent in [0, 128].
+/// A model's `<color>`: display colours in [0, 1] (0–255 / 255, as for lights) and the Phong
+/// exponent in [0, 128].
 /// The defaults are the course's, used per missing child of <color>.
 struct Material {
     glm::vec3 diffuse{200.0F / 255.0F};
