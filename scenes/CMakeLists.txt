@@ -21,9 +21,15 @@ set(_outputs "")
 
 # orrery_demo_model(FILE generator arguments...): build/<preset>/scenes/FILE from the generator.
 function(orrery_demo_model file)
+    set(_inputs "")
+    foreach(_arg IN LISTS ARGN)
+        if(IS_ABSOLUTE "${_arg}" AND EXISTS "${_arg}")
+            list(APPEND _inputs "${_arg}") # e.g. the .patch file: regenerate when it changes
+        endif()
+    endforeach()
     add_custom_command(OUTPUT "${_out}/${file}"
         COMMAND generator ${ARGN} "${_out}/${file}"
-        DEPENDS generator
+        DEPENDS generator ${_inputs}
         COMMENT "generator ${ARGN} ${file}"
         VERBATIM)
     set(_outputs ${_outputs} "${_out}/${file}" PARENT_SCOPE)
@@ -32,14 +38,9 @@ endfunction()
 orrery_demo_model(sphere.3d sphere 1 48 24)
 orrery_demo_model(asteroid.3d sphere 1 6 4)
 orrery_demo_model(ring.3d torus 1.25 2.3 96 8)
-# The comet is the course's teapot, read from the reference data (never copied into the repository).
-set(_teapot "${ORRERY_CONFORMANCE_DIR}/patches/teapot.patch")
-if(EXISTS "${_teapot}")
-    orrery_demo_model(comet.3d patch "${_teapot}" 8)
-else()
-    message(STATUS "scenes: ${_teapot} not found; the demo's comet is a cone instead of the teapot")
-    orrery_demo_model(comet.3d cone 0.6 1.8 24 4)
-endif()
+# The comet is the Utah teapot, from the repository's own copy of Newell's public-domain patches
+# (data/teapot.patch, see data/README.md), so every clone has it.
+orrery_demo_model(comet.3d patch "${PROJECT_SOURCE_DIR}/data/teapot.patch" 8)
 
 # Textures: NAME.png (best available) and NAME-procedural.png for every planet, moon and rock.
 set(_stellarium_args "")

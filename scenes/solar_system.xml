@@ -13,8 +13,7 @@
     sphere.3d      generator sphere 1 48 24 sphere.3d
     asteroid.3d    generator sphere 1 6 4 asteroid.3d
     ring.3d        generator torus 1.25 2.3 96 8 ring.3d     (inner and outer radius of the ring)
-    comet.3d       generator patch teapot.patch 8 comet.3d   (falls back to a cone when the course's
-                   teapot.patch is absent)
+    comet.3d       generator patch data/teapot.patch 8 comet.3d   (the Utah teapot, data/README.md)
   Orbit periods, spins and sizes are in seconds and scene units; a planet's orbit is a closed
   Catmull-Rom loop through points placed at equal steps of mean anomaly, so equal times per segment
   give Kepler-like speeds.

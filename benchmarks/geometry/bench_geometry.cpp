@@ -107,7 +107,7 @@ void BM_sphere_tangents(benchmark::State& state) {
 }
 
 void BM_teapot(benchmark::State& state) {
-    const auto path = std::filesystem::path(ORRERY_CONFORMANCE_DIR) / "patches" / "teapot.patch";
+    const auto path = std::filesystem::path(ORRERY_SOURCE_DIR) / "data" / "teapot.patch";
     auto set = geo::read_patches(path);
     if (!set) {
         state.SkipWithError(("teapot.patch not found: " + set.error().describe()).c_str());

@@ -18,16 +18,12 @@ using namespace orrery::test;
 
 namespace {
 
+// The repository's own teapot (data/README.md); test_teapot.cpp compares it with the course's.
 const std::filesystem::path teapot_path =
-    std::filesystem::path(ORRERY_CONFORMANCE_DIR) / "patches" / "teapot.patch";
+    std::filesystem::path(ORRERY_SOURCE_DIR) / "data" / "teapot.patch";
 
-// Loads the teapot, or returns false after a MESSAGE saying why the test is skipped.
+// Loads the teapot (always present: it is part of the repository).
 bool load_teapot(geo::PatchSet& out) {
-    if (!std::filesystem::exists(teapot_path)) {
-        MESSAGE("SKIPPED: " << teapot_path.string()
-                            << " not found (set ORRERY_CONFORMANCE_DIR to the course data)");
-        return false;
-    }
     auto set = geo::read_patches(teapot_path);
     REQUIRE_MESSAGE(set.ok(), (set.ok() ? "" : set.error().describe()));
     out = std::move(set.value());
@@ -149,16 +145,17 @@ TEST_CASE("tessellation: layout, counts, positions and normals of a single patch
     CHECK_THROWS_AS((void)geo::tessellate(broken, 2), orrery::PreconditionError);
 }
 
-TEST_CASE("teapot.patch is read as 32 patches of 290 points") {
+TEST_CASE("teapot.patch is read as 32 patches of 306 points") {
     geo::PatchSet teapot;
     if (!load_teapot(teapot)) {
         return;
     }
     CHECK(teapot.patches.size() == 32);
-    CHECK(teapot.points.size() == 290);
+    CHECK(teapot.points.size() == 306);
     CHECK(teapot.points[0] == glm::vec3(1.4f, 0.0f, 2.4f));
+    CHECK(teapot.points[305] == glm::vec3(1.425f, -0.798f, 0.0f));
     CHECK(teapot.patches[0][15] == 15);
-    CHECK(teapot.patches[31][12] == 95);
+    CHECK(teapot.patches[31][12] == 293);
 }
 
 TEST_CASE("teapot at level 10: 6400 triangles, unit outward normals, finite everywhere") {

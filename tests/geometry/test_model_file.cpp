@@ -112,12 +112,8 @@ TEST_CASE(".3d: write then read is bit-exact for every primitive, tangents and t
         awkward_mesh(),
         geo::MeshData{},
     };
-    const fs::path teapot = fs::path(ORRERY_CONFORMANCE_DIR) / "patches" / "teapot.patch";
-    if (fs::exists(teapot)) {
-        meshes.push_back(geo::tessellate(geo::read_patches(teapot).value(), 10));
-    } else {
-        MESSAGE("teapot round trip skipped: " << teapot.string() << " not found");
-    }
+    meshes.push_back(geo::tessellate(
+        geo::read_patches(fs::path(ORRERY_SOURCE_DIR) / "data" / "teapot.patch").value(), 10));
     for (std::size_t k = 0; k < meshes.size(); ++k) {
         INFO("mesh " << k);
         const fs::path path = dir / numbered(k, ".3d");
