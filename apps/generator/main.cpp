@@ -80,9 +80,13 @@ const std::vector<Command>& commands() {
 void print_usage(std::FILE* to) {
     std::fputs("usage: generator PRIMITIVE ARGS... OUT [--tangents]\n"
                "       generator PRIMITIVE --help\n\n"
-               "Tessellates a primitive into a model file: .obj by extension, otherwise the\n"
-               "orrery .3d text format (docs/formats.md). Sizes are decimal numbers, counts\n"
-               "whole numbers. Errors: one line on stderr, exit status 2, no file written.\n\n"
+               "Tessellates a primitive into a model file, in the format its extension names:\n"
+               "  .obj   Wavefront OBJ\n"
+               "  .glb   binary glTF 2.0 (opens in Blender, three.js, ...)\n"
+               "  .gltf  glTF 2.0 JSON, the buffer embedded as a base64 data URI (one file)\n"
+               "  other  the orrery .3d text format, e.g. sphere.3d\n"
+               "(docs/formats.md). Sizes are decimal numbers, counts whole numbers.\n"
+               "Errors: one line on stderr, exit status 2, no file written.\n\n"
                "primitives:\n",
                to);
     for (const Command& c : commands()) {
@@ -93,10 +97,13 @@ void print_usage(std::FILE* to) {
         }
         std::fprintf(to, "%s\n      %s\n", line.c_str(), std::string(c.summary).c_str());
     }
-    std::fputs("\noptions:\n  --tangents  also store per-vertex tangents (xyz + handedness)\n"
-               "  -h, --help  this text; `generator PRIMITIVE --help` for one primitive\n\n"
-               "example: generator sphere 1 10 10 sphere_1_10_10.3d\n",
-               to);
+    std::fputs(
+        "\noptions:\n  --tangents  also store per-vertex tangents (xyz + handedness) in .3d and\n"
+        "              glTF files (OBJ has no tangents)\n"
+        "  -h, --help  this text; `generator PRIMITIVE --help` for one primitive\n\n"
+        "examples: generator sphere 1 10 10 sphere_1_10_10.3d\n"
+        "          generator sphere 1 32 16 sphere.glb --tangents\n",
+        to);
 }
 
 void print_command_help(const Command& c) {
@@ -105,8 +112,9 @@ void print_command_help(const Command& c) {
         line += " ";
         line += p;
     }
-    std::printf("%s [--tangents]\n\n%s\n\n%s  OUT  model file to write (.obj or .3d)\n",
-                line.c_str(), std::string(c.summary).c_str(), std::string(c.details).c_str());
+    std::printf(
+        "%s [--tangents]\n\n%s\n\n%s  OUT  model file to write (.3d, .obj, .glb or .gltf)\n",
+        line.c_str(), std::string(c.summary).c_str(), std::string(c.details).c_str());
 }
 
 struct UsageError {

@@ -7,5 +7,8 @@ orrery_add_library(geometry SOURCES
     src/round.cpp
     src/bezier.cpp
     src/model_3d.cpp
-    src/model_obj.cpp)
+    src/model_obj.cpp
+    src/model_gltf.cpp)
 target_link_libraries(orrery_geometry PUBLIC glm::glm)
+# asset.generator of the glTF files it writes.
+target_compile_definitions(orrery_geometry PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

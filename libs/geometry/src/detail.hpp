@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ void require_representable(const char* function, MeshSizes sizes);
 /// Resizes every array of `out` to `sizes` (tangents to 0 unless wanted). Reuses capacity, so a
 /// mesh regenerated into the same MeshData touches no new pages.
 void resize(MeshData& out, MeshSizes sizes, Tangents tangents);
+
+/// Why `mesh` cannot be written as glTF (invalid, no triangles, a non-finite value, too large for
+/// a GLB), or nullopt when it can.
+std::optional<std::string> gltf_problem(const MeshData& mesh);
 
 /// Which diagonal splits each grid cell (i, j)..(i+1, j+1).
 enum class Diagonal {

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <limits>
 
+#include "detail.hpp"
 #include "text.hpp"
 
 namespace orrery::geometry {
@@ -95,11 +96,24 @@ std::optional<Error> header_count(text::Lines& lines, const std::string& file,
 
 } // namespace
 
-bool is_obj_path(const std::filesystem::path& path) {
+ModelFormat model_format(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext == ".obj";
+    if (ext == ".obj") {
+        return ModelFormat::Obj;
+    }
+    if (ext == ".gltf") {
+        return ModelFormat::Gltf;
+    }
+    if (ext == ".glb") {
+        return ModelFormat::Glb;
+    }
+    return ModelFormat::Orrery3d;
+}
+
+bool is_obj_path(const std::filesystem::path& path) {
+    return model_format(path) == ModelFormat::Obj;
 }
 
 std::string format_3d(const MeshData& mesh) {
@@ -283,18 +297,35 @@ Result<MeshData> parse_3d(std::string_view content, const std::string& file) {
 }
 
 Result<MeshData> read_model(const std::filesystem::path& path) {
+    const ModelFormat format = model_format(path);
+    if (format == ModelFormat::Gltf || format == ModelFormat::Glb) {
+        return Error{path.string(), 0,
+                     "cannot read glTF here: geometry::read_model reads .3d and .obj models"};
+    }
     std::string content;
     if (Status s = text::read_file(path, content); !s) {
         return s.error();
     }
-    return is_obj_path(path) ? parse_obj(content, path.string()) : parse_3d(content, path.string());
+    return format == ModelFormat::Obj ? parse_obj(content, path.string())
+                                      : parse_3d(content, path.string());
 }
 
 Status write_model(const MeshData& mesh, const std::filesystem::path& path) {
     if (Status s = validate(mesh); !s) {
         return Error{path.string(), 0, "refusing to write an invalid mesh: " + s.error().message};
     }
-    const std::string bytes = is_obj_path(path) ? format_obj(mesh) : format_3d(mesh);
+    const ModelFormat format = model_format(path);
+    std::string bytes;
+    if (format == ModelFormat::Gltf || format == ModelFormat::Glb) {
+        if (auto problem = detail::gltf_problem(mesh)) {
+            return Error{path.string(), 0, "refusing to write glTF: " + *problem};
+        }
+        const GltfOptions options{.name = path.stem().string(),
+                                  .generator = "Orrery " ORRERY_VERSION};
+        bytes = format == ModelFormat::Glb ? format_glb(mesh, options) : format_gltf(mesh, options);
+    } else {
+        bytes = format == ModelFormat::Obj ? format_obj(mesh) : format_3d(mesh);
+    }
     return text::write_file_atomic(path, bytes);
 }
 

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Usage: cli_test.sh GENERATOR WORKDIR [CONFORMANCE_DIR]
+# Usage: cli_test.sh GENERATOR WORKDIR TEAPOT_PATCH
 # Runs the generator on good and bad command lines and checks exit status, stderr and files.
 set -u
 gen=$1
 work=$2
-conformance=${3:-}
+teapot=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 
@@ -61,6 +61,20 @@ grep -q '^layout position normal uv tangent$' tangents.3d || fail "--tangents di
 grep -q '^vertices 119$' sphere_1_10_10.3d || fail "sphere 1 10 10 should have 119 vertices"
 grep -q '^triangles 180$' sphere_1_10_10.3d || fail "sphere 1 10 10 should have 180 triangles"
 
+# glTF by extension (any case): GLB starts with the magic "glTF", version 2; .gltf is JSON.
+for out in sphere.glb SPHERE.GLB; do
+    rm -f "$out"
+    "$gen" sphere 1 32 16 "$out" --tangents >stdout.txt 2>stderr.txt || fail "sphere $out exited $?"
+    [ -s stderr.txt ] && fail "sphere $out wrote to stderr: $(cat stderr.txt)"
+    [ "$(head -c 4 "$out" 2>/dev/null)" = glTF ] || fail "$out does not start with 'glTF'"
+    [ "$(od -An -tu4 -j4 -N4 "$out" | tr -d ' ')" = 2 ] || fail "$out is not GLB version 2"
+    [ "$(od -An -tu4 -j8 -N4 "$out" | tr -d ' ')" = "$(wc -c <"$out" | tr -d ' ')" ] ||
+        fail "$out: the GLB header's length is not the file's size"
+done
+"$gen" sphere 1 4 3 sphere.gltf >stdout.txt 2>stderr.txt || fail "sphere sphere.gltf exited $?"
+grep -q '^{"asset":{"version":"2.0","generator":"Orrery ' sphere.gltf || fail "sphere.gltf: bad asset"
+grep -qF '"uri":"data:application/octet-stream;base64,' sphere.gltf || fail "sphere.gltf: no data URI"
+
 # Help: exit 0 on stdout, for all and per primitive.
 "$gen" --help >help.txt 2>&1 || fail "--help exited $?"
 grep -q 'generator sphere RADIUS SLICES STACKS OUT' help.txt || fail "--help lacks the sphere line"
@@ -93,6 +107,11 @@ bad x.3d "missing.patch: cannot open" patch missing.patch 10 x.3d
 printf '1\n0, 1, 2\n' >broken.patch
 bad x.3d "broken.patch:2: patch 1: expected 16 comma-separated values, got 3" patch broken.patch 10 x.3d
 bad "" "no_such_dir/x.3d: cannot write" sphere 1 4 4 no_such_dir/x.3d
+bad "" "no_such_dir/x.glb: cannot write" sphere 1 4 4 no_such_dir/x.glb
+echo keep >keep.glb
+bad "" "sphere SLICES must be >= 3" sphere 1 2 4 keep.glb
+[ "$(cat keep.glb)" = keep ] || fail "a failed run changed an existing .glb"
+rm -f keep.glb
 mkdir -p adir
 bad "" "adir: is a directory" sphere 1 4 4 adir
 rm -rf adir broken.patch
@@ -101,18 +120,15 @@ echo keep >keep.3d
 bad "" "sphere SLICES must be >= 3" sphere 1 2 4 keep.3d
 [ "$(cat keep.3d)" = keep ] || fail "a failed run changed an existing output file"
 
-if [ -n "$conformance" ] && [ -f "$conformance/patches/teapot.patch" ]; then
-    good bezier_10.3d "orrery-3d 1" patch "$conformance/patches/teapot.patch" 10 bezier_10.3d
-    grep -q '^triangles 6400$' bezier_10.3d || fail "teapot at level 10 should have 6400 triangles"
-    good bezier_2.3d "orrery-3d 1" bezier "$conformance/patches/teapot.patch" 2 bezier_2.3d
-    bad x.3d "patch LEVEL must be >= 1, got 0" patch "$conformance/patches/teapot.patch" 0 x.3d
-    # A patch file cut short names the line where it ends.
-    head -c 2000 "$conformance/patches/teapot.patch" >cut.patch
-    bad x.3d "cut.patch:" patch cut.patch 10 x.3d
-    rm -f cut.patch
-else
-    echo "SKIP: teapot.patch not found under '$conformance' (ORRERY_CONFORMANCE_DIR)"
-fi
+# The Utah teapot (the repository's data/teapot.patch).
+good bezier_10.3d "orrery-3d 1" patch "$teapot" 10 bezier_10.3d
+grep -q '^triangles 6400$' bezier_10.3d || fail "teapot at level 10 should have 6400 triangles"
+good bezier_2.3d "orrery-3d 1" bezier "$teapot" 2 bezier_2.3d
+bad x.3d "patch LEVEL must be >= 1, got 0" patch "$teapot" 0 x.3d
+# A patch file cut short names the line where it ends.
+head -c 2000 "$teapot" >cut.patch
+bad x.3d "cut.patch:" patch cut.patch 10 x.3d
+rm -f cut.patch
 
 if [ $failures -ne 0 ]; then
     echo "$failures failure(s)"
