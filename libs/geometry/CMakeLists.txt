@@ -7,7 +7,9 @@ orrery_add_library(geometry SOURCES
     src/round.cpp
     src/bezier.cpp
     src/model_3d.cpp
+    src/polygon.cpp
     src/model_obj.cpp
+    src/model_mtl.cpp
     src/model_gltf.cpp)
 target_link_libraries(orrery_geometry PUBLIC glm::glm)
 # asset.generator of the glTF files it writes.

@@ -249,9 +249,9 @@ TEST_CASE("OBJ reader: malformed files report file:line and what is wrong") {
         const char* message;
     };
     const Bad cases[] = {
-        {"v 1 2\n", 1, "'v' needs at least 3 numbers, got 2"},
+        {"v 1 2\n", 1, "'v' takes 3 numbers (x y z), 4 (x y z w) or 6 (x y z r g b), got 2"},
         {"v 0 0 0\nv 1 2 x\n", 2, "'v': expected a number, got 'x'"},
-        {"v 1 2 3 4 5\n", 1, "'v' has more than 4 numbers"},
+        {"v 1 2 3 4 5\n", 1, "'v' takes 3 numbers (x y z), 4 (x y z w) or 6 (x y z r g b), got 5"},
         {"vn nan 0 0\n", 1, "'vn': number 'nan' is not finite"},
         {"f 1 2 3\n", 1, "face: position index 1 is out of range (0 so far)"},
         {"v 0 0 0\nv 1 0 0\nf 1 2\n", 3, "face needs at least 3 corners, got 2"},
@@ -260,7 +260,7 @@ TEST_CASE("OBJ reader: malformed files report file:line and what is wrong") {
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", 4, "face: expected a position index, got 'x'"},
         {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", 4,
          "face: position index 0 is out of range (3 so far)"},
-        {"v 0 0 0\ncurv 0 1\n", 2, "unsupported OBJ statement 'curv'"},
+        {"v 0 0 0\nfo 1 2 3\n", 2, "unsupported OBJ statement 'fo'"},
     };
     for (const Bad& c : cases) {
         INFO(c.text);

@@ -323,8 +323,14 @@ Status write_model(const MeshData& mesh, const std::filesystem::path& path) {
         const GltfOptions options{.name = path.stem().string(),
                                   .generator = "Orrery " ORRERY_VERSION};
         bytes = format == ModelFormat::Glb ? format_glb(mesh, options) : format_gltf(mesh, options);
+    } else if (format == ModelFormat::Obj) {
+        if (mesh.triangle_count() == 0) {
+            // An OBJ without faces does not read back (read_model refuses it): do not write one.
+            return Error{path.string(), 0, "refusing to write an OBJ without triangles"};
+        }
+        bytes = format_obj(mesh);
     } else {
-        bytes = format == ModelFormat::Obj ? format_obj(mesh) : format_3d(mesh);
+        bytes = format_3d(mesh);
     }
     return text::write_file_atomic(path, bytes);
 }

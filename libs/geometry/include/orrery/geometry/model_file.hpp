@@ -49,11 +49,10 @@ enum class ModelFormat {
 
 /// The OBJ text of `mesh` (tangents are not stored in OBJ).
 [[nodiscard]] std::string format_obj(const MeshData& mesh);
-/// Parses OBJ text. Supported: `v x y z [w]`, `vt u [v [w]]`, `vn x y z`, `f` with `a`, `a/b`,
-/// `a//c` or `a/b/c` corners (negative = relative), 3 or more corners (fan-triangulated);
-/// `o g s usemtl mtllib l p` and `#` comments are ignored. A corner without `vn` gets the
-/// normalised area-weighted sum of the normals of the faces that use that position; a corner
-/// without `vt` gets uv (0, 0). Identical corners share one vertex.
+/// Parses OBJ text into its mesh, the mesh of parse_obj_model (<orrery/geometry/model.hpp>):
+/// triangles ordered by material, polygons of any size (convex: fanned, concave: ear-clipped),
+/// relative indices, `\` continuation lines; a corner without `vn` gets the angle-weighted
+/// normal of its smoothing group, one without `vt` uv (0, 0). docs/formats.md has the rule.
 [[nodiscard]] orrery::Result<MeshData> parse_obj(std::string_view text,
                                                  const std::string& file_name);
 

@@ -1,0 +1,108 @@
+#pragma once
+// Models as people have them: a mesh, its materials and which triangles use which material, read
+// from a Wavefront OBJ file and its MTL material libraries (docs/formats.md says what is read and
+// what is ignored). The renderer draws one part per material: mesh.indices[first_index, +count).
+//
+// Errors (a malformed statement, an index out of range, a missing .mtl, a face with fewer than 3
+// corners, a file without faces) are `file:line: what is wrong`; things a real file may carry that
+// Orrery does not use (an undefined material, an unknown MTL statement, a texture found only by its
+// file name) are warnings, `file:line: message` values in ModelData::warnings, not errors.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <orrery/geometry/mesh.hpp>
+#include <orrery/geometry/result.hpp>
+
+namespace orrery::geometry {
+
+/// How a material's opacity is used (glTF's alpha modes; an MTL with d < 1 is Blend).
+enum class AlphaMode { Opaque, Mask, Blend };
+
+/// A texture a material names: the image file and the uv transform given with it.
+struct TextureRef {
+    /// The image, resolved: relative names against the folder of the file that names it (the
+    /// .mtl), `\` read as `/`, lexically normal. Empty: no texture. Existence is not checked.
+    std::filesystem::path path;
+    glm::vec2 offset{0.0f}; ///< MTL `-o u v`: added to the texture coordinates
+    glm::vec2 scale{1.0f};  ///< MTL `-s u v`: multiplies the texture coordinates (before offset)
+
+    [[nodiscard]] bool empty() const noexcept { return path.empty(); }
+    friend bool operator==(const TextureRef&, const TextureRef&) = default;
+};
+
+/// A surface material in Blinn-Phong terms, linear RGB. Defaults are the course's <color>
+/// defaults, used for anything a material library does not say.
+struct Material {
+    std::string name;                   ///< as in `newmtl`/`usemtl`; "" for the default material
+    glm::vec3 ambient{50.0f / 255.0f};  ///< MTL Ka
+    glm::vec3 diffuse{200.0f / 255.0f}; ///< MTL Kd
+    glm::vec3 specular{0.0f};           ///< MTL Ks
+    glm::vec3 emissive{0.0f};           ///< MTL Ke (may exceed 1: an HDR emitter)
+    float shininess = 0.0f;             ///< the Phong exponent, MTL Ns as written (0..1000)
+    float opacity = 1.0f;               ///< MTL d, or 1 - Tr; in [0, 1]
+    AlphaMode alpha_mode = AlphaMode::Opaque; ///< Blend when opacity < 1
+    float alpha_cutoff = 0.5f;                ///< for AlphaMode::Mask
+    TextureRef diffuse_texture;               ///< MTL map_Kd (multiplies the diffuse colour)
+    TextureRef emissive_texture;              ///< MTL map_Ke
+    /// Whether a material library defined it (false: the default material, or a name `usemtl`
+    /// used that no library defines, which is drawn with the defaults).
+    bool defined = false;
+
+    friend bool operator==(const Material&, const Material&) = default;
+};
+
+/// A run of triangles drawn with one material: one draw call.
+struct MeshPart {
+    std::uint32_t first_index = 0; ///< into MeshData::indices; a multiple of 3
+    std::uint32_t index_count = 0; ///< a multiple of 3, > 0
+    std::uint32_t material = 0;    ///< into ModelData::materials
+    friend bool operator==(const MeshPart&, const MeshPart&) = default;
+};
+
+/// A mesh with its materials. Invariants: `parts` cover mesh.indices from 0 to the end in order,
+/// without gaps, one part per material used (materials appear in the order the file first uses
+/// them, so a file without `usemtl` is one part with the default material); every material is
+/// used by exactly one part.
+struct ModelData {
+    MeshData mesh;
+    std::vector<Material> materials;
+    std::vector<MeshPart> parts;
+    std::vector<Error> warnings; ///< `file:line: message`, in file order; for the user, not fatal
+
+    friend bool operator==(const ModelData&, const ModelData&) = default;
+};
+
+/// The materials of an MTL file, in file order, and its warnings.
+struct MaterialLibrary {
+    std::vector<Material> materials;
+    std::vector<Error> warnings;
+    friend bool operator==(const MaterialLibrary&, const MaterialLibrary&) = default;
+};
+
+/// Reads an OBJ file with its material libraries: each `mtllib` names files relative to the OBJ's
+/// folder, which must exist and parse (else an Error at the mtllib line, or in the .mtl); each
+/// `usemtl` name is looked up in them (the first definition wins).
+[[nodiscard]] Result<ModelData> read_obj(const std::filesystem::path& path);
+
+/// Parses OBJ text without opening anything: `mtllib` is skipped, and materials carry only the
+/// names `usemtl` gives them, with the default values (defined = false). The mesh and the parts are
+/// those read_obj gives. `file_name` only labels errors.
+[[nodiscard]] Result<ModelData> parse_obj_model(std::string_view text,
+                                                const std::string& file_name);
+
+/// Parses MTL text; texture names are resolved against `folder` (normally the .mtl's folder).
+/// `file_name` labels errors and warnings.
+[[nodiscard]] Result<MaterialLibrary> parse_mtl(std::string_view text, const std::string& file_name,
+                                                const std::filesystem::path& folder);
+
+/// Checks the ModelData invariants (and validate(mesh)); the error names the first one broken.
+[[nodiscard]] Status validate(const ModelData& model);
+
+} // namespace orrery::geometry
