@@ -15,22 +15,17 @@
 #include <orrery/geometry/model_file.hpp>
 #include <orrery/geometry/primitives.hpp>
 
+#include "scratch_files.hpp"
+
 namespace geo = orrery::geometry;
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(ORRERY_TEST_OUTPUT_DIR) / "gltf" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return orrery::test::scratch("gltf", name);
 }
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using orrery::test::slurp;
 
 std::uint32_t u32_at(const std::string& s, std::size_t offset) {
     REQUIRE(offset + 4 <= s.size());

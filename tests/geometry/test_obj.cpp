@@ -15,6 +15,8 @@
 #include <orrery/geometry/model.hpp>
 #include <orrery/geometry/model_file.hpp>
 
+#include "scratch_files.hpp"
+
 namespace geo = orrery::geometry;
 namespace fs = std::filesystem;
 
@@ -23,15 +25,9 @@ namespace {
 const fs::path data = fs::path(ORRERY_SOURCE_DIR) / "tests" / "data" / "obj";
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(ORRERY_TEST_OUTPUT_DIR) / "obj" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return orrery::test::scratch("obj", name);
 }
-
-void write(const fs::path& p, const std::string& text) {
-    std::ofstream(p, std::ios::binary) << text;
-}
+const auto write = orrery::test::write_file;
 
 geo::ModelData must_read(const fs::path& p) {
     auto m = geo::read_obj(p);

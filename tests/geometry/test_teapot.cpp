@@ -4,12 +4,13 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <glm/common.hpp>
-#include <iterator>
 #include <string>
 
+#include <glm/common.hpp>
+
 #include <orrery/geometry/bezier.hpp>
+
+#include "scratch_files.hpp"
 
 namespace geo = orrery::geometry;
 namespace fs = std::filesystem;
@@ -18,11 +19,6 @@ namespace {
 
 const fs::path ours = fs::path(ORRERY_SOURCE_DIR) / "data" / "teapot.patch";
 const fs::path course = fs::path(ORRERY_CONFORMANCE_DIR) / "patches" / "teapot.patch";
-
-std::string bytes_of(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 } // namespace
 
@@ -53,7 +49,7 @@ TEST_CASE("data/teapot.patch holds the course's teapot, control point for contro
     REQUIRE(mine.ok());
     REQUIRE_MESSAGE(theirs.ok(), (theirs.ok() ? "" : theirs.error().describe()));
     // Numbered differently (306 points against the course's 290), not a copy of its bytes...
-    CHECK(bytes_of(ours) != bytes_of(course));
+    CHECK(orrery::test::slurp(ours) != orrery::test::slurp(course));
     CHECK(mine->points.size() != theirs->points.size());
     // ...but every patch has the same 16 control points, bit for bit.
     REQUIRE(mine->patches.size() == theirs->patches.size());
