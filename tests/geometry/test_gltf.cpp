@@ -154,7 +154,7 @@ TEST_CASE("GLB of one triangle: every byte of the container, the JSON and the bu
 
 TEST_CASE(".gltf holds the GLB's JSON with the same buffer as a base64 data URI") {
     for (const geo::MeshData& mesh :
-         {triangle(), geo::sphere(1, 7, 5, geo::Tangents::yes), geo::box(2, 2)}) {
+         {triangle(), geo::sphere(1, 7, 5, geo::Tangents::Yes), geo::box(2, 2)}) {
         const Glb glb = split(geo::format_glb(mesh));
         const std::string gltf = geo::format_gltf(mesh);
         const std::string uri = R"(,"uri":"data:application/octet-stream;base64,)";
@@ -173,7 +173,7 @@ TEST_CASE(".gltf holds the GLB's JSON with the same buffer as a base64 data URI"
 }
 
 TEST_CASE("glTF: tangents are a VEC4 accessor and a 16-byte-stride view") {
-    const geo::MeshData mesh = geo::sphere(1, 4, 3, geo::Tangents::yes);
+    const geo::MeshData mesh = geo::sphere(1, 4, 3, geo::Tangents::Yes);
     const Glb glb = split(geo::format_glb(mesh));
     const std::size_t n = mesh.vertex_count();
     CHECK(glb.json.find(R"("TEXCOORD_0":2,"TANGENT":3},"indices":4)") != std::string::npos);

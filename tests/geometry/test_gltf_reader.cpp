@@ -138,8 +138,8 @@ void check_model(const tinygltf::Model& model, const geo::MeshData& mesh) {
 TEST_CASE("tinygltf reads the .glb and .gltf write_model writes, value for value") {
     const std::vector<geo::MeshData> meshes = {
         geo::sphere(1, 32, 16),
-        geo::sphere(1, 8, 5, geo::Tangents::yes),
-        geo::box(2, 3, geo::Tangents::yes),
+        geo::sphere(1, 8, 5, geo::Tangents::Yes),
+        geo::box(2, 3, geo::Tangents::Yes),
         geo::torus(0.5f, 1.5f, 12, 8),
         geo::plane(2, 256), // 66049 vertices: 32-bit indices
         geo::tessellate(
