@@ -148,6 +148,30 @@ TEST_CASE("align frame: orthonormal, right-handed, X along the tangent, Y near w
     CHECK(near(align_basis({0, 0, 1})[1], {0, 1, 0}));
 }
 
+TEST_CASE("align frame: exactly the documented formulas, GLM's rounding included") {
+    // align_basis() takes |X x R| once for the parallel test and the normalisation; the result
+    // must still be what the header's formulas give with glm::length and glm::normalize, bit for
+    // bit (the planned and the plain evaluation both rely on it).
+    const auto reference = [](glm::vec3 tangent) {
+        const glm::vec3 x = tangent / glm::length(tangent);
+        glm::vec3 z = glm::cross(x, align_reference_up);
+        if (glm::length(z) < align_parallel_tolerance) {
+            z = glm::cross(x, align_fallback_up);
+        }
+        z = glm::normalize(z);
+        return glm::mat3(x, glm::cross(z, x), z);
+    };
+    for (int k = 0; k < 2000; ++k) {
+        const float a = 0.37F * static_cast<float>(k);
+        const glm::vec3 tangent(std::cos(a) * (1.0F + 0.01F * static_cast<float>(k)),
+                                std::sin(1.7F * a) * 3.0F, std::cos(0.3F * a) - 0.5F);
+        CAPTURE(k);
+        CHECK(align_basis(tangent) == reference(tangent));
+    }
+    CHECK(align_basis({0, 2, 0}) == reference({0, 2, 0}));
+    CHECK(align_basis({0, 1e-8F, 0}) == reference({0, 1e-8F, 0}));
+}
+
 TEST_CASE("align frame: defined fallback when the tangent is parallel to up, identity at zero") {
     for (const glm::vec3 tangent : {glm::vec3(0, 1, 0), glm::vec3(0, -2, 0)}) {
         const glm::mat3 b = align_basis(tangent);

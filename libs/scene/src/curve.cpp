@@ -65,10 +65,11 @@ CurveSample catmull_rom_loop(std::span<const glm::vec3> points, double laps) {
     }
     const LoopLocation at = loop_location(n, laps);
     const std::size_t i = at.segment;
-    const glm::vec3& p0 = points[(i + n - 1) % n];
+    // The neighbours wrap around; no `%` (an integer division each, and n >= 4).
+    const glm::vec3& p0 = points[i == 0 ? n - 1 : i - 1];
     const glm::vec3& p1 = points[i];
-    const glm::vec3& p2 = points[(i + 1) % n];
-    const glm::vec3& p3 = points[(i + 2) % n];
+    const glm::vec3& p2 = points[i + 1 < n ? i + 1 : i + 1 - n];
+    const glm::vec3& p3 = points[i + 2 < n ? i + 2 : i + 2 - n];
     return {catmull_rom_point(p0, p1, p2, p3, at.u), catmull_rom_derivative(p0, p1, p2, p3, at.u)};
 }
 
@@ -79,10 +80,14 @@ glm::mat3 align_basis(glm::vec3 tangent) noexcept {
     }
     const glm::vec3 x = tangent / length;
     glm::vec3 z = glm::cross(x, align_reference_up);
-    if (glm::length(z) < align_parallel_tolerance) {
+    // |z| once for both the parallel test and the normalisation: the values of glm::length()
+    // and glm::normalize() (v * (1 / sqrt(dot(v, v)))) with one square root fewer.
+    float z_length = std::sqrt(glm::dot(z, z));
+    if (z_length < align_parallel_tolerance) {
         z = glm::cross(x, align_fallback_up);
+        z_length = std::sqrt(glm::dot(z, z));
     }
-    z = glm::normalize(z);
+    z = z * (1.0F / z_length);
     const glm::vec3 y = glm::cross(z, x);
     return glm::mat3(x, y, z);
 }
