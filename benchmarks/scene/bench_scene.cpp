@@ -1,7 +1,5 @@
 // Scene parsing and evaluation. Time per iteration = per parse or per frame (the evaluate cases
 // report microseconds); items_per_second = groups parsed or nodes evaluated per second.
-// The evaluate cases reuse one Frame across iterations (evaluate_into), so the figures are the
-// work per frame, not first-touch page faults of fresh buffers.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 #include <tinyxml2.h>
 
 #include <orrery/scene/frame.hpp>
+#include <orrery/scene/plan.hpp>
 #include <orrery/scene/scene.hpp>
 
 namespace fs = std::filesystem;
@@ -108,44 +107,91 @@ void BM_ParseScene(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseScene)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-void evaluate_case(benchmark::State& state, Motion motion, bool curves) {
+// The per-frame loop of a renderer: one Frame reused across iterations (evaluate_into), sized
+// by a first call before timing, so the figures are the work per frame, not first-touch page
+// faults (a fresh Frame for these scenes is about 2 MB: some 500 pages at ~10 us each here).
+// `planned`: through an EvaluationPlan made once before the loop (what a render loop does);
+// otherwise the plain evaluate_into(scene, t), which computes every matrix from the operations.
+void evaluate_case(benchmark::State& state, Motion motion, bool curves, bool planned) {
     const Scene scene = make_scene(static_cast<int>(state.range(0)), motion);
     EvaluateOptions options;
     options.curves = curves;
+    const EvaluationPlan plan(scene, options);
     Frame frame;
-    evaluate_into(scene, 0.0, frame, options); // size the buffers once
+    const auto evaluate_at = [&](double t) {
+        if (planned) {
+            evaluate_into(scene, plan, t, frame, options);
+        } else {
+            evaluate_into(scene, t, frame, options);
+        }
+    };
+    evaluate_at(0.0); // size the buffers once
     double t = 0.0;
     for (auto _ : state) {
         t += 1.0 / 60.0;
-        evaluate_into(scene, t, frame, options);
+        evaluate_at(t);
         benchmark::DoNotOptimize(frame.draws.data());
         benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scene.nodes.size()));
     state.counters["nodes"] = static_cast<double>(scene.nodes.size());
+    state.counters["curve_points"] = static_cast<double>(frame.curve_points.size());
 }
 
 // Baseline: static transforms only (three matrices per node, no time dependence).
 void BM_EvaluateStatic(benchmark::State& state) {
-    evaluate_case(state, Motion::none, false);
+    evaluate_case(state, Motion::none, false, false);
 }
 BENCHMARK(BM_EvaluateStatic)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 void BM_EvaluateTimedRotate(benchmark::State& state) {
-    evaluate_case(state, Motion::timed_rotate, false);
+    evaluate_case(state, Motion::timed_rotate, false, false);
 }
 BENCHMARK(BM_EvaluateTimedRotate)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 void BM_EvaluateAlignedCurve(benchmark::State& state) {
-    evaluate_case(state, Motion::aligned_curve, false);
+    evaluate_case(state, Motion::aligned_curve, false, false);
 }
 BENCHMARK(BM_EvaluateAlignedCurve)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 // The same with every loop sampled at 100 world-space points for drawing (1 M points a frame).
 void BM_EvaluateAlignedCurveWithPaths(benchmark::State& state) {
-    evaluate_case(state, Motion::aligned_curve, true);
+    evaluate_case(state, Motion::aligned_curve, true, false);
 }
 BENCHMARK(BM_EvaluateAlignedCurveWithPaths)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// The same four through a plan: static runs folded, static chains' world matrices and the
+// loops' local samples computed once.
+void BM_PlannedStatic(benchmark::State& state) {
+    evaluate_case(state, Motion::none, false, true);
+}
+BENCHMARK(BM_PlannedStatic)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_PlannedTimedRotate(benchmark::State& state) {
+    evaluate_case(state, Motion::timed_rotate, false, true);
+}
+BENCHMARK(BM_PlannedTimedRotate)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_PlannedAlignedCurve(benchmark::State& state) {
+    evaluate_case(state, Motion::aligned_curve, false, true);
+}
+BENCHMARK(BM_PlannedAlignedCurve)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_PlannedAlignedCurveWithPaths(benchmark::State& state) {
+    evaluate_case(state, Motion::aligned_curve, true, true);
+}
+BENCHMARK(BM_PlannedAlignedCurveWithPaths)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// Making the plan (once per loaded scene), with 100-point paths: what a load pays for the above.
+void BM_MakePlan(benchmark::State& state) {
+    const Scene scene = make_scene(static_cast<int>(state.range(0)), Motion::aligned_curve);
+    for (auto _ : state) {
+        const EvaluationPlan plan(scene);
+        benchmark::DoNotOptimize(plan.constant_nodes());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(scene.nodes.size()));
+}
+BENCHMARK(BM_MakePlan)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 } // namespace
 

@@ -18,6 +18,7 @@ orrery_add_library(scene SOURCES
     src/parse_lights.cpp
     src/parse_world.cpp
     src/paths.cpp
+    src/plan.cpp
     src/text.cpp
     src/transform.cpp)
 target_link_libraries(orrery_scene

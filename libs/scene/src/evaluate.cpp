@@ -7,6 +7,7 @@
 #include <glm/ext/matrix_transform.hpp>
 
 #include <orrery/scene/curve.hpp>
+#include <orrery/scene/plan.hpp>
 
 namespace orrery::scene {
 
@@ -28,6 +29,15 @@ void sample_curve(const CurveTranslate& curve, const glm::mat4& base, std::uint3
     }
 }
 
+// What both evaluate_into()s fill the same way: everything but the nodes.
+void evaluate_globals(const Scene& scene, double t, Frame& out, const EvaluateOptions& options) {
+    out.time = t;
+    out.camera = evaluate_camera(scene, options.aspect);
+    out.lit = scene.lit;
+    out.global_ambient = glm::vec3(1.0F);
+    out.lights.assign(scene.lights.begin(), scene.lights.end());
+}
+
 } // namespace
 
 CameraFrame camera_frame(const Camera& pose, float aspect) {
@@ -43,11 +53,7 @@ CameraFrame camera_frame(const Camera& pose, float aspect) {
 }
 
 void evaluate_into(const Scene& scene, double t, Frame& out, const EvaluateOptions& options) {
-    out.time = t;
-    out.camera = evaluate_camera(scene, options.aspect);
-    out.lit = scene.lit;
-    out.global_ambient = glm::vec3(1.0F);
-    out.lights.assign(scene.lights.begin(), scene.lights.end());
+    evaluate_globals(scene, t, out, options);
     out.draws.clear();
     out.curves.clear();
     out.curve_points.clear();
@@ -84,6 +90,13 @@ void evaluate_into(const Scene& scene, double t, Frame& out, const EvaluateOptio
             out.draws.push_back(draw);
         }
     }
+}
+
+void evaluate_into(const Scene& scene, const EvaluationPlan& plan, double t, Frame& out,
+                   const EvaluateOptions& options) {
+    plan.check(scene);
+    evaluate_globals(scene, t, out, options);
+    plan.evaluate_nodes(scene, t, out, options);
 }
 
 Frame evaluate(const Scene& scene, double t, const EvaluateOptions& options) {

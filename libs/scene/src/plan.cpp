@@ -1,0 +1,278 @@
+#include <orrery/scene/plan.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <variant>
+
+#include <glm/geometric.hpp>
+
+#include <orrery/geometry/result.hpp>
+#include <orrery/scene/curve.hpp>
+#include <orrery/scene/transform.hpp>
+
+namespace orrery::scene {
+
+namespace {
+
+// The matrices below are built and multiplied so that they round exactly as GLM's functions and
+// operator* do on these operands (same terms, same order, less the terms that are zero for an
+// affine right-hand side): the frame then differs from evaluate()'s only where the plan
+// multiplies in another order and where it evaluates a curve from its polynomial (loop_at()).
+
+// rotation_matrix(): glm::rotate(mat4(1), angle, axis), with `axis` already normalised (glm
+// normalises it on every call).
+glm::mat4 rotation(float angle_radians, glm::vec3 axis) {
+    const float c = std::cos(angle_radians);
+    const float s = std::sin(angle_radians);
+    const glm::vec3 temp = (1.0F - c) * axis;
+    glm::mat4 r(1.0F);
+    r[0][0] = c + temp[0] * axis[0];
+    r[0][1] = temp[0] * axis[1] + s * axis[2];
+    r[0][2] = temp[0] * axis[2] - s * axis[1];
+    r[1][0] = temp[1] * axis[0] - s * axis[2];
+    r[1][1] = c + temp[1] * axis[1];
+    r[1][2] = temp[1] * axis[2] + s * axis[0];
+    r[2][0] = temp[2] * axis[0] + s * axis[1];
+    r[2][1] = temp[2] * axis[1] - s * axis[0];
+    r[2][2] = c + temp[2] * axis[2];
+    return r;
+}
+
+// A curve translate's op_matrix(): [basis | position], the basis the identity without align.
+glm::mat4 placement(glm::vec3 position, const glm::mat3& basis) {
+    glm::mat4 r(basis);
+    r[3] = glm::vec4(position, 1.0F);
+    return r;
+}
+
+// a * b for an affine b (bottom row 0 0 0 1, as every transform's matrix is).
+glm::mat4 times_affine(const glm::mat4& a, const glm::mat4& b) {
+    glm::mat4 r;
+    r[0] = a[0] * b[0][0] + a[1] * b[0][1] + a[2] * b[0][2];
+    r[1] = a[0] * b[1][0] + a[1] * b[1][1] + a[2] * b[1][2];
+    r[2] = a[0] * b[2][0] + a[1] * b[2][1] + a[2] * b[2][2];
+    r[3] = a[0] * b[3][0] + a[1] * b[3][1] + a[2] * b[3][2] + a[3];
+    return r;
+}
+
+// The loop at `laps` from its segments' polynomials (see segment_coefficients_): the value of
+// catmull_rom_loop() to float rounding, in Horner form: a third of the arithmetic of blending
+// the four points with the basis weights, and no modular indexing.
+CurveSample loop_at(const glm::vec3* coefficients, std::uint32_t count, double laps) {
+    const LoopLocation at = loop_location(count, laps);
+    const glm::vec3* q = coefficients + 6 * at.segment;
+    const float u = at.u;
+    return {((q[0] * u + q[1]) * u + q[2]) * u + q[3], (q[4] * u + q[5]) * u + q[2]};
+}
+
+double sample_laps(std::uint32_t k, std::uint32_t samples) {
+    return static_cast<double>(k) / static_cast<double>(samples);
+}
+
+} // namespace
+
+EvaluationPlan::EvaluationPlan(const Scene& scene, const EvaluateOptions& options)
+    : node_count_(scene.nodes.size()), op_count_(scene.ops.size()),
+      instance_count_(scene.instances.size()) {
+    const bool paths = options.curves && options.curve_samples > 0;
+    path_samples_ = paths ? options.curve_samples : 0;
+    nodes_.resize(scene.nodes.size());
+    const auto index = [](std::size_t i) { return static_cast<std::uint32_t>(i); };
+    const auto keep = [&](const glm::mat4& m) {
+        if (m == glm::mat4(1.0F)) {
+            return none; // multiplying by the identity is exact: skip it
+        }
+        matrices_.push_back(m);
+        return index(matrices_.size() - 1);
+    };
+
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+        const Node& node = scene.nodes[i];
+        PlannedNode& planned = nodes_[i];
+        const std::span<const TransformOp> ops = scene.ops_of(node);
+        const bool parent_constant = node.parent == no_parent || nodes_[node.parent].constant;
+        draw_count_ += node.instance_count;
+        if (parent_constant && std::none_of(ops.begin(), ops.end(), is_animated)) {
+            // The world matrix, rounded exactly as evaluate() rounds it (same products, same
+            // order), so a static scene's frame is bit-identical.
+            glm::mat4 m =
+                node.parent == no_parent ? glm::mat4(1.0F) : matrices_[nodes_[node.parent].matrix];
+            for (const TransformOp& op : ops) {
+                m = m * op_matrix(op, 0.0);
+            }
+            matrices_.push_back(m);
+            planned.matrix = index(matrices_.size() - 1);
+            planned.constant = true;
+            ++constant_count_;
+            continue;
+        }
+        planned.first_step = index(steps_.size());
+        glm::mat4 run(1.0F);
+        bool first_run = true;
+        const auto close_run = [&] {
+            const std::uint32_t at = keep(run);
+            (first_run ? planned.matrix : steps_.back().after) = at;
+            first_run = false;
+            run = glm::mat4(1.0F);
+        };
+        for (std::size_t k = 0; k < ops.size(); ++k) {
+            const TransformOp& op = ops[k];
+            if (!is_animated(op)) {
+                run = run * op_matrix(op, 0.0);
+                continue;
+            }
+            close_run();
+            Step step;
+            if (const auto* spin = std::get_if<TimedRotate>(&op)) {
+                step.kind = Step::Kind::TimedRotate;
+                step.period_seconds = spin->period_seconds;
+                step.axis = glm::normalize(spin->axis);
+            } else {
+                const auto& curve = std::get<CurveTranslate>(op);
+                if (curve.points.size() < 4) { // catmull_rom_loop()'s precondition, checked once
+                    (void)catmull_rom_loop(curve.points, 0.0);
+                }
+                step.kind = curve.align ? Step::Kind::AlignedCurve : Step::Kind::Curve;
+                step.period_seconds = curve.period_seconds;
+                step.laps_per_second = 1.0 / curve.period_seconds;
+                const std::size_t n = curve.points.size();
+                step.point_count = index(n);
+                step.first_coefficient = index(segment_coefficients_.size());
+                for (std::size_t g = 0; g < n; ++g) {
+                    // p(u) = [u³ u² u 1] · M · [P0 P1 P2 P3]ᵀ (curve.hpp) as a cubic in u, its
+                    // coefficients computed in double.
+                    const glm::dvec3 p0(curve.points[(g + n - 1) % n]);
+                    const glm::dvec3 p1(curve.points[g]);
+                    const glm::dvec3 p2(curve.points[(g + 1) % n]);
+                    const glm::dvec3 p3(curve.points[(g + 2) % n]);
+                    const glm::dvec3 a = -0.5 * p0 + 1.5 * p1 - 1.5 * p2 + 0.5 * p3;
+                    const glm::dvec3 b = p0 - 2.5 * p1 + 2.0 * p2 - 0.5 * p3;
+                    const glm::dvec3 c = 0.5 * (p2 - p0);
+                    for (const glm::dvec3& q : {a, b, c, p1, 3.0 * a, 2.0 * b}) {
+                        segment_coefficients_.emplace_back(q);
+                    }
+                }
+                step.path_first = index(path_points_.size());
+                ++curve_count_;
+                for (std::uint32_t s = 0; s < path_samples_; ++s) {
+                    path_points_.push_back(
+                        catmull_rom_loop(curve.points, sample_laps(s, path_samples_)).position);
+                }
+            }
+            steps_.push_back(step);
+        }
+        close_run();
+        planned.step_count = index(steps_.size()) - planned.first_step;
+    }
+}
+
+void EvaluationPlan::check(const Scene& scene) const {
+    if (scene.nodes.size() != node_count_ || scene.ops.size() != op_count_ ||
+        scene.instances.size() != instance_count_) {
+        throw PreconditionError(
+            "scene::evaluate_into(): the plan was made for a scene of " +
+            std::to_string(node_count_) + " nodes, " + std::to_string(op_count_) +
+            " operations and " + std::to_string(instance_count_) + " instances, got " +
+            std::to_string(scene.nodes.size()) + ", " + std::to_string(scene.ops.size()) + " and " +
+            std::to_string(scene.instances.size()));
+    }
+}
+
+void EvaluationPlan::evaluate_nodes(const Scene& scene, double t, Frame& out,
+                                    const EvaluateOptions& options) const {
+    const bool paths = options.curves && options.curve_samples > 0;
+    const bool planned_paths = paths && options.curve_samples == path_samples_;
+    const std::uint32_t samples = paths ? options.curve_samples : 0;
+    // Every element below is overwritten, so sizing (not clearing) keeps the buffers and skips
+    // re-initialising them.
+    out.node_world.resize(node_count_);
+    out.draws.resize(draw_count_);
+    out.curves.resize(paths ? curve_count_ : 0);
+    out.curve_points.resize(std::size_t{samples} * (paths ? curve_count_ : 0));
+
+    // First every timed operation's matrix at t, times the static run after it. They depend on t
+    // alone, not on each other: in one loop the processor overlaps their long chains of
+    // dependent operations (a division, floor, sin and cos or three square roots each), which it
+    // cannot do while each node waits for its parent. Scratch per thread, kept between frames.
+    thread_local std::vector<glm::mat4> local;
+    local.resize(steps_.size());
+    for (std::size_t k = 0; k < steps_.size(); ++k) {
+        const Step& step = steps_[k];
+        glm::mat4 m;
+        if (step.kind == Step::Kind::TimedRotate) {
+            const double degrees = timed_rotation_degrees(step.period_seconds, t);
+            m = rotation(static_cast<float>(degrees * (std::numbers::pi / 180.0)), step.axis);
+        } else {
+            const CurveSample at = loop_at(segment_coefficients_.data() + step.first_coefficient,
+                                           step.point_count, t * step.laps_per_second);
+            m = placement(at.position, step.kind == Step::Kind::AlignedCurve
+                                           ? align_basis(at.derivative)
+                                           : glm::mat3(1.0F));
+        }
+        local[k] = step.after == none ? m : times_affine(m, matrices_[step.after]);
+    }
+
+    Draw* draw = out.draws.data();
+    CurvePath* path = out.curves.data();
+    glm::vec3* point = out.curve_points.data();
+    std::uint32_t point_index = 0;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const PlannedNode& planned = nodes_[i];
+        const Node& node = scene.nodes[i];
+        glm::mat4 m;
+        if (planned.constant) {
+            m = matrices_[planned.matrix];
+        } else {
+            m = node.parent == no_parent ? glm::mat4(1.0F) : out.node_world[node.parent];
+            if (planned.matrix != none) {
+                m = times_affine(m, matrices_[planned.matrix]);
+            }
+            for (std::uint32_t k = planned.first_step; k < planned.first_step + planned.step_count;
+                 ++k) {
+                const Step& step = steps_[k];
+                if (paths && step.kind != Step::Kind::TimedRotate) {
+                    *path++ = CurvePath{static_cast<std::uint32_t>(i), point_index, samples};
+                    point_index += samples;
+                    // The loop's local samples into world space: glm::vec3(m * vec4(p, 1)),
+                    // which GLM sums pairwise, with the columns held in registers.
+                    const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]), c3(m[3]);
+                    const auto place = [&](glm::vec3 p) {
+                        return (c0 * p.x + c1 * p.y) + (c2 * p.z + c3);
+                    };
+                    if (planned_paths) {
+                        const glm::vec3* sample = path_points_.data() + step.path_first;
+                        for (std::uint32_t s = 0; s < samples; ++s) {
+                            point[s] = place(sample[s]);
+                        }
+                    } else {
+                        const glm::vec3* segments =
+                            segment_coefficients_.data() + step.first_coefficient;
+                        for (std::uint32_t s = 0; s < samples; ++s) {
+                            point[s] =
+                                place(loop_at(segments, step.point_count, sample_laps(s, samples))
+                                          .position);
+                        }
+                    }
+                    point += samples;
+                }
+                m = times_affine(m, local[k]);
+            }
+        }
+        out.node_world[i] = m;
+        for (std::uint32_t k = 0; k < node.instance_count; ++k) {
+            const std::uint32_t at = node.first_instance + k;
+            const ModelInstance& instance = scene.instances[at];
+            draw->model = instance.model;
+            draw->texture = instance.texture;
+            draw->world = m;
+            draw->material = instance.material;
+            draw->node = static_cast<std::uint32_t>(i);
+            draw->instance = at;
+            ++draw;
+        }
+    }
+}
+
+} // namespace orrery::scene
