@@ -1,5 +1,6 @@
 #include "detail.hpp"
 
+#include <array>
 #include <charconv>
 #include <numbers>
 
@@ -50,32 +51,30 @@ void resize(MeshData& out, MeshSizes sizes, Tangents tangents) {
 std::uint32_t* grid_indices(std::uint32_t* out, std::uint32_t base, std::uint32_t nu,
                             std::uint32_t nv, Diagonal diagonal) {
     const std::uint32_t row = nu + 1;
-    if (diagonal == Diagonal::Falling) {
-        for (std::uint32_t j = 0; j < nv; ++j) {
-            const std::uint32_t r0 = base + j * row;
-            const std::uint32_t r1 = r0 + row;
-            for (std::uint32_t i = 0; i < nu; ++i) {
-                out[0] = r0 + i;
-                out[1] = r0 + i + 1;
-                out[2] = r1 + i;
-                out[3] = r0 + i + 1;
-                out[4] = r1 + i + 1;
-                out[5] = r1 + i;
-                out += 6;
-            }
-        }
-        return out;
+    // The six corners of cell (i, j) relative to vertex (i, j), and those of two neighbouring
+    // cells (the second's are the first's + 1): a pair is 12 indices, three 16-byte stores of a
+    // constant plus the cell's vertex, where one cell at a time is six 4-byte stores.
+    const std::array<std::uint32_t, 6> cell =
+        diagonal == Diagonal::Falling
+            ? std::array<std::uint32_t, 6>{0, 1, row, 1, row + 1, row}
+            : std::array<std::uint32_t, 6>{0, 1, row + 1, 0, row + 1, row};
+    std::array<std::uint32_t, 12> pair{};
+    for (std::size_t c = 0; c < 6; ++c) {
+        pair[c] = cell[c];
+        pair[6 + c] = cell[c] + 1;
     }
     for (std::uint32_t j = 0; j < nv; ++j) {
         const std::uint32_t r0 = base + j * row;
-        const std::uint32_t r1 = r0 + row;
-        for (std::uint32_t i = 0; i < nu; ++i) {
-            out[0] = r0 + i;
-            out[1] = r0 + i + 1;
-            out[2] = r1 + i + 1;
-            out[3] = r0 + i;
-            out[4] = r1 + i + 1;
-            out[5] = r1 + i;
+        std::uint32_t i = 0;
+        for (; i + 2 <= nu; i += 2, out += 12) {
+            for (std::size_t c = 0; c < 12; ++c) {
+                out[c] = pair[c] + (r0 + i);
+            }
+        }
+        if (i < nu) {
+            for (std::size_t c = 0; c < 6; ++c) {
+                out[c] = cell[c] + (r0 + i);
+            }
             out += 6;
         }
     }
