@@ -6,6 +6,7 @@ orrery_add_library(geometry SOURCES
     src/flat.cpp
     src/round.cpp
     src/bezier.cpp
+    src/bezier_surface.cpp
     src/model_3d.cpp
     src/polygon.cpp
     src/model_obj.cpp
@@ -14,3 +15,7 @@ orrery_add_library(geometry SOURCES
 target_link_libraries(orrery_geometry PUBLIC glm::glm)
 # asset.generator of the glTF files it writes.
 target_compile_definitions(orrery_geometry PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
+# The float tessellator's loops take square roots of sums of squares (never negative): without
+# errno for sqrt() they vectorise. Results are the same, sqrt is correctly rounded either way.
+set_source_files_properties(src/bezier_surface.cpp PROPERTIES
+    COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>")

@@ -2,9 +2,11 @@
 // against finite differences, the degenerate-edge fallback, and the teapot.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -278,6 +280,163 @@ TEST_CASE("teapot normals agree with finite differences except at documented deg
     }
     // The lid top and the bottom centre collapse edges of 8 patches (4 each).
     CHECK(degenerate > 0);
+}
+
+namespace {
+
+// Random patch sets for the float-against-double tests: smooth bumps, patches far from the
+// origin (offset 1000, so the float path's per-patch origin matters), and patches with a
+// collapsed edge (a row or a column of four equal control points, as the teapot's lid has).
+geo::PatchSet random_patches(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> jitter(-0.4f, 0.4f);
+    geo::PatchSet set;
+    for (std::uint32_t p = 0; p < 24; ++p) {
+        const float offset = p % 3 == 1 ? 1000.0f : 0.0f;
+        const std::uint32_t collapse = p % 4; // 0: none, 1: row 0, 2: column 3, 3: row 3
+        std::array<std::uint32_t, 16> patch{};
+        for (std::uint32_t r = 0; r < 4; ++r) {
+            for (std::uint32_t c = 0; c < 4; ++c) {
+                glm::vec3 q(static_cast<float>(c) + jitter(rng),
+                            static_cast<float>(r) + jitter(rng), jitter(rng) * 3.0f);
+                if ((collapse == 1 && r == 0) || (collapse == 3 && r == 3)) {
+                    q = glm::vec3(1.5f, static_cast<float>(r), 0.0f);
+                } else if (collapse == 2 && c == 3) {
+                    q = glm::vec3(3.0f, 1.5f, 0.0f);
+                }
+                patch[4 * r + c] = static_cast<std::uint32_t>(set.points.size());
+                set.points.push_back(q + glm::vec3(offset, 0.0f, offset));
+            }
+        }
+        set.patches.push_back(patch);
+    }
+    return set;
+}
+
+// The largest |control point| of a patch: the scale its float positions round at.
+double patch_scale(const geo::PatchSet& set, std::size_t p) {
+    double scale = 0.0;
+    for (std::uint32_t k : set.patches[p]) {
+        scale = std::max(scale, glm::length(glm::dvec3(set.points[k])));
+    }
+    return scale;
+}
+
+// The diagonal of the box around a patch's control points.
+double patch_size(const geo::PatchSet& set, std::size_t p) {
+    glm::dvec3 lo(set.points[set.patches[p][0]]), hi = lo;
+    for (std::uint32_t k : set.patches[p]) {
+        lo = glm::min(lo, glm::dvec3(set.points[k]));
+        hi = glm::max(hi, glm::dvec3(set.points[k]));
+    }
+    return glm::length(hi - lo);
+}
+
+struct FloatError {
+    double position = 0.0; ///< |float - double| / patch_scale
+    double normal = 0.0;   ///< |float - double| of the unit normals
+    double tangent = 0.0;  ///< the same for tangents, where the normal is well-defined
+};
+
+// Tessellates `set` at `level` with tangents and compares every vertex with the double
+// evaluation (evaluate_patch, patch_normal): what the tessellator computed before it worked in
+// float, up to the final rounding to float.
+FloatError float_error(const geo::PatchSet& set, std::uint32_t level) {
+    const geo::MeshData m = geo::tessellate(set, level, geo::Tangents::yes);
+    const std::uint32_t row = level + 1;
+    FloatError e;
+    for (std::size_t p = 0; p < set.patches.size(); ++p) {
+        const double scale = patch_scale(set, p);
+        const double size = patch_size(set, p);
+        for (std::uint32_t j = 0; j <= level; ++j) {
+            for (std::uint32_t i = 0; i <= level; ++i) {
+                const std::size_t k = p * row * row + j * row + i;
+                const double u = double(i) / level, v = double(j) / level;
+                const geo::PatchSample s = geo::evaluate_patch(set, p, u, v);
+                const glm::dvec3 n = geo::patch_normal(set, p, u, v);
+                e.position = std::max(e.position,
+                                      glm::length(glm::dvec3(m.positions[k]) - s.position) / scale);
+                e.normal = std::max(e.normal, glm::length(glm::dvec3(m.normals[k]) - n));
+                // Tangents away from collapsed edges, where both derivatives have a direction
+                // of their own: on such an edge both evaluations take dS/du from a point moved
+                // into the patch (patch_normal's insets), not from the vertex itself.
+                const glm::dvec3 cross = glm::cross(s.d_du, s.d_dv);
+                if (glm::length(s.d_du) > 1e-2 * size && glm::length(s.d_dv) > 1e-2 * size &&
+                    glm::length(cross) > 1e-2 * glm::length(s.d_du) * glm::length(s.d_dv)) {
+                    const glm::dvec3 t = glm::normalize(s.d_du - glm::dot(s.d_du, n) * n);
+                    e.tangent =
+                        std::max(e.tangent, glm::length(glm::dvec3(glm::vec3(m.tangents[k])) - t));
+                }
+            }
+        }
+    }
+    return e;
+}
+
+// The tessellator's float results against double: positions within 4e-6 of the patch's scale
+// (one rounding of the double row curves, a 4-term float blend and the origin added back: about
+// 8 roundings of 2^-24 relative to the scale, 5e-7; observed 1e-7), normals and tangents within
+// 1e-4 (the worst case bezier_surface.cpp's `keep_float` guarantees where it keeps float, and
+// elsewhere the double values are used; observed 3e-6).
+constexpr double float_position_tolerance = 4e-6;
+constexpr double float_normal_tolerance = 1e-4;
+
+} // namespace
+
+TEST_CASE("tessellation in float agrees with the double evaluation: random patches") {
+    FloatError worst;
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        for (std::uint32_t level : {1u, 3u, 16u, 61u}) {
+            CAPTURE(seed);
+            CAPTURE(level);
+            const FloatError e = float_error(random_patches(seed), level);
+            CHECK(e.position <= float_position_tolerance);
+            CHECK(e.normal <= float_normal_tolerance);
+            CHECK(e.tangent <= float_normal_tolerance);
+            worst.position = std::max(worst.position, e.position);
+            worst.normal = std::max(worst.normal, e.normal);
+            worst.tangent = std::max(worst.tangent, e.tangent);
+        }
+    }
+    MESSAGE("largest float-double difference: positions "
+            << worst.position << " of the scale, normals " << worst.normal << ", tangents "
+            << worst.tangent);
+}
+
+TEST_CASE("tessellation in float agrees with the double evaluation: the teapot") {
+    geo::PatchSet teapot;
+    if (!load_teapot(teapot)) {
+        return;
+    }
+    for (std::uint32_t level : {1u, 7u, 10u, 64u, 176u}) {
+        CAPTURE(level);
+        const FloatError e = float_error(teapot, level);
+        CHECK(e.position <= float_position_tolerance);
+        CHECK(e.normal <= float_normal_tolerance);
+        CHECK(e.tangent <= float_normal_tolerance);
+        MESSAGE("level " << level << ": positions " << e.position << ", normals " << e.normal
+                         << ", tangents " << e.tangent);
+    }
+}
+
+TEST_CASE("tessellation: a collapsed edge is one point, with the double fallback's normal") {
+    const geo::PatchSet set = random_patches(9);
+    for (std::uint32_t level : {2u, 9u, 40u}) {
+        const geo::MeshData m = geo::tessellate(set, level);
+        const std::uint32_t row = level + 1;
+        for (std::size_t p = 0; p < set.patches.size(); ++p) {
+            if (p % 4 != 1) { // row 0 collapsed: the v = 0 edge of the grid
+                continue;
+            }
+            CAPTURE(p);
+            const std::size_t first = p * row * row;
+            for (std::uint32_t i = 0; i <= level; ++i) {
+                CHECK(m.positions[first + i] == m.positions[first]);
+                CHECK(m.normals[first + i] ==
+                      glm::vec3(geo::patch_normal(set, p, double(i) / level, 0.0)));
+            }
+        }
+    }
 }
 
 TEST_CASE(".patch reader: malformed files report file:line and what is wrong") {
