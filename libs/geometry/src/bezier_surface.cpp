@@ -98,15 +98,14 @@ double normal_tolerance(double extent) {
 
 // The unit tangent along +u at a vertex with unit normal n: dS/du made orthogonal to n; at a
 // collapsed edge dS/du can vanish, then dS/dv x n (in the tangent plane) stands in.
-template <class Vec>
-Vec unit_tangent(const Vec& du, const Vec& dv, const Vec& n, double extent) {
-    using T = typename Vec::value_type;
-    Vec t = du - glm::dot(du, n) * n;
-    if (!(static_cast<double>(glm::length(t)) > 1e-12 * extent)) {
+glm::dvec3 unit_tangent(const glm::dvec3& du, const glm::dvec3& dv, const glm::dvec3& n,
+                        double extent) {
+    glm::dvec3 t = du - glm::dot(du, n) * n;
+    if (!(glm::length(t) > 1e-12 * extent)) {
         t = glm::cross(dv, n);
     }
-    const T len = glm::length(t);
-    return len > T(0) ? t / len : Vec(T(1), T(0), T(0));
+    const double len = glm::length(t);
+    return len > 0.0 ? t / len : glm::dvec3(1.0, 0.0, 0.0);
 }
 
 // When a vertex is left to float. In float, dS/du and dS/dv are 4-term blends of row-curve
@@ -157,6 +156,7 @@ struct RowBlock {
     float ux[block], uy[block], uz[block]; // dS/du
     float vx[block], vy[block], vz[block]; // dS/dv
     float nx[block], ny[block], nz[block]; // the unit normal where `ok`
+    float tx[block], ty[block], tz[block]; // the unit tangent where `ok`, when asked for
     std::uint32_t ok[block];               // 1 where well-conditioned, else 0
     std::uint32_t bad = 0;                 // how many are not
 };
@@ -293,6 +293,21 @@ private:
             bad += ok ? 0U : 1U;
         }
         b.bad = bad;
+        if (out_.tangents.empty()) {
+            return;
+        }
+        // dS/du made orthogonal to the normal (unit_tangent() without its fallback: where `ok`,
+        // |dS/du| > 0.02 extent, so the projection cannot vanish).
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const float d = b.ux[k] * b.nx[k] + b.uy[k] * b.ny[k] + b.uz[k] * b.nz[k];
+            const float tx = b.ux[k] - d * b.nx[k];
+            const float ty = b.uy[k] - d * b.ny[k];
+            const float tz = b.uz[k] - d * b.nz[k];
+            const float inv = 1.0F / std::sqrt(tx * tx + ty * ty + tz * tz);
+            b.tx[k] = tx * inv;
+            b.ty[k] = ty * inv;
+            b.tz[k] = tz * inv;
+        }
     }
 
     // Writes the block's vertices; ill-conditioned ones get their normal in double.
@@ -315,17 +330,17 @@ private:
             uv[2 * k + 1] = v;
         }
         const bool tangents = !out_.tangents.empty();
-        if (b.bad == 0 && !tangents) {
+        if (tangents) {
+            float* tangent = glm::value_ptr(out_.tangents[first]);
+            for (k = 0; k < n; ++k) {
+                put4(tangent + 4 * k, b.tx[k], b.ty[k], b.tz[k], 1.0F);
+            }
+        }
+        if (b.bad == 0) {
             return;
         }
         for (k = 0; k < n; ++k) {
             if (b.ok[k] != 0) {
-                if (tangents) {
-                    const glm::vec3 du(b.ux[k], b.uy[k], b.uz[k]);
-                    const glm::vec3 dv(b.vx[k], b.vy[k], b.vz[k]);
-                    out_.tangents[first + k] =
-                        glm::vec4(unit_tangent(du, dv, normal[k], extent_), 1.0F);
-                }
                 continue;
             }
             const double u = static_cast<double>(i0 + k) / level_;
