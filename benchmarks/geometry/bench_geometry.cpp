@@ -106,7 +106,9 @@ void BM_sphere_tangents(benchmark::State& state) {
     run(state, [t](geo::MeshData& m) { geo::sphere_into(m, 1.0f, 2 * t, t, geo::Tangents::Yes); });
 }
 
-void BM_teapot(benchmark::State& state) {
+// The Utah teapot's 32 patches at the level that gives the target vertex count. The tessellator
+// works in float, with the 0.3% of vertices on the lid's and bottom's collapsed edges in double.
+void teapot_case(benchmark::State& state, geo::Tangents tangents) {
     const auto path = std::filesystem::path(ORRERY_SOURCE_DIR) / "data" / "teapot.patch";
     auto set = geo::read_patches(path);
     if (!set) {
@@ -114,7 +116,14 @@ void BM_teapot(benchmark::State& state) {
         return;
     }
     const std::uint32_t level = root(state.range(0), 32.0) - 1;
-    run(state, [&](geo::MeshData& m) { geo::tessellate_into(m, *set, level); });
+    run(state, [&](geo::MeshData& m) { geo::tessellate_into(m, *set, level, tangents); });
+}
+void BM_teapot(benchmark::State& state) {
+    teapot_case(state, geo::Tangents::No);
+}
+// The same with tangents (16 B more per vertex, not counted in bytes).
+void BM_teapot_tangents(benchmark::State& state) {
+    teapot_case(state, geo::Tangents::Yes);
 }
 
 #define ORRERY_SIZES                                                                               \
@@ -128,6 +137,7 @@ BENCHMARK(BM_cone) ORRERY_SIZES;
 BENCHMARK(BM_cylinder) ORRERY_SIZES;
 BENCHMARK(BM_torus) ORRERY_SIZES;
 BENCHMARK(BM_teapot) ORRERY_SIZES;
+BENCHMARK(BM_teapot_tangents) ORRERY_SIZES;
 
 // ---- Model files: a 1e6-vertex sphere (2e6 triangles), about 80 MB of .3d text. ----
 

@@ -342,7 +342,7 @@ struct FloatError {
 // evaluation (evaluate_patch, patch_normal): what the tessellator computed before it worked in
 // float, up to the final rounding to float.
 FloatError float_error(const geo::PatchSet& set, std::uint32_t level) {
-    const geo::MeshData m = geo::tessellate(set, level, geo::Tangents::yes);
+    const geo::MeshData m = geo::tessellate(set, level, geo::Tangents::Yes);
     const std::uint32_t row = level + 1;
     FloatError e;
     for (std::size_t p = 0; p < set.patches.size(); ++p) {
