@@ -17,12 +17,12 @@ class EvaluationPlan;
 
 /// As evaluate_into(scene, t, out, options), with the time-independent work taken from `plan`:
 /// for render loops. The frame is the same up to float rounding (the plan multiplies runs of
-/// static operations together first, so products associate differently, and evaluates each
-/// curve segment as a polynomial in Horner form; static chains from the top group are
-/// bit-identical; tests/scene/test_plan.cpp bounds the difference). Still pure: the frame depends
-/// on the scene, the plan made from it and t alone, never on what `out` held. Throws
-/// orrery::PreconditionError when `plan` was not made from a scene of this shape (node, operation
-/// and instance counts).
+/// static operations together first, so products associate differently, evaluates each curve
+/// segment as a polynomial in Horner form and a loop's laps as t · (1 / period); static chains from
+/// the top group are bit-identical; tests/scene/test_plan.cpp bounds the difference). Still pure:
+/// the frame depends on the scene, the plan made from it and t alone, never on what `out` held.
+/// Throws orrery::PreconditionError when `plan` was not made from a scene of this shape (node,
+/// operation and instance counts).
 void evaluate_into(const Scene& scene, const EvaluationPlan& plan, double t, Frame& out,
                    const EvaluateOptions& options = {});
 
