@@ -1,8 +1,10 @@
 # orrery::geometry: meshes and the generators. Depends on GLM only: no GL, no XML.
 orrery_add_library(geometry SOURCES
     src/mesh.cpp
+    src/result.cpp
     src/detail.cpp
     src/text.cpp
+    src/input_text.cpp
     src/flat.cpp
     src/round.cpp
     src/bezier.cpp

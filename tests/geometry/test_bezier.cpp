@@ -471,6 +471,16 @@ TEST_CASE(".patch reader: malformed files report file:line and what is wrong") {
         {"", 1, "unexpected end of file, expected the patch count"},
         {"x\n", 1, "bad patch count: expected a whole number, got 'x'"},
         {"-1\n", 1, "bad patch count: expected a whole number, got '-1'"},
+        // No patches: the generator would write an empty model.
+        {"0\n", 1, "the patch count is 0: a patch file needs at least one patch"},
+        {"0\n0\n", 1, "the patch count is 0: a patch file needs at least one patch"},
+        // The number rule (one sign; see test_model_file.cpp) and no raw bytes in messages.
+        {"1\n"
+         "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n1\n 1, +-2, 3\n",
+         4, "control point 1: expected a number, got '+-2'"},
+        {"1\n"
+         "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n1\n 1, 2\x1b]0;x\x07, 3\n",
+         4, "control point 1: expected a number, got '2\\x1B]0;x\\x07'"},
         {"2\n0,1\n", 2, "patch 1: expected 16 comma-separated values, got 2"},
         {"1\n", 2, "unexpected end of file, expected patch 1 of 1"},
         {"1\n0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,a\n", 2,

@@ -2,10 +2,12 @@
 // file:line: what is wrong.
 #include <doctest/doctest.h>
 
+#include <bit>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -14,6 +16,7 @@
 #endif
 
 #include <orrery/geometry/bezier.hpp>
+#include <orrery/geometry/input_text.hpp>
 #include <orrery/geometry/model_file.hpp>
 #include <orrery/geometry/primitives.hpp>
 
@@ -228,6 +231,17 @@ TEST_CASE(".3d reader: malformed files report file:line and what is wrong") {
          "unexpected text after the last triangle (the header says 1 triangles)"},
         // A count far beyond the file: no allocation for it, an error where the file runs out.
         {header("4000000000", "1") + v3 + "0 1 2\n", 8, "vertex 4: expected 8 numbers, got 3"},
+        // The number rule (input_text.hpp): one sign only, as in the scene reader.
+        {header("3", "1") + "+-1 0 0 0 0 1 0 0\n", 5, "vertex 1: expected a number, got '+-1'"},
+        {header("3", "1") + "0 ++1 0 0 0 1 0 0\n", 5, "vertex 1: expected a number, got '++1'"},
+        {header("3", "1") + "0 0 0x10 0 0 1 0 0\n", 5, "vertex 1: expected a number, got '0x10'"},
+        // Input bytes that are not printable UTF-8 are escaped in messages, never copied raw.
+        {header("3", "1") + "0 \xff\xfe\x1b[2J 0 0 0 1 0 0\n", 5,
+         "vertex 1: expected a number, got '\\xFF\\xFE\\x1B[2J'"},
+        {header("3", "1") + "0 0 \xc3\xa9t\xc3\xa9 0 0 1 0 0\n", 5,
+         "vertex 1: expected a number, got '\xc3\xa9t\xc3\xa9'"},
+        {header("3", "1") + "0 0 \xed\xa0\x80 0 0 1 0 0\n", 5,
+         "vertex 1: expected a number, got '\\xED\\xA0\\x80'"},
     };
     REQUIRE(geo::parse_3d(good_3d, "good.3d").ok());
     CHECK(cases.size() >= 20);
@@ -318,3 +332,151 @@ TEST_CASE("write_model is atomic: failures leave nothing behind and keep existin
     REQUIRE_FALSE(folder.ok());
     CHECK(folder.error().message == "is a directory, not a file");
 }
+
+TEST_CASE("the number rule: parse_number, and every model reader applies it") {
+    struct Row {
+        const char* token;
+        geo::NumberStatus status;
+        float value; ///< when Ok
+    };
+    const float max = std::numeric_limits<float>::max();
+    const Row rows[] = {
+        {"1", geo::NumberStatus::Ok, 1.0f},
+        {"+2", geo::NumberStatus::Ok, 2.0f},
+        {"-0.5", geo::NumberStatus::Ok, -0.5f},
+        {".5", geo::NumberStatus::Ok, 0.5f},
+        {"5.", geo::NumberStatus::Ok, 5.0f},
+        {"1e-3", geo::NumberStatus::Ok, 1e-3f},
+        {"1E+3", geo::NumberStatus::Ok, 1000.0f},
+        {"000", geo::NumberStatus::Ok, 0.0f},
+        {"3.4028235e38", geo::NumberStatus::Ok, max},
+        {"1e-40", geo::NumberStatus::Ok, 1e-40f}, // a denormal float
+        // Below the smallest float: the nearest float, zero, as every value rounds to its nearest.
+        {"1e-50", geo::NumberStatus::Ok, 0.0f},
+        {"-1e-50", geo::NumberStatus::Ok, -0.0f},
+        {"0.0000000000000000000000000000000000000000000000000000001", geo::NumberStatus::Ok, 0.0f},
+        {"1e-99999999999999999999", geo::NumberStatus::Ok, 0.0f},
+        {"", geo::NumberStatus::Empty, 0.0f},
+        {"+-1", geo::NumberStatus::Invalid, 0.0f},
+        {"-+1", geo::NumberStatus::Invalid, 0.0f},
+        {"++1", geo::NumberStatus::Invalid, 0.0f},
+        {"+", geo::NumberStatus::Invalid, 0.0f},
+        {"-", geo::NumberStatus::Invalid, 0.0f},
+        {".", geo::NumberStatus::Invalid, 0.0f},
+        {"1e", geo::NumberStatus::Invalid, 0.0f},
+        {"1.5cm", geo::NumberStatus::Invalid, 0.0f},
+        {"1,5", geo::NumberStatus::Invalid, 0.0f},
+        {"0x10", geo::NumberStatus::Invalid, 0.0f},
+        {" 1", geo::NumberStatus::Invalid, 0.0f},
+        {"nan", geo::NumberStatus::NonFinite, 0.0f},
+        {"-INF", geo::NumberStatus::NonFinite, 0.0f},
+        {"+Infinity", geo::NumberStatus::NonFinite, 0.0f},
+        {"3.4028236e38", geo::NumberStatus::OutOfRange, 0.0f},
+        {"-1e39", geo::NumberStatus::OutOfRange, 0.0f},
+        {"1e99999999999999999999", geo::NumberStatus::OutOfRange, 0.0f},
+    };
+    const std::string sixteen = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0";
+    for (const Row& row : rows) {
+        INFO("token '" << row.token << "'");
+        float value = 12345.0f;
+        const geo::NumberStatus status = geo::parse_number(row.token, value);
+        CHECK(status == row.status);
+        if (row.status != geo::NumberStatus::Ok) {
+            CHECK(value == 12345.0f); // untouched
+            // Every model reader refuses it.
+            if (row.token[0] != '\0' && row.token[0] != ' ') {
+                CHECK_FALSE(
+                    geo::parse_3d(header("1", "0") + row.token + " 0 0 0 0 1 0 0\n", "n.3d"));
+                CHECK_FALSE(geo::parse_patches("1\n" + sixteen + "\n1\n" + row.token + ", 0, 0\n",
+                                               "n.patch"));
+                CHECK_FALSE(geo::parse_obj(std::string("v ") + row.token + " 0 0\n", "n.obj"));
+            }
+            continue;
+        }
+        CHECK(value == row.value);
+        CHECK(std::signbit(value) == std::signbit(row.value));
+        // Every model reader reads the same float.
+        const auto m3d = geo::parse_3d(header("1", "0") + row.token + " 0 0 0 0 1 0 0\n", "n.3d");
+        REQUIRE_MESSAGE(m3d.ok(), (m3d.ok() ? "" : m3d.error().describe()));
+        CHECK(std::bit_cast<std::uint32_t>(m3d->positions[0].x) ==
+              std::bit_cast<std::uint32_t>(value));
+        const auto patch =
+            geo::parse_patches("1\n" + sixteen + "\n1\n" + row.token + ", 0, 0\n", "n.patch");
+        REQUIRE_MESSAGE(patch.ok(), (patch.ok() ? "" : patch.error().describe()));
+        CHECK(std::bit_cast<std::uint32_t>(patch->points[0].x) ==
+              std::bit_cast<std::uint32_t>(value));
+    }
+}
+
+TEST_CASE("input text in messages: escaped, clipped, never copied raw") {
+    CHECK(geo::printable("plain") == "plain");
+    CHECK(geo::printable("caf\xc3\xa9") == "caf\xc3\xa9");
+    CHECK(geo::printable("a\tb\x7f") == "a\\x09b\\x7F");
+    CHECK(geo::printable("\xc2\x9b"
+                         "31m") == "\\xC2\\x9B31m");                     // C1 control (CSI)
+    CHECK(geo::printable("\xc0\xaf") == "\\xC0\\xAF");                   // overlong '/'
+    CHECK(geo::printable("\xf4\x90\x80\x80") == "\\xF4\\x90\\x80\\x80"); // beyond U+10FFFF
+    CHECK(geo::printable("\xe2\x82") == "\\xE2\\x82");                   // cut sequence
+    CHECK(geo::printable(std::string(30, 'a')) == std::string(24, 'a') + "...");
+    CHECK(geo::printable(std::string(24, 'a')) == std::string(24, 'a'));
+    // 24 characters are 24 code points, however many bytes they take.
+    std::string accents;
+    for (int i = 0; i < 30; ++i) {
+        accents += "\xc3\xa9";
+    }
+    CHECK(geo::printable(accents) == accents.substr(0, 48) + "...");
+    CHECK(geo::printable("/a/b/c/d/e/f/file.3d", 10, geo::Clip::Middle) == "/a/b/...le.3d");
+    CHECK(geo::quoted(std::string(10'000'000, 'x')).size() == 24 + 3 + 2);
+    CHECK(geo::byte_size_text(812) == "812 bytes");
+    CHECK(geo::byte_size_text(1536) == "1.5 KiB");
+    CHECK(geo::byte_size_text(std::uint64_t{4} << 30) == "4 GiB");
+}
+
+#if defined(__unix__)
+TEST_CASE("readers refuse files they cannot read safely: pipes, devices, oversized files") {
+    const fs::path dir = scratch("unsafe");
+    struct Row {
+        const char* name;
+        fs::path path;
+        bool patch; ///< read with read_patches, else read_model
+        std::string message;
+    };
+    std::vector<Row> rows;
+    // A FIFO would block the reader until some writer comes, maybe never.
+    if (::mkfifo((dir / "pipe.3d").c_str(), 0600) == 0 &&
+        ::mkfifo((dir / "pipe.patch").c_str(), 0600) == 0) {
+        rows.push_back(
+            {"FIFO model", dir / "pipe.3d", false, "is a named pipe (FIFO), not a regular file"});
+        rows.push_back({"FIFO patch set", dir / "pipe.patch", true,
+                        "is a named pipe (FIFO), not a regular file"});
+    }
+    rows.push_back({"device", "/dev/null", false, "is a character device, not a regular file"});
+    // Sparse files just above each limit: refused before anything is allocated.
+    std::ofstream(dir / "huge.3d") << good_3d;
+    fs::resize_file(dir / "huge.3d", geo::max_model_file_bytes + 1);
+    rows.push_back({"model over 4 GiB", dir / "huge.3d", false,
+                    "the file is 4.0 GiB, more than the 4 GiB limit for this kind of file"});
+    std::ofstream(dir / "huge.patch") << "1\n";
+    fs::resize_file(dir / "huge.patch", geo::max_patch_file_bytes + 1);
+    rows.push_back({"patch set over 64 MiB", dir / "huge.patch", true,
+                    "the file is 64.0 MiB, more than the 64 MiB limit for this kind of file"});
+    CHECK(rows.size() >= 3);
+    for (const Row& row : rows) {
+        INFO(row.name);
+        std::optional<orrery::Error> failure;
+        if (row.patch) {
+            const auto r = geo::read_patches(row.path);
+            failure = r.ok() ? std::nullopt : std::optional(r.error());
+        } else {
+            const auto r = geo::read_model(row.path);
+            failure = r.ok() ? std::nullopt : std::optional(r.error());
+        }
+        REQUIRE(failure.has_value());
+        const orrery::Error& error = *failure;
+        CHECK(error.file == row.path.string());
+        CHECK(error.line == 0);
+        CHECK(error.message == row.message);
+    }
+    fs::remove_all(dir);
+}
+#endif

@@ -65,6 +65,10 @@ Result<PatchSet> parse_patches(std::string_view content, const std::string& file
     if (auto err = read_count(lines, file, "patch count", patch_count)) {
         return *err;
     }
+    if (patch_count == 0) {
+        return at(file, lines.line(),
+                  "the patch count is 0: a patch file needs at least one patch");
+    }
     // Memory grows with what the file really holds (a patch line needs at least 32 bytes), so a
     // huge count in a short file ends in an error at the line where the file runs out.
     set.patches.reserve(static_cast<std::size_t>(
@@ -143,7 +147,7 @@ Result<PatchSet> parse_patches(std::string_view content, const std::string& file
 
 Result<PatchSet> read_patches(const std::filesystem::path& path) {
     std::string content;
-    if (Status s = text::read_file(path, content); !s) {
+    if (Status s = read_text_file(path, content, max_patch_file_bytes); !s) {
         return s.error();
     }
     return parse_patches(content, path.string());

@@ -303,7 +303,7 @@ Result<MeshData> read_model(const std::filesystem::path& path) {
                      "cannot read glTF here: geometry::read_model reads .3d and .obj models"};
     }
     std::string content;
-    if (Status s = text::read_file(path, content); !s) {
+    if (Status s = read_text_file(path, content, max_model_file_bytes); !s) {
         return s.error();
     }
     return format == ModelFormat::Obj ? parse_obj(content, path.string())
@@ -331,6 +331,11 @@ Status write_model(const MeshData& mesh, const std::filesystem::path& path) {
         bytes = format_obj(mesh);
     } else {
         bytes = format_3d(mesh);
+    }
+    if (bytes.size() > max_model_file_bytes) {
+        return Error{path.string(), 0,
+                     "refusing to write a model file of " + byte_size_text(bytes.size()) +
+                         ": readers accept at most " + byte_size_text(max_model_file_bytes)};
     }
     return text::write_file_atomic(path, bytes);
 }

@@ -29,43 +29,6 @@ long process_id() {
 
 } // namespace
 
-Status read_file(const std::filesystem::path& path, std::string& out) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        return Error{path.string(), 0, "is a directory, not a file"};
-    }
-    // One fread of the whole file: the parsers then work on memory (no stream per token).
-    std::FILE* f = std::fopen(path.string().c_str(), "rb");
-    if (f == nullptr) {
-        return Error{path.string(), 0, "cannot open: " + errno_text(errno)};
-    }
-    // Read straight into the string at its final size, then keep reading in case the file grew.
-    out.clear();
-    const auto size = std::filesystem::file_size(path, ec);
-    std::size_t have = 0;
-    if (!ec && size > 0) {
-        out.resize(static_cast<std::size_t>(size));
-        have = std::fread(out.data(), 1, out.size(), f);
-        out.resize(have);
-    }
-    if (have == static_cast<std::size_t>(size)) {
-        char buffer[1 << 14];
-        for (;;) {
-            const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
-            out.append(buffer, n);
-            if (n < sizeof buffer) {
-                break;
-            }
-        }
-    }
-    const bool failed = std::ferror(f) != 0;
-    std::fclose(f);
-    if (failed) {
-        return Error{path.string(), 0, "read error"};
-    }
-    return Ok{};
-}
-
 Status write_file_atomic(const std::filesystem::path& path, std::string_view bytes) {
     static std::atomic<unsigned> counter{0};
     {
@@ -106,24 +69,7 @@ Status write_file_atomic(const std::filesystem::path& path, std::string_view byt
 }
 
 std::string quote(std::string_view token) {
-    if (token.empty()) {
-        return "end of line";
-    }
-    std::string out = "'";
-    const std::size_t limit = 24;
-    for (std::size_t i = 0; i < token.size() && i < limit; ++i) {
-        const auto c = static_cast<unsigned char>(token[i]);
-        if (c < 0x20 || c == 0x7f) {
-            out += '?';
-        } else {
-            out += static_cast<char>(c);
-        }
-    }
-    if (token.size() > limit) {
-        out += "...";
-    }
-    out += "'";
-    return out;
+    return token.empty() ? std::string("end of line") : quoted(token);
 }
 
 } // namespace orrery::geometry::text

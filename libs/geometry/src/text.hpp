@@ -1,9 +1,9 @@
 #pragma once
-// Private text-parsing helpers for the file readers: whole-file reads, a line cursor that
-// tolerates CRLF and a missing final newline, and strict std::from_chars number parsing.
+// Private text-parsing helpers for the file readers: a line cursor that tolerates CRLF and a
+// missing final newline, tokens, and the shared rules of <orrery/geometry/input_text.hpp> (the
+// number rule, quoting input in messages) phrased for the model readers' messages.
 
 #include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -11,18 +11,16 @@
 #include <string_view>
 #include <system_error>
 
+#include <orrery/geometry/input_text.hpp>
 #include <orrery/geometry/result.hpp>
 
 namespace orrery::geometry::text {
-
-/// Reads a whole file into `out`. On failure the Error names the file and the reason.
-[[nodiscard]] Status read_file(const std::filesystem::path& path, std::string& out);
 
 /// Writes `bytes` to `path` atomically: a temporary file in the same folder, flushed and closed,
 /// then renamed over `path`. On any failure the temporary is removed and `path` is untouched.
 [[nodiscard]] Status write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
-/// A human-readable rendering of a token for error messages (quoted, shortened, "end of line").
+/// A token for error messages: quoted(), or "end of line" when it is empty.
 std::string quote(std::string_view token);
 
 constexpr bool is_blank(char c) {
@@ -93,26 +91,21 @@ inline std::string_view next_word(std::string_view& s) {
     return word;
 }
 
-/// The whole token as a finite float, or an explanation.
+/// The whole token as a float under the number rule (parse_number()), or an explanation.
 inline std::optional<std::string> parse_float(std::string_view token, float& out) {
-    if (token.empty()) {
+    switch (parse_number(token, out)) {
+    case NumberStatus::Ok:
+        return std::nullopt;
+    case NumberStatus::Empty:
         return std::string("expected a number, got end of line");
-    }
-    std::string_view t = token;
-    if (t.front() == '+') { // from_chars rejects a leading '+', which people do write
-        t.remove_prefix(1);
-    }
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
-    if (ec == std::errc::result_out_of_range) {
+    case NumberStatus::Invalid:
+        return "expected a number, got " + quote(token);
+    case NumberStatus::NonFinite:
+        return "number " + quote(token) + " is not finite";
+    case NumberStatus::OutOfRange:
         return "number " + quote(token) + " is out of the float range";
     }
-    if (ec != std::errc() || ptr != t.data() + t.size()) {
-        return "expected a number, got " + quote(token);
-    }
-    if (!std::isfinite(out)) {
-        return "number " + quote(token) + " is not finite";
-    }
-    return std::nullopt;
+    return "expected a number, got " + quote(token);
 }
 
 /// The whole token as an unsigned 64-bit integer (decimal digits only), or an explanation.

@@ -7,7 +7,7 @@
 //   lines 2..N+1:      16 comma-separated control point indices per patch, row-major 4 x 4
 //   line N+2:          the control point count M
 //   lines N+3..N+M+2:  one point per line, "x, y, z" (leading spaces allowed)
-// Indices are 0-based and must be < M. Nothing but whitespace may follow the last point.
+// Indices are 0-based and must be < M; N >= 1. Nothing but whitespace may follow the last point.
 
 #include <array>
 #include <cstdint>
@@ -32,9 +32,13 @@ struct PatchSet {
     friend bool operator==(const PatchSet&, const PatchSet&) = default;
 };
 
-/// Parses .patch text; `file_name` only labels errors (`file:line: what is wrong`).
+/// The largest .patch file read_patches() accepts: 64 MiB (the course's teapot has 20 KiB).
+inline constexpr std::uint64_t max_patch_file_bytes = std::uint64_t{64} << 20;
+
+/// Parses .patch text; `file_name` only labels errors (`file:line: what is wrong`). A set without
+/// patches is an error: it would tessellate to an empty model.
 [[nodiscard]] Result<PatchSet> parse_patches(std::string_view text, const std::string& file_name);
-/// Reads and parses a .patch file.
+/// Reads and parses a .patch file: a regular file of at most max_patch_file_bytes.
 [[nodiscard]] Result<PatchSet> read_patches(const std::filesystem::path& path);
 
 /// A point of a patch with its analytic first partial derivatives.

@@ -10,6 +10,7 @@
 //    (shortest representation with std::to_chars).
 // Readers report every malformed input as `file:line: what is wrong`.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -30,15 +31,21 @@ enum class ModelFormat {
 /// The format read_model and write_model use for `path`, from its extension (any case).
 [[nodiscard]] ModelFormat model_format(const std::filesystem::path& path);
 
+/// The largest model file (.3d or .obj) the readers accept and the writers write: 4 GiB.
+inline constexpr std::uint64_t max_model_file_bytes = std::uint64_t{4} << 30;
+
 /// Reads a model file: OBJ (the mesh only: mtllib is not opened, materials are not read; see
 /// read_obj in <orrery/geometry/model.hpp>) or .3d. A .gltf/.glb path is an Error (not read here).
+/// Only regular files of at most max_model_file_bytes are read (read_text_file() in
+/// input_text.hpp).
 [[nodiscard]] orrery::Result<MeshData> read_model(const std::filesystem::path& path);
 
 /// Writes `mesh` in the format of `path` (model_format), glTF named after the file's stem.
 /// Atomic: the bytes go to a temporary file in the same folder which is then renamed over `path`;
 /// on failure nothing is left behind and an existing `path` is untouched. A mesh that
 /// validate(mesh) refuses, or (glTF) one without triangles, with a non-finite value or too large
-/// for a GLB's 32-bit sizes, is an Error naming `path` and nothing is written.
+/// for a GLB's 32-bit sizes, is an Error naming `path` and nothing is written. A text larger than
+/// max_model_file_bytes, which no reader would accept, is an Error too.
 [[nodiscard]] orrery::Status write_model(const MeshData& mesh, const std::filesystem::path& path);
 
 /// The .3d text of `mesh` (what write_model writes for a .3d path).

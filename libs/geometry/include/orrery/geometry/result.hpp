@@ -26,25 +26,14 @@ struct Error {
     int line = 0;     ///< 1-based line in `file`; 0 when unknown or not applicable
     std::string message; ///< what is wrong, lower case, no trailing period
 
-    /// `file:line`, `file` or nothing, as available.
-    [[nodiscard]] std::string where() const {
-        std::string out = file;
-        if (!file.empty() && line > 0) {
-            out += ':';
-            out += std::to_string(line);
-        }
-        return out;
-    }
+    /// `file:line`, `file` or nothing, as available; the file name shown as printable() shows
+    /// input text (escaped, at most shown_path_chars characters), since it may come from the input.
+    [[nodiscard]] std::string where() const;
 
-    /// `file:line: message`, `file: message` or `message`, as available.
-    [[nodiscard]] std::string describe() const {
-        std::string out = where();
-        if (!out.empty()) {
-            out += ": ";
-        }
-        out += message;
-        return out;
-    }
+    /// `file:line: message`, `file: message` or `message`, as available. The file name is shown
+    /// as printable() shows input text (escaped, at most shown_path_chars characters), since it
+    /// may come from the input too.
+    [[nodiscard]] std::string describe() const;
 
     friend bool operator==(const Error&, const Error&) = default;
 };

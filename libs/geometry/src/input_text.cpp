@@ -1,0 +1,354 @@
+#include <orrery/geometry/input_text.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <new>
+#include <system_error>
+#include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#define ORRERY_POSIX_FILES 1
+#endif
+
+namespace orrery::geometry {
+
+namespace {
+
+constexpr bool is_digit(char c) noexcept {
+    return c >= '0' && c <= '9';
+}
+
+// The power of ten of the first significant digit of `t`, a nonzero number that from_chars read
+// whole (so it has the syntax of parse_number() without a leading '+'). Saturates far beyond the
+// float range, so a huge exponent cannot overflow.
+long long decimal_magnitude(std::string_view t) noexcept {
+    std::size_t i = 0;
+    if (i < t.size() && t[i] == '-') {
+        ++i;
+    }
+    long long integer_digits = 0; // significant digits before the point
+    long long zeros_after_point = 0;
+    bool significant = false;
+    for (; i < t.size() && is_digit(t[i]); ++i) {
+        if (significant || t[i] != '0') {
+            significant = true;
+            ++integer_digits;
+        }
+    }
+    if (i < t.size() && t[i] == '.') {
+        for (++i; i < t.size() && is_digit(t[i]); ++i) {
+            if (!significant) {
+                if (t[i] == '0') {
+                    ++zeros_after_point;
+                } else {
+                    significant = true;
+                }
+            }
+        }
+    }
+    long long exponent = 0;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        const bool negative = i < t.size() && t[i] == '-';
+        if (i < t.size() && (t[i] == '-' || t[i] == '+')) {
+            ++i;
+        }
+        for (; i < t.size() && is_digit(t[i]); ++i) {
+            exponent = std::min(exponent * 10 + (t[i] - '0'), 1'000'000'000'000LL);
+        }
+        exponent = negative ? -exponent : exponent;
+    }
+    return integer_digits > 0 ? integer_digits - 1 + exponent : exponent - zeros_after_point - 1;
+}
+
+// The length of the character that starts text[i], and whether it is printable: a valid UTF-8
+// sequence of a code point that is not a control character. Invalid bytes are length 1.
+struct Unit {
+    std::size_t length;
+    bool printable;
+};
+
+Unit unit_at(std::string_view text, std::size_t i) noexcept {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char c = byte(i);
+    if (c < 0x80) {
+        return {1, c >= 0x20 && c != 0x7f};
+    }
+    const auto continuation = [&](std::size_t k, unsigned char lo, unsigned char hi) {
+        return k < text.size() && byte(k) >= lo && byte(k) <= hi;
+    };
+    if (c >= 0xc2 && c <= 0xdf && continuation(i + 1, 0x80, 0xbf)) {
+        // U+0080..U+009F are the C1 control characters: escaped like C0.
+        return {2, !(c == 0xc2 && byte(i + 1) <= 0x9f)};
+    }
+    if (c >= 0xe0 && c <= 0xef) {
+        const unsigned char lo = c == 0xe0 ? 0xa0 : 0x80;
+        const unsigned char hi = c == 0xed ? 0x9f : 0xbf; // no UTF-16 surrogates
+        if (continuation(i + 1, lo, hi) && continuation(i + 2, 0x80, 0xbf)) {
+            return {3, true};
+        }
+    }
+    if (c >= 0xf0 && c <= 0xf4) {
+        const unsigned char lo = c == 0xf0 ? 0x90 : 0x80;
+        const unsigned char hi = c == 0xf4 ? 0x8f : 0xbf; // nothing beyond U+10FFFF
+        if (continuation(i + 1, lo, hi) && continuation(i + 2, 0x80, 0xbf) &&
+            continuation(i + 3, 0x80, 0xbf)) {
+            return {4, true};
+        }
+    }
+    return {1, false};
+}
+
+void append_unit(std::string& out, std::string_view text, std::size_t i, Unit u) {
+    if (u.printable) {
+        out.append(text.substr(i, u.length));
+        return;
+    }
+    constexpr char hex[] = "0123456789ABCDEF";
+    for (std::size_t k = 0; k < u.length; ++k) {
+        const auto c = static_cast<unsigned char>(text[i + k]);
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 0xf];
+    }
+}
+
+std::string errno_text(int err) {
+    return std::error_code(err, std::generic_category()).message();
+}
+
+Error file_error(const std::filesystem::path& path, std::string message) {
+    return Error{path.string(), 0, std::move(message)};
+}
+
+Error too_large(const std::filesystem::path& path, std::uint64_t size, std::uint64_t limit) {
+    return file_error(path, "the file is " + byte_size_text(size) + ", more than the " +
+                                byte_size_text(limit) + " limit for this kind of file");
+}
+
+} // namespace
+
+NumberStatus parse_number(std::string_view token, float& out) noexcept {
+    if (token.empty()) {
+        return NumberStatus::Empty;
+    }
+    std::string_view t = token;
+    // from_chars takes no leading '+', which people do write; one sign only (`+-1` is not a
+    // number).
+    if (t.front() == '+') {
+        t.remove_prefix(1);
+        if (t.empty() || t.front() == '-' || t.front() == '+') {
+            return NumberStatus::Invalid;
+        }
+    }
+    float value = 0.0F;
+    const char* const end = t.data() + t.size();
+    const auto [ptr, ec] = std::from_chars(t.data(), end, value, std::chars_format::general);
+    if (ec == std::errc::invalid_argument || ptr != end) {
+        return NumberStatus::Invalid;
+    }
+    if (ec == std::errc::result_out_of_range) {
+        // Either beyond the largest float or below half the smallest denormal; the latter rounds
+        // to zero as any value rounds to its nearest float.
+        if (decimal_magnitude(t) >= 0) {
+            return NumberStatus::OutOfRange;
+        }
+        out = t.front() == '-' ? -0.0F : 0.0F;
+        return NumberStatus::Ok;
+    }
+    if (!std::isfinite(value)) {
+        return NumberStatus::NonFinite;
+    }
+    out = value;
+    return NumberStatus::Ok;
+}
+
+std::string printable(std::string_view text, std::size_t max_chars, Clip clip) {
+    std::string out;
+    if (clip == Clip::End) {
+        std::size_t i = 0;
+        for (std::size_t n = 0; i < text.size() && n < max_chars; ++n) {
+            const Unit u = unit_at(text, i);
+            append_unit(out, text, i, u);
+            i += u.length;
+        }
+        if (i < text.size()) {
+            out += "...";
+        }
+        return out;
+    }
+    std::vector<std::size_t> starts; // of every character
+    for (std::size_t i = 0; i < text.size(); i += unit_at(text, i).length) {
+        starts.push_back(i);
+    }
+    const std::size_t head = starts.size() > max_chars ? (max_chars + 1) / 2 : starts.size();
+    const std::size_t tail = starts.size() > max_chars ? max_chars - head : 0;
+    for (std::size_t k = 0; k < head; ++k) {
+        append_unit(out, text, starts[k], unit_at(text, starts[k]));
+    }
+    if (tail > 0 || head < starts.size()) {
+        out += "...";
+    }
+    for (std::size_t k = starts.size() - tail; k < starts.size(); ++k) {
+        append_unit(out, text, starts[k], unit_at(text, starts[k]));
+    }
+    return out;
+}
+
+std::string quoted(std::string_view text, std::size_t max_chars, Clip clip) {
+    return "'" + printable(text, max_chars, clip) + "'";
+}
+
+std::string byte_size_text(std::uint64_t bytes) {
+    if (bytes < 1024) {
+        return std::to_string(bytes) + (bytes == 1 ? " byte" : " bytes");
+    }
+    const char* const units[] = {"KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+    double value = static_cast<double>(bytes) / 1024.0;
+    std::size_t unit = 0;
+    while (value >= 1024.0 && unit + 1 < std::size(units)) {
+        value /= 1024.0;
+        ++unit;
+    }
+    char text[32];
+    const bool whole = value == std::floor(value);
+    std::snprintf(text, sizeof text, whole ? "%.0f %s" : "%.1f %s", value, units[unit]);
+    return text;
+}
+
+#if defined(ORRERY_POSIX_FILES)
+
+Status read_text_file(const std::filesystem::path& path, std::string& out,
+                      std::uint64_t max_bytes) {
+    out.clear();
+    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, forever. The type
+    // is checked on the open descriptor, so nothing can be swapped in after the check.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) {
+        const int err = errno;
+        std::error_code ec;
+        if (err == EISDIR || std::filesystem::is_directory(path, ec)) {
+            return file_error(path, "is a directory, not a file");
+        }
+        return file_error(path, "cannot open: " + errno_text(err));
+    }
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) {
+        return file_error(path, "cannot open: " + errno_text(errno));
+    }
+    if (S_ISDIR(st.st_mode)) {
+        return file_error(path, "is a directory, not a file");
+    }
+    if (!S_ISREG(st.st_mode)) {
+        const char* kind = S_ISFIFO(st.st_mode)   ? "a named pipe (FIFO)"
+                           : S_ISCHR(st.st_mode)  ? "a character device"
+                           : S_ISBLK(st.st_mode)  ? "a block device"
+                           : S_ISSOCK(st.st_mode) ? "a socket"
+                                                  : "a special file";
+        return file_error(path, std::string("is ") + kind + ", not a regular file");
+    }
+    const auto size = static_cast<std::uint64_t>(st.st_size);
+    if (size > max_bytes) {
+        return too_large(path, size, max_bytes);
+    }
+    try {
+        // Read straight into the string at its final size, then keep reading in case the file
+        // grew since fstat (up to the limit).
+        out.resize(static_cast<std::size_t>(size));
+        std::size_t have = 0;
+        for (;;) {
+            if (have == out.size()) {
+                out.resize(have + (std::size_t{1} << 14));
+            }
+            const ::ssize_t n = ::read(fd, out.data() + have, out.size() - have);
+            if (n < 0) {
+                if (errno == EINTR) {
+                    continue;
+                }
+                const int err = errno;
+                out.clear();
+                return file_error(path, "read error: " + errno_text(err));
+            }
+            if (n == 0) {
+                break;
+            }
+            have += static_cast<std::size_t>(n);
+            if (have > max_bytes) {
+                out.clear();
+                return file_error(path, "the file grew to more than the " +
+                                            byte_size_text(max_bytes) +
+                                            " limit for this kind of file while being read");
+            }
+        }
+        out.resize(have);
+    } catch (const std::bad_alloc&) {
+        out = std::string();
+        return file_error(path, "the file is " + byte_size_text(size) +
+                                    ": out of memory reading it (see ulimit -v)");
+    }
+    return Ok{};
+}
+
+#else
+
+Status read_text_file(const std::filesystem::path& path, std::string& out,
+                      std::uint64_t max_bytes) {
+    out.clear();
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(status)) {
+        return file_error(path, "is a directory, not a file");
+    }
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        return file_error(path, "is not a regular file");
+    }
+    std::FILE* f = std::fopen(path.string().c_str(), "rb");
+    if (f == nullptr) {
+        return file_error(path, "cannot open: " + errno_text(errno));
+    }
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_bytes) {
+        std::fclose(f);
+        return too_large(path, size, max_bytes);
+    }
+    try {
+        char buffer[1 << 14];
+        for (;;) {
+            const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
+            out.append(buffer, n);
+            if (out.size() > max_bytes) {
+                std::fclose(f);
+                out.clear();
+                return file_error(path, "the file grew to more than " + byte_size_text(max_bytes));
+            }
+            if (n < sizeof buffer) {
+                break;
+            }
+        }
+    } catch (const std::bad_alloc&) {
+        std::fclose(f);
+        out = std::string();
+        return file_error(path, "out of memory reading the file");
+    }
+    const bool failed = std::ferror(f) != 0;
+    std::fclose(f);
+    if (failed) {
+        out.clear();
+        return file_error(path, "read error");
+    }
+    return Ok{};
+}
+
+#endif
+
+} // namespace orrery::geometry
