@@ -1,6 +1,7 @@
 // generator: tessellates a primitive or a Bezier patch set into a model file.
 // Course-compatible command line: `generator sphere 1 10 10 sphere_1_10_10.3d`.
 // Bad input: one line `generator: error: ...` on stderr, exit status 2, no output file.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -13,10 +14,12 @@
 #include <vector>
 
 #if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
 #include <unistd.h>
 #endif
 
 #include <orrery/geometry/bezier.hpp>
+#include <orrery/geometry/input_text.hpp>
 #include <orrery/geometry/model_file.hpp>
 #include <orrery/geometry/primitives.hpp>
 
@@ -122,20 +125,23 @@ struct UsageError {
 };
 
 float size_arg(std::string_view name, std::string_view text) {
+    // The number rule of every Orrery reader (input_text.hpp), so `+-1` or `1,5` mean the same
+    // here as in a model or a scene file.
     float value = 0.0f;
-    std::string_view t = text;
-    if (!t.empty() && t.front() == '+') {
-        t.remove_prefix(1);
-    }
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-    if (ec != std::errc() || ptr != t.data() + t.size() || t.empty()) {
-        throw UsageError{std::string(name) + " must be a number, got '" + std::string(text) + "'"};
-    }
-    if (!std::isfinite(value)) {
-        throw UsageError{std::string(name) + " must be finite, got '" + std::string(text) + "'"};
+    const std::string shown = geo::quoted(text);
+    switch (geo::parse_number(text, value)) {
+    case geo::NumberStatus::Ok:
+        break;
+    case geo::NumberStatus::NonFinite:
+        throw UsageError{std::string(name) + " must be finite, got " + shown};
+    case geo::NumberStatus::OutOfRange:
+        throw UsageError{std::string(name) + " is out of the float range, got " + shown};
+    case geo::NumberStatus::Empty:
+    case geo::NumberStatus::Invalid:
+        throw UsageError{std::string(name) + " must be a number, got " + shown};
     }
     if (!(value > 0.0f)) {
-        throw UsageError{std::string(name) + " must be > 0, got '" + std::string(text) + "'"};
+        throw UsageError{std::string(name) + " must be > 0, got " + shown};
     }
     return value;
 }
@@ -145,45 +151,88 @@ std::uint32_t count_arg(std::string_view name, std::string_view text, std::uint3
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec == std::errc::result_out_of_range ||
         (ec == std::errc() && value > 0xffffffffull && ptr == text.data() + text.size())) {
-        throw UsageError{std::string(name) + " is too large: " + std::string(text)};
+        throw UsageError{std::string(name) + " is too large: " + geo::printable(text)};
     }
     if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) {
-        throw UsageError{std::string(name) + " must be a whole number, got '" + std::string(text) +
-                         "'"};
+        throw UsageError{std::string(name) + " must be a whole number, got " + geo::quoted(text)};
     }
     if (value < minimum) {
         throw UsageError{std::string(name) + " must be >= " + std::to_string(minimum) + ", got " +
-                         std::string(text)};
+                         geo::printable(text)};
     }
     return static_cast<std::uint32_t>(value);
 }
 
-// Refuses meshes that would not fit 32-bit indices or would need more than half the machine's
-// memory (the mesh plus its file text), before allocating anything.
-void check_size(geo::MeshSizes sizes, bool tangents) {
+// The memory this process may still allocate: half the machine's physical memory (the rest is
+// for everything else running), or less when an address-space or data limit (ulimit -v, -d) leaves
+// less. `why` says which bound applies.
+double memory_budget(std::string& why) {
+    double physical = 8.0 * 1024 * 1024 * 1024; // when the machine cannot tell
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0) {
+        physical = static_cast<double>(pages) * static_cast<double>(page);
+    }
+#endif
+    double budget = physical / 2;
+    char text[128];
+    std::snprintf(text, sizeof text, "half of this machine's %.1f GiB memory",
+                  physical / (1u << 30));
+    why = text;
+#if defined(RLIMIT_AS)
+    // What the process already maps counts against RLIMIT_AS (libraries, stacks, the heap).
+    double mapped = 0.0;
+    if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+        unsigned long long pages_mapped = 0;
+        if (std::fscanf(statm, "%llu", &pages_mapped) == 1) {
+            mapped =
+                static_cast<double>(pages_mapped) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+        }
+        std::fclose(statm);
+    }
+    const struct {
+        int resource;
+        const char* name;
+    } limits[] = {{RLIMIT_AS, "the address-space limit (ulimit -v)"},
+                  {RLIMIT_DATA, "the data-segment limit (ulimit -d)"}};
+    for (const auto& l : limits) {
+        struct rlimit r {};
+        if (::getrlimit(l.resource, &r) != 0 || r.rlim_cur == RLIM_INFINITY) {
+            continue;
+        }
+        const double left = std::max(0.0, static_cast<double>(r.rlim_cur) - mapped);
+        if (left < budget) {
+            budget = left;
+            std::snprintf(text, sizeof text, "the %.1f GiB that %s leaves this process",
+                          left / (1u << 30), l.name);
+            why = text;
+        }
+    }
+#endif
+    return budget;
+}
+
+// Refuses meshes that would not fit 32-bit indices or the memory this process may use (the mesh
+// plus its file text, at the sizes format_3d and format_obj reserve), before allocating anything.
+void check_size(geo::MeshSizes sizes, bool tangents, bool obj) {
     constexpr std::uint64_t limit = 0xffffffffull;
     if (sizes.vertices > limit || sizes.indices > limit) {
         throw UsageError{"mesh too large: " + std::to_string(sizes.vertices) + " vertices and " +
                          std::to_string(sizes.indices) +
                          " indices, at most 4294967295 of each fit 32-bit indices"};
     }
-    const double bytes = static_cast<double>(sizes.vertices) * ((tangents ? 48.0 : 32.0) + 200.0) +
-                         static_cast<double>(sizes.indices) * 15.0;
-    double memory = 8.0 * 1024 * 1024 * 1024; // when the machine cannot tell
-#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
-    const long pages = ::sysconf(_SC_PHYS_PAGES);
-    const long page = ::sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page > 0) {
-        memory = static_cast<double>(pages) * static_cast<double>(page);
-    }
-#endif
-    if (bytes > memory / 2) {
-        char text[160];
-        std::snprintf(text, sizeof text,
-                      "mesh too large: %llu vertices need about %.1f GiB, more than half of "
-                      "this machine's %.1f GiB memory",
-                      static_cast<unsigned long long>(sizes.vertices), bytes / (1u << 30),
-                      memory / (1u << 30));
+    const double vertex_bytes = (tangents ? 48.0 : 32.0) + (obj ? 140.0 : tangents ? 192.0 : 128.0);
+    const double index_bytes = 4.0 + (obj ? 35.0 : 11.0);
+    const double bytes = static_cast<double>(sizes.vertices) * vertex_bytes +
+                         static_cast<double>(sizes.indices) * index_bytes;
+    std::string why;
+    const double budget = memory_budget(why);
+    if (bytes > budget) {
+        char text[256];
+        std::snprintf(
+            text, sizeof text, "mesh too large: %llu vertices need about %.1f GiB, more than %s",
+            static_cast<unsigned long long>(sizes.vertices), bytes / (1u << 30), why.c_str());
         throw UsageError{text};
     }
 }
@@ -199,7 +248,7 @@ int run(int argc, char** argv) {
         } else if (a == "--tangents") {
             tangents = true;
         } else if (a.size() > 1 && a[0] == '-' && !(a[1] >= '0' && a[1] <= '9') && a[1] != '.') {
-            throw UsageError{"unknown option '" + std::string(a) + "' (see generator --help)"};
+            throw UsageError{"unknown option " + geo::quoted(a) + " (see generator --help)"};
         } else {
             args.push_back(a);
         }
@@ -222,8 +271,8 @@ int run(int argc, char** argv) {
         }
     }
     if (command == nullptr) {
-        throw UsageError{"unknown primitive '" + std::string(args[0]) +
-                         "' (expected plane, box, sphere, cone, cylinder, torus or patch)"};
+        throw UsageError{"unknown primitive " + geo::quoted(args[0]) +
+                         " (expected plane, box, sphere, cone, cylinder, torus or patch)"};
     }
     if (help) {
         print_command_help(*command);
@@ -249,36 +298,39 @@ int run(int argc, char** argv) {
         throw UsageError{"OUT must not be empty"};
     }
     const geo::Tangents t = tangents ? geo::Tangents::Yes : geo::Tangents::No;
+    // glTF is binary and smaller than .3d text: the .3d estimate bounds it.
+    const bool obj = geo::model_format(out_path) == geo::ModelFormat::Obj;
     geo::MeshData mesh;
     if (name == "plane" || name == "box") {
         const float length = size_arg(param(0), arg(0));
         const std::uint32_t d = count_arg(param(1), arg(1), 1);
-        check_size(name == "plane" ? geo::plane_sizes(d) : geo::box_sizes(d), tangents);
+        check_size(name == "plane" ? geo::plane_sizes(d) : geo::box_sizes(d), tangents, obj);
         mesh = name == "plane" ? geo::plane(length, d, t) : geo::box(length, d, t);
     } else if (name == "sphere") {
         const float radius = size_arg(param(0), arg(0));
         const std::uint32_t s = count_arg(param(1), arg(1), 3);
         const std::uint32_t st = count_arg(param(2), arg(2), 2);
-        check_size(geo::sphere_sizes(s, st), tangents);
+        check_size(geo::sphere_sizes(s, st), tangents, obj);
         mesh = geo::sphere(radius, s, st, t);
     } else if (name == "cone" || name == "cylinder") {
         const float radius = size_arg(param(0), arg(0));
         const float height = size_arg(param(1), arg(1));
         const std::uint32_t s = count_arg(param(2), arg(2), 3);
         const std::uint32_t st = count_arg(param(3), arg(3), 1);
-        check_size(name == "cone" ? geo::cone_sizes(s, st) : geo::cylinder_sizes(s, st), tangents);
+        check_size(name == "cone" ? geo::cone_sizes(s, st) : geo::cylinder_sizes(s, st), tangents,
+                   obj);
         mesh = name == "cone" ? geo::cone(radius, height, s, st, t)
                               : geo::cylinder(radius, height, s, st, t);
     } else if (name == "torus") {
         const float inner = size_arg(param(0), arg(0));
         const float outer = size_arg(param(1), arg(1));
         if (!(outer > inner)) {
-            throw UsageError{"torus OUTER must be > INNER, got " + std::string(arg(1)) +
-                             " <= " + std::string(arg(0))};
+            throw UsageError{"torus OUTER must be > INNER, got " + geo::printable(arg(1)) +
+                             " <= " + geo::printable(arg(0))};
         }
         const std::uint32_t s = count_arg(param(2), arg(2), 3);
         const std::uint32_t st = count_arg(param(3), arg(3), 3);
-        check_size(geo::torus_sizes(s, st), tangents);
+        check_size(geo::torus_sizes(s, st), tangents, obj);
         mesh = geo::torus(inner, outer, s, st, t);
     } else {
         const std::uint32_t level = count_arg(param(1), arg(1), 1);
@@ -286,7 +338,7 @@ int run(int argc, char** argv) {
         if (!set) {
             throw UsageError{set.error().describe()};
         }
-        check_size(geo::bezier_sizes(set->patches.size(), level), tangents);
+        check_size(geo::bezier_sizes(set->patches.size(), level), tangents, obj);
         mesh = geo::tessellate(*set, level, t);
     }
     if (orrery::Status s = geo::write_model(mesh, out_path); !s) {
@@ -303,7 +355,10 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         std::fprintf(stderr, "generator: error: %s\n", e.message.c_str());
     } catch (const std::bad_alloc&) {
-        std::fputs("generator: error: out of memory (the mesh is too large for this machine)\n",
+        // The size check keeps meshes within the memory budget; this is what is left (a huge
+        // .patch file, a budget the machine cannot keep): a message and status 2, never abort.
+        std::fputs("generator: error: out of memory (the input or the mesh is too large for the "
+                   "memory this process may use)\n",
                    stderr);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "generator: error: %s\n", e.what());

@@ -28,14 +28,15 @@ good() {
 }
 
 # bad OUT EXPECTED_SUBSTRING ARGS...: exit 2, one stderr line `generator: error: ...` holding
-# the substring, nothing on stdout, OUT not created and no temporary left in the folder.
+# the substring, nothing on stdout, OUT not created and no temporary left in the folder. A run
+# that hangs is stopped after 60 s (status 124) and fails.
 bad() {
     local out=$1 expect=$2
     shift 2
     rm -f "$out"
     local before
     before=$(ls -A | grep -v -e '^stdout.txt$' -e '^stderr.txt$' | sort)
-    "$gen" "$@" >stdout.txt 2>stderr.txt
+    timeout 60 "$gen" "$@" >stdout.txt 2>stderr.txt
     local rc=$?
     [ $rc -eq 2 ] || fail "'$*' exited $rc, expected 2"
     [ "$(wc -l <stderr.txt)" -eq 1 ] || fail "'$*' wrote $(wc -l <stderr.txt) stderr lines: $(cat stderr.txt)"
@@ -115,6 +116,45 @@ rm -f keep.glb
 mkdir -p adir
 bad "" "adir: is a directory" sphere 1 4 4 adir
 rm -rf adir broken.patch
+
+# Hostile input (issue 12).
+# Inputs that are not regular files are refused, never opened for a blocking read.
+mkfifo pipe.patch
+bad x.3d "pipe.patch: is a named pipe (FIFO), not a regular file" patch pipe.patch 10 x.3d
+rm -f pipe.patch
+bad x.3d "/dev/zero: is a character device, not a regular file" patch /dev/zero 10 x.3d
+# A patch set without patches would be an empty model.
+printf '0\n0\n' >empty.patch
+bad x.3d "empty.patch:1: the patch count is 0: a patch file needs at least one patch" patch empty.patch 10 x.3d
+rm -f empty.patch
+# The number rule of every reader, on the command line too; arguments are escaped and clipped.
+bad x.3d "sphere RADIUS must be a number, got '+-1'" sphere +-1 10 10 x.3d
+bad x.3d "sphere RADIUS must be a number, got '\xFF\x1B[1m'" sphere $'\xff\x1b[1m' 10 10 x.3d
+bad x.3d "sphere RADIUS is out of the float range, got '1e39'" sphere 1e39 10 10 x.3d
+bad x.3d "sphere RADIUS must be > 0, got '1e-50'" sphere 1e-50 10 10 x.3d
+long=$(printf 'y%.0s' $(seq 100000))
+bad x.3d "unknown primitive 'yyyyyyyyyyyyyyyyyyyyyyyy...' (expected" "$long" 1 2 x.3d
+[ "$(wc -c <stderr.txt)" -lt 200 ] || fail "a 100 000 character argument was echoed whole"
+bad x.3d "sphere SLICES must be a whole number, got 'yyyyyyyyyyyyyyyyyyyyyyyy...'" sphere 1 "$long" 4 x.3d
+# Memory: the mesh size check honours the address-space limit of the process (ulimit -v), and a
+# file too large to hold is an error naming it. Sanitizer builds reserve terabytes of address
+# space and cannot run under ulimit -v: skipped there.
+if (ulimit -v 400000 && "$gen" --help >/dev/null 2>&1); then
+    (
+        failures=0
+        ulimit -v 400000
+        bad x.3d "mesh too large: 4003999 vertices need about 0.9 GiB, more than the" sphere 1 2000 2000 x.3d
+        grep -qF "that the address-space limit (ulimit -v) leaves this process" stderr.txt ||
+            fail "the address-space limit is not named: $(cat stderr.txt)"
+        truncate -s 60M big.patch
+        ulimit -v 60000
+        bad x.3d "big.patch: the file is 60 MiB: out of memory reading it" patch big.patch 1 x.3d
+        rm -f big.patch
+        exit $failures
+    ) || failures=$((failures + 1))
+else
+    echo "SKIP: the generator does not start under ulimit -v (a sanitizer build)"
+fi
 # An existing file survives a failed run untouched.
 echo keep >keep.3d
 bad "" "sphere SLICES must be >= 3" sphere 1 2 4 keep.3d
