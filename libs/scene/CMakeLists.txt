@@ -1,5 +1,5 @@
 # orrery::scene: the XML scene dialect, the scene graph and its animation. Depends on geometry and
-# GLM (public), tinyxml2 (private: it never appears in a public header). No GL.
+# GLM (public), tinyxml2 and fmt (private: they never appear in a public header). No GL.
 find_package(tinyxml2 CONFIG QUIET)
 if(TARGET tinyxml2::tinyxml2)
     set(_orrery_tinyxml2 tinyxml2::tinyxml2)
@@ -8,6 +8,7 @@ else()
     pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
     set(_orrery_tinyxml2 PkgConfig::TINYXML2)
 endif()
+find_package(fmt CONFIG REQUIRED) # messages; private, never in a public header
 
 orrery_add_library(scene SOURCES
     src/curve.cpp
@@ -20,7 +21,8 @@ orrery_add_library(scene SOURCES
     src/paths.cpp
     src/plan.cpp
     src/text.cpp
-    src/transform.cpp)
+    src/transform.cpp
+    src/xml_bounds.cpp)
 target_link_libraries(orrery_scene
     PUBLIC orrery::geometry glm::glm
-    PRIVATE ${_orrery_tinyxml2})
+    PRIVATE ${_orrery_tinyxml2} fmt::fmt)

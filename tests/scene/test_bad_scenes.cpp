@@ -1,6 +1,8 @@
 // Bad scenes: each must be rejected with a message a user can act on, at the right line.
+#include <orrery/geometry/input_text.hpp>
 #include <orrery/scene/scene.hpp>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -56,6 +58,29 @@ std::string two_groups() {
     return s;
 }
 
+// <scale> with `n` attributes a0..a(n-1), on line 9.
+std::string many_attributes(int n) {
+    std::string e = "<transform>\n<scale";
+    for (int i = 0; i < n; ++i) {
+        e += " a" + std::to_string(i) + "=\"1\"";
+    }
+    return body(e + "/>\n</transform>\n");
+}
+
+// `n` unknown elements on line 8.
+std::string many_elements(int n) {
+    std::string e;
+    e.reserve(static_cast<std::size_t>(n) * 4 + 1);
+    for (int i = 0; i < n; ++i) {
+        e += "<x/>";
+    }
+    return body(e + "\n");
+}
+
+std::string model_file(const std::string& file) {
+    return body("<models>\n<model file=\"" + file + "\"/>\n</models>\n");
+}
+
 std::vector<BadScene> bad_scenes() {
     const std::string model = "<models><model file=\"box.3d\"/></models>\n";
     return {
@@ -101,7 +126,7 @@ std::vector<BadScene> bad_scenes() {
          "must be a finite number, got 'inf'", 9},
         {"too large for a float",
          body("<transform>\n<scale x=\"1e39\" y=\"1\" z=\"1\"/>\n</transform>\n"),
-         "is out of range, got '1e39'", 9},
+         "is out of the float range, got '1e39'", 9},
         {"empty value", body("<transform>\n<scale x=\"\" y=\"1\" z=\"1\"/>\n</transform>\n"),
          "attribute 'x' of <scale> is empty", 9},
         {"zero rotation axis",
@@ -253,6 +278,75 @@ std::vector<BadScene> bad_scenes() {
          "did you mean <light>?", 8},
         {"nesting beyond the XML parser's limit", deep_groups(120),
          "nested deeper than 100 levels, the XML parser's limit", 100},
+
+        // Hostile input (issue 12). Bounds checked before tinyxml2, whose attribute handling is
+        // quadratic (200 000 attributes took over 20 s).
+        {"33 attributes on one element", many_attributes(33),
+         "<scale> has more than 32 attributes, the limit for one element", 9},
+        {"200 000 attributes on one element", many_attributes(200'000),
+         "<scale> has more than 32 attributes, the limit for one element", 9},
+        {"more than a million elements", many_elements(1'000'000),
+         "the file has more than 1 000 000 elements, the limit for a scene file", 8},
+        {"a scene over 32 MiB",
+         body("<!--" + std::string(std::size_t{33} << 20, ' ') + "-->\n" + model),
+         "the scene is 33.0 MiB, more than the 32 MiB limit for a scene file", 0},
+        // Characters XML does not allow: tinyxml2 would cut the value at `&#0;`, drop `&#;`,
+        // turn `&#xD800;` into invalid UTF-8, or stop reading at a raw NUL.
+        {"NUL reference inside a file name", model_file("box.3d&#0;.png"),
+         "character reference '&#0;' names a character XML does not allow", 9},
+        {"hex NUL reference", model_file("box&#x0;.3d"),
+         "character reference '&#x0;' names a character", 9},
+        {"surrogate reference", model_file("box&#xD800;.3d"),
+         "character reference '&#xD800;' names a character", 9},
+        {"reference beyond Unicode", model_file("box&#99999999999999999999;.3d"),
+         "character reference '&#99999999999999999999;' names", 9},
+        {"empty reference", model_file("box&#;.3d"), "malformed character reference '&#;'", 9},
+        {"unterminated reference", model_file("box&#65.3d"), "malformed character reference '&#65'",
+         9},
+        {"control character reference in a value",
+         body("<transform>\n<scale x=\"1&#27;\" y=\"1\" z=\"1\"/>\n</transform>\n"),
+         "character reference '&#27;' names a character", 9},
+        {"raw control byte in a value", model_file("box\x01.3d"),
+         "a control character (byte 0x01) is not allowed in XML", 9},
+        {"raw NUL after the document", test::scene_text(model) + std::string(1, '\0') + "<x/>\n",
+         "a control character (byte 0x00) is not allowed in XML", 11},
+        // Overflow: a clear error, never NaN matrices or a misdiagnosis.
+        {"camera at +-3e38",
+         with_camera("<position x=\"3e38\" y=\"3e38\" z=\"0\"/>\n<lookAt x=\"-3e38\" "
+                     "y=\"-3e38\" z=\"0\"/>\n"),
+         "the camera's <position> (3e+38, 3e+38, 0) is beyond ±1e18: camera coordinates that "
+         "large overflow the single-precision view matrix",
+         3},
+        {"up vector of 3e38", with_camera(good_camera + "<up x=\"0\" y=\"3e38\" z=\"0\"/>\n"),
+         "the camera's <up> (0, 3e+38, 0) is beyond ±1e18", 5},
+        {"view vector underflowing",
+         with_camera("<position x=\"0\" y=\"0\" z=\"0\"/>\n<lookAt x=\"1e-30\" y=\"0\" "
+                     "z=\"0\"/>\n"),
+         "the camera's view matrix underflows single precision", 2},
+        {"projection overflowing",
+         with_camera(good_camera + "<projection fov=\"60\" near=\"2e38\" far=\"3e38\"/>\n"),
+         "<projection> fov 60, near 2e+38 and far 3e+38 overflow the single-precision projection "
+         "matrix",
+         5},
+        // Messages: input is clipped to 24 characters and escaped, never copied whole or raw.
+        {"a 10 MB token",
+         "<world>\n<window width=\"" + std::string(10'000'000, '9') + "\" height=\"512\"/>\n" +
+             "<camera>\n" + good_camera + "</camera>\n<group/>\n</world>\n",
+         "'width' of <window> must be a whole number of pixels in [1, 16384], got "
+         "'999999999999999999999999...'",
+         2},
+        {"a 10 MB element name", body("<" + std::string(10'000'000, 'q') + "/>\n"),
+         "unknown element <qqqqqqqqqqqqqqqqqqqqqqqq...> inside <group>", 8},
+        {"a 10 MB file name", model_file(std::string(10'000'000, 'f')),
+         "is 10 000 000 bytes long, more than the 4096 a path may have", 9},
+        {"invalid UTF-8 in an element name", body("<mod\xffls/>\n"),
+         "unknown element <mod\\xFFls> inside <group>", 8},
+        {"terminal escape in a value",
+         body("<transform>\n<scale x=\"\x1b[31m\" y=\"1\" z=\"1\"/>\n</transform>\n"),
+         "a control character (byte 0x1B) is not allowed in XML", 9},
+        {"C1 control and invalid UTF-8 in a value",
+         body("<transform>\n<scale x=\"\xc2\x9b\xfe\" y=\"1\" z=\"1\"/>\n</transform>\n"),
+         "attribute 'x' of <scale> must be a number, got '\\xC2\\x9B\\xFE'", 9},
     };
 }
 
@@ -268,14 +362,24 @@ TEST_CASE("bad scenes: each is rejected with its message at its line") {
         const std::string name = b.name;
         CAPTURE(name);
         CAPTURE(b.xml);
+        const auto t0 = std::chrono::steady_clock::now();
         const LoadReport report = parse_scene(b.xml, dir / "bad.xml");
+        MESSAGE(
+            name << " "
+                 << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         REQUIRE_FALSE(report.ok());
         CHECK_FALSE(report.scene.has_value());
         const orrery::Error& first = report.errors.front();
         CHECK(first.file == (dir / "bad.xml").string());
-        INFO("got: " << first.describe());
+        INFO("got: " << first.describe().substr(0, 1000));
         CHECK(first.message.find(b.message) != std::string::npos);
         CHECK(first.line == b.line);
+        // No message echoes the input whole or copies raw bytes (paths are shown up to 255
+        // characters; the scratch folder's path is in some).
+        for (const orrery::Error& e : report.errors) {
+            CHECK(e.message.size() < 1200);
+            CHECK(orrery::geometry::printable(e.message, e.message.size()) == e.message);
+        }
     }
 }
 
@@ -301,6 +405,44 @@ TEST_CASE("bad scenes: several problems are all reported, in document order") {
     const auto first = load_scene(dir / "nonexistent.xml");
     REQUIRE_FALSE(first.ok());
     CHECK(first.error().message == "cannot read the scene: no such file");
+}
+
+TEST_CASE("bad scenes: at most 10 problems are listed, then how many more") {
+    const fs::path dir = test::scratch_dir("bad-scenes-capped");
+    // A million unknown elements printed a million lines.
+    const LoadReport flood = parse_scene(many_elements(999'000), dir / "flood.xml");
+    REQUIRE(flood.errors.size() == orrery::scene::max_reported_errors + 1);
+    for (std::size_t i = 0; i < orrery::scene::max_reported_errors; ++i) {
+        CHECK(flood.errors[i].line == 8);
+        CHECK(flood.errors[i].message.find("unknown element <x> inside <group>") == 0);
+    }
+    CHECK(flood.errors.back().message == "... and 998 990 more errors");
+    CHECK(flood.errors.back().line == 0);
+    CHECK(flood.errors.back().file == (dir / "flood.xml").string());
+    // The problems kept are those earliest in the file, whenever they were found: "no camera"
+    // (line 1) is found last, after the unknown elements on lines 3 to 22.
+    std::string xml = "<world>\n<group>\n";
+    for (int i = 0; i < 20; ++i) {
+        xml += "<banana/>\n";
+    }
+    xml += "</group>\n</world>\n";
+    const LoadReport early = parse_scene(xml, dir / "early.xml");
+    REQUIRE(early.errors.size() == 11);
+    CHECK(early.errors[0].line == 1);
+    CHECK(early.errors[0].message == "<world> has no <camera>");
+    for (int i = 1; i < 10; ++i) {
+        CHECK(early.errors[static_cast<std::size_t>(i)].line == i + 2);
+    }
+    CHECK(early.errors[10].message == "... and 11 more errors");
+    // Ten problems exactly: no summary line.
+    std::string ten = "<world>\n<camera>\n" + good_camera + "</camera>\n<group>\n";
+    for (int i = 0; i < 10; ++i) {
+        ten += "<banana/>\n";
+    }
+    ten += "</group>\n</world>\n";
+    const LoadReport exact = parse_scene(ten, dir / "ten.xml");
+    REQUIRE(exact.errors.size() == 10);
+    CHECK(exact.errors.back().message.find("unknown element <banana>") == 0);
 }
 
 TEST_CASE("did-you-mean: edit distance") {

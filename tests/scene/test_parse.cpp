@@ -2,7 +2,9 @@
 #include <orrery/scene/frame.hpp>
 #include <orrery/scene/scene.hpp>
 
+#include <cmath>
 #include <string>
+#include <variant>
 
 #include <doctest/doctest.h>
 #include <glm/ext/matrix_clip_space.hpp>
@@ -261,4 +263,60 @@ TEST_CASE("evaluate: no recursion - a hand-built chain of 100 000 nested groups"
     REQUIRE(f.draws.size() == 1);
     CHECK(test::origin_of(f.draws[0].world) == glm::vec3(float(depth), 0, 0));
     CHECK(f.draws[0].node == depth - 1);
+}
+
+TEST_CASE("parse: huge axes and directions are normalised exactly, not overflowed to 0 or NaN") {
+    const fs::path dir = folder_with_box("huge-directions");
+    const Scene s = parse_ok(
+        test::scene_text("<transform>\n<rotate angle=\"90\" x=\"3e38\" y=\"0\" z=\"0\"/>\n"
+                         "<rotate time=\"2\" x=\"-3e38\" y=\"3e38\" z=\"0\"/>\n"
+                         "<rotate angle=\"10\" x=\"1e-45\" y=\"0\" z=\"0\"/>\n</transform>\n"
+                         "<models><model file=\"box.3d\"/></models>\n",
+                         "<lights>\n<light type=\"directional\" dirx=\"3e38\" diry=\"3e38\" "
+                         "dirz=\"0\"/>\n<light type=\"spot\" posx=\"0\" posy=\"0\" posz=\"0\" "
+                         "dirx=\"0\" diry=\"0\" dirz=\"-3.4e38\" cutoff=\"30\"/>\n</lights>\n"),
+        dir);
+    REQUIRE(s.ops.size() == 3);
+    CHECK(std::get<Rotate>(s.ops[0]).axis == glm::vec3(1, 0, 0));
+    CHECK(near(std::get<TimedRotate>(s.ops[1]).axis, glm::vec3(-0.70710678F, 0.70710678F, 0)));
+    CHECK(std::get<Rotate>(s.ops[2]).axis == glm::vec3(1, 0, 0)); // a denormal axis too
+    REQUIRE(s.lights.size() == 2);
+    CHECK(near(s.lights[0].direction, glm::vec3(0.70710678F, 0.70710678F, 0)));
+    CHECK(s.lights[1].direction == glm::vec3(0, 0, -1));
+    // The frame is finite everywhere.
+    const Frame f = evaluate(s, 0.5);
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            CHECK(std::isfinite(f.draws[0].world[c][r]));
+        }
+    }
+}
+
+TEST_CASE("parse: the number rule of every reader (geometry::parse_number)") {
+    const fs::path dir = folder_with_box("number-rule");
+    struct Row {
+        const char* value;
+        bool ok;
+        float expected;
+    };
+    const Row rows[] = {
+        {"+2", true, 2.0F},      {" -0.5 ", true, -0.5F}, {".5", true, 0.5F},
+        {"5.", true, 5.0F},      {"1e-50", true, 0.0F},   {"-1e-50", true, -0.0F},
+        {"1e-40", true, 1e-40F}, {"+-1", false, 0.0F},    {"--1", false, 0.0F},
+        {"0x10", false, 0.0F},   {"1,5", false, 0.0F},    {"1e39", false, 0.0F},
+        {"-inf", false, 0.0F},
+    };
+    for (const Row& row : rows) {
+        INFO(row.value);
+        const std::string xml = test::scene_text(
+            std::string("<transform>\n<scale x=\"") + row.value +
+            "\" y=\"1\" z=\"1\"/>\n</transform>\n<models><model file=\"box.3d\"/></models>\n");
+        const LoadReport report = parse_scene(xml, dir / "n.xml");
+        REQUIRE(report.ok() == row.ok);
+        if (row.ok) {
+            const float x = std::get<Scale>(report.scene->ops[0]).factors.x;
+            CHECK(x == row.expected);
+            CHECK(std::signbit(x) == std::signbit(row.expected));
+        }
+    }
 }

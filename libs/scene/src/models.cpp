@@ -2,6 +2,8 @@
 
 #include <orrery/geometry/model_file.hpp>
 
+#include "text.hpp"
+
 namespace orrery::scene {
 
 ModelLoad load_models(const Scene& scene) {
@@ -13,9 +15,9 @@ ModelLoad load_models(const Scene& scene) {
         if (mesh) {
             out.meshes[i] = std::move(mesh).value();
         } else {
-            out.errors.push_back(
-                Error{scene.source.string(), entry.line,
-                      "cannot load model '" + entry.file + "': " + mesh.error().describe()});
+            out.errors.push_back(Error{scene.source.string(), entry.line,
+                                       "cannot load model " + detail::quote_path(entry.file) +
+                                           ": " + mesh.error().describe()});
         }
     }
     return out;

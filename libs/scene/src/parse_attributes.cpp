@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <tinyxml2.h>
 
@@ -20,7 +21,46 @@ Parser::Parser(std::string source_name, std::filesystem::path folder)
     : source_(std::move(source_name)), folder_(std::move(folder)) {}
 
 void Parser::fail(int line, std::string message) {
-    errors_.push_back(Error{source_, line, std::move(message)});
+    const std::uint64_t order = found_++;
+    if (errors_.size() < max_reported_errors) {
+        errors_.push_back(Problem{Error{source_, line, std::move(message)}, order});
+        return;
+    }
+    // Full: the new problem replaces the last kept one (largest line, latest found) when it comes
+    // earlier in the file. A later-found problem never wins a tie on the line.
+    const auto last =
+        std::max_element(errors_.begin(), errors_.end(), [](const auto& a, const auto& b) {
+            return a.error.line != b.error.line ? a.error.line < b.error.line : a.order < b.order;
+        });
+    if (line < last->error.line) {
+        *last = Problem{Error{source_, line, std::move(message)}, order};
+    }
+}
+
+bool Parser::keeps(int line) const noexcept {
+    if (errors_.size() < max_reported_errors) {
+        return true;
+    }
+    return std::any_of(errors_.begin(), errors_.end(),
+                       [&](const Problem& p) { return line < p.error.line; });
+}
+
+LoadReport Parser::finish() {
+    std::sort(errors_.begin(), errors_.end(), [](const Problem& a, const Problem& b) {
+        return a.error.line != b.error.line ? a.error.line < b.error.line : a.order < b.order;
+    });
+    LoadReport report;
+    for (Problem& p : errors_) {
+        report.errors.push_back(std::move(p.error));
+    }
+    if (found_ > errors_.size()) {
+        report.errors.push_back(Error{
+            source_, 0, fmt::format("... and {} more errors", grouped(found_ - errors_.size()))});
+    }
+    if (report.errors.empty()) {
+        report.scene = std::move(scene_);
+    }
+    return report;
 }
 
 void Parser::fail(const XMLElement* e, std::string message) {
@@ -37,31 +77,46 @@ const XMLAttribute* Parser::find(const XMLElement* e, std::string_view name) {
 }
 
 bool Parser::check_attributes(const XMLElement* e, Names allowed) {
+    // Linear in the attributes: each known name has a slot holding its first occurrence, so a
+    // case-insensitive repeat is found without comparing every pair (quadratic, and the bounds
+    // pass allows max_attributes_per_element).
+    constexpr std::size_t most_names = 16;
+    const XMLAttribute* first[most_names] = {};
     bool clean = true;
     for (const XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
         const std::string_view name = a->Name();
-        for (const XMLAttribute* b = e->FirstAttribute(); b != a; b = b->Next()) {
-            if (iequals(b->Name(), name)) {
+        const auto known = std::find_if(allowed.begin(), allowed.end(),
+                                        [&](std::string_view n) { return iequals(n, name); });
+        const auto slot = static_cast<std::size_t>(known - allowed.begin());
+        if (known != allowed.end()) {
+            if (slot >= most_names) { // no element of the dialect has that many names
+                continue;
+            }
+            if (const XMLAttribute* b = first[slot]) {
                 fail(a->GetLineNum(), "attribute " + quote(name) + " of " + tag(e->Name()) +
                                           " repeats " + quote(b->Name()) +
                                           " (names are case-insensitive)");
                 clean = false;
-            }
-        }
-        if (std::none_of(allowed.begin(), allowed.end(),
-                         [&](std::string_view n) { return iequals(n, name); })) {
-            const std::span<const std::string_view> names(allowed.begin(), allowed.size());
-            std::string message = "unknown attribute " + quote(name) + " on " + tag(e->Name());
-            if (const auto close = closest_name(name, names)) {
-                message += "; did you mean " + quote(*close) + "?";
-            } else if (names.empty()) {
-                message += " (it takes no attributes)";
             } else {
-                message += " (expected " + list_names(names, "'", "'") + ")";
+                first[slot] = a;
             }
-            fail(a->GetLineNum(), std::move(message));
-            clean = false;
+            continue;
         }
+        clean = false;
+        if (!keeps(a->GetLineNum())) {
+            fail(a->GetLineNum(), {});
+            continue;
+        }
+        const std::span<const std::string_view> names(allowed.begin(), allowed.size());
+        std::string message = "unknown attribute " + quote(name) + " on " + tag(e->Name());
+        if (const auto close = closest_name(name, names)) {
+            message += "; did you mean " + quote(*close) + "?";
+        } else if (names.empty()) {
+            message += " (it takes no attributes)";
+        } else {
+            message += " (expected " + list_names(names, "'", "'") + ")";
+        }
+        fail(a->GetLineNum(), std::move(message));
     }
     return clean;
 }
@@ -74,6 +129,10 @@ void Parser::no_children(const XMLElement* e) {
 }
 
 void Parser::unknown_element(const XMLElement* child, const XMLElement* parent, Names allowed) {
+    if (!keeps(child->GetLineNum())) {
+        fail(child, {}); // counted, not kept: the message is not worth building
+        return;
+    }
     const std::span<const std::string_view> names(allowed.begin(), allowed.size());
     std::string message =
         "unknown element " + tag(child->Name()) + " inside " + tag(parent->Name());
@@ -125,7 +184,7 @@ std::optional<float> Parser::number(const XMLElement* e, std::string_view name,
         fail(a->GetLineNum(), what + " must be a finite number, got " + quote(text));
         break;
     case NumberStatus::OutOfRange:
-        fail(a->GetLineNum(), what + " is out of range, got " + quote(text));
+        fail(a->GetLineNum(), what + " is out of the float range, got " + quote(text));
         break;
     }
     return std::nullopt;

@@ -93,8 +93,8 @@ void Parser::parse_translate(const XMLElement* e) {
         check_attributes(e, {"x", "y", "z"});
         for (const XMLElement* c = e->FirstChildElement(); c != nullptr;
              c = c->NextSiblingElement()) {
-            fail(c, "unexpected " + std::string("<") + c->Name() +
-                        "> inside a <translate> without 'time' (a curve needs time=\"seconds\")");
+            fail(c, "unexpected " + tag(c->Name()) +
+                        " inside a <translate> without 'time' (a curve needs time=\"seconds\")");
         }
         if (const auto v = vec3(e, "x", "y", "z")) {
             scene_.ops.emplace_back(Translate{*v});
@@ -173,11 +173,15 @@ void Parser::parse_rotate(const XMLElement* e) {
     if (!axis || (!angle && !seconds)) {
         return;
     }
-    if (glm::length(*axis) == 0.0F) {
+    // Normalised in double: any finite axis has a finite length there (3e38 squared overflows a
+    // float and would give a zero or NaN axis).
+    const glm::dvec3 wide(*axis);
+    const double length = glm::length(wide);
+    if (length == 0.0) {
         fail(e, "the rotation axis (x, y, z) of <rotate> has zero length");
         return;
     }
-    const glm::vec3 unit = glm::normalize(*axis);
+    const glm::vec3 unit(wide / length);
     if (angle) {
         scene_.ops.emplace_back(Rotate{*angle, unit});
     } else {
@@ -263,7 +267,7 @@ Material Parser::parse_color(const XMLElement* e) {
 std::optional<std::uint32_t> Parser::add_file(const XMLElement* e, bool texture) {
     const XMLAttribute* file = find(e, "file");
     if (file == nullptr) {
-        fail(e, "<" + std::string(e->Name()) + "> is missing attribute 'file'");
+        fail(e, tag(e->Name()) + " is missing attribute 'file'");
         return std::nullopt;
     }
     // Scenes name the same file many times: look the spelling up before resolving the path.
@@ -299,14 +303,14 @@ std::optional<std::uint32_t> Parser::add_resolved_file(const XMLAttribute* file,
     std::error_code ec;
     const auto status = std::filesystem::status(*resolved, ec);
     if (!std::filesystem::exists(status)) {
-        fail(line, std::string(kind) + " file " + quote(written) + " not found (looked for " +
-                       resolved->string() + ")");
+        fail(line, std::string(kind) + " file " + quote_path(written) + " not found (looked for " +
+                       show_path(resolved->string()) + ")");
         index.emplace(key, no_parent);
         return std::nullopt;
     }
     if (!std::filesystem::is_regular_file(status)) {
-        fail(line, std::string(kind) + " file " + quote(written) + " is not a regular file (" +
-                       resolved->string() + ")");
+        fail(line, std::string(kind) + " file " + quote_path(written) + " is not a regular file (" +
+                       show_path(resolved->string()) + ")");
         index.emplace(key, no_parent);
         return std::nullopt;
     }

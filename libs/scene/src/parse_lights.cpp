@@ -110,11 +110,14 @@ void Parser::parse_light(const XMLElement* e) {
     }
     if (aimed) {
         if (const auto d = vec3(e, "dirx", "diry", "dirz")) {
-            if (glm::length(*d) == 0.0F) {
+            // Normalised in double, so a direction of 3e38 is (1, 0, 0), not an overflow to 0.
+            const glm::dvec3 wide(*d);
+            const double length = glm::length(wide);
+            if (length == 0.0) {
                 fail(e, "the light's direction (dirx, diry, dirz) has zero length");
                 valid = false;
             } else {
-                light.direction = glm::normalize(*d);
+                light.direction = glm::vec3(wide / length);
             }
         } else {
             valid = false;
@@ -134,7 +137,7 @@ void Parser::parse_light(const XMLElement* e) {
         if (cutoff && outer && *outer < *cutoff) {
             fail(find(e, "outerCutoff")->GetLineNum(),
                  "attribute 'outerCutoff' of <light> must be >= cutoff (" +
-                     std::string(find(e, "cutoff")->Value()) + "), got " +
+                     geometry::printable(trim(find(e, "cutoff")->Value())) + "), got " +
                      quote(find(e, "outerCutoff")->Value()));
             valid = false;
         }

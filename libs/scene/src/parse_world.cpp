@@ -3,16 +3,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <system_error>
 #include <utility>
 
+#include <fmt/format.h>
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 #include <tinyxml2.h>
 
 #include "text.hpp"
+#include "xml_bounds.hpp"
 
 namespace orrery::scene {
 
@@ -28,7 +30,9 @@ namespace {
 std::string describe_xml_error(const tinyxml2::XMLDocument& doc) {
     std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
     const auto colon = detail.find(": ");
-    detail = colon == std::string::npos ? std::string() : detail.substr(colon + 2);
+    // The detail names an element of the input ("XMLElement name=..."): shown like any input.
+    detail = colon == std::string::npos ? std::string()
+                                        : geometry::printable(detail.substr(colon + 2), 64);
     std::string what;
     switch (doc.ErrorID()) {
     case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
@@ -68,47 +72,90 @@ std::string describe_xml_error(const tinyxml2::XMLDocument& doc) {
     return "not well-formed XML: " + what + (detail.empty() ? "" : " (" + detail + ")");
 }
 
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            if (!std::isfinite(m[c][r])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+// A view matrix is finite with orthonormal rows (glm::lookAt's s, u, -f). Tiny vectors underflow
+// in float: their normalisation then gives infinities, or denormal garbage that is not unit.
+bool view_is_finite(const glm::mat4& view) {
+    if (!finite(view)) {
+        return false;
+    }
+    for (int r = 0; r < 3; ++r) {
+        const glm::vec3 row(view[0][r], view[1][r], view[2][r]);
+        if (std::abs(glm::length(row) - 1.0F) > 1e-3F) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// The projection evaluate() computes is finite for every aspect a window or an output size can
+// have, 1/16384 .. 16384 (the extremes bound every entry).
+bool projection_is_finite(float fov_degrees, float z_near, float z_far) {
+    for (const float aspect : {1.0F / 16384.0F, 16384.0F}) {
+        if (!finite(glm::perspective(glm::radians(fov_degrees), aspect, z_near, z_far))) {
+            return false;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 LoadReport Parser::run(std::string_view text) {
+    if (text.size() > max_scene_file_bytes) {
+        fail(0, fmt::format("the scene is {}, more than the {} limit for a scene file",
+                            geometry::byte_size_text(text.size()),
+                            geometry::byte_size_text(max_scene_file_bytes)));
+        return finish();
+    }
     std::string_view body = trim(text);
     if (body.substr(0, 3) == "\xEF\xBB\xBF") { // UTF-8 byte order mark
         body = trim(body.substr(3));
     }
     if (body.empty()) {
         fail(0, "not an XML scene: the file is empty");
-        return LoadReport{std::nullopt, std::move(errors_)};
+        return finish();
     }
     if (body.front() != '<') {
         const auto skipped = text.substr(0, static_cast<std::size_t>(body.data() - text.data()));
         fail(1 + static_cast<int>(std::count(skipped.begin(), skipped.end(), '\n')),
              "not an XML scene: the file does not start with an XML element");
-        return LoadReport{std::nullopt, std::move(errors_)};
+        return finish();
+    }
+    // Bounds before tinyxml2 sees the text: its cost is quadratic in the attributes of an element.
+    if (const auto problem = check_xml_bounds(text)) {
+        fail(problem->line, problem->message);
+        return finish();
     }
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
         fail(doc.ErrorLineNum(), describe_xml_error(doc));
-        return LoadReport{std::nullopt, std::move(errors_)};
+        return finish();
     }
     const XMLElement* root = doc.RootElement();
     if (root == nullptr) {
         fail(1, "not an XML scene: the file holds no XML element");
-        return LoadReport{std::nullopt, std::move(errors_)};
+        return finish();
     }
     if (!iequals(root->Name(), "world")) {
         fail(root, "the root element is " + tag(root->Name()) + ", expected <world>");
-        return LoadReport{std::nullopt, std::move(errors_)};
+        return finish();
     }
     if (const XMLElement* extra = root->NextSiblingElement()) {
         fail(extra, "a second root element " + tag(extra->Name()) + " after <world>");
     }
     parse_world(root);
-    std::stable_sort(errors_.begin(), errors_.end(),
-                     [](const Error& a, const Error& b) { return a.line < b.line; });
-    if (!errors_.empty()) {
-        return LoadReport{std::nullopt, std::move(errors_)};
-    }
-    return LoadReport{std::move(scene_), {}};
+    return finish();
 }
 
 void Parser::parse_world(const XMLElement* world) {
@@ -208,20 +255,26 @@ void Parser::parse_camera(const XMLElement* e) {
             const auto fov = number(c, "fov", 60.0F);
             const auto z_near = number(c, "near", 1.0F);
             const auto z_far = number(c, "far", 1000.0F);
+            const auto written = [&](std::string_view attribute, std::string_view fallback) {
+                const XMLAttribute* a = find(c, attribute);
+                return geometry::printable(a != nullptr ? trim(a->Value()) : fallback);
+            };
             if (fov && !(*fov > 0.0F && *fov < 180.0F)) {
-                fail(c, "<projection> fov must be in (0, 180) degrees, got " +
-                            std::string(find(c, "fov")->Value()));
+                fail(c, "<projection> fov must be in (0, 180) degrees, got " + written("fov", ""));
                 valid = false;
             }
             if (z_near && !(*z_near > 0.0F)) {
-                fail(c,
-                     "<projection> near must be > 0, got " + std::string(find(c, "near")->Value()));
+                fail(c, "<projection> near must be > 0, got " + written("near", ""));
                 valid = false;
             } else if (z_near && z_far && !(*z_far > *z_near)) {
                 fail(c, "<projection> far must be greater than near, got near " +
-                            std::string(find(c, "near") ? find(c, "near")->Value() : "1") +
-                            " and far " +
-                            std::string(find(c, "far") ? find(c, "far")->Value() : "1000"));
+                            written("near", "1") + " and far " + written("far", "1000"));
+                valid = false;
+            }
+            if (valid && fov && z_near && z_far && !projection_is_finite(*fov, *z_near, *z_far)) {
+                fail(c, fmt::format("<projection> fov {}, near {} and far {} overflow the "
+                                    "single-precision projection matrix",
+                                    *fov, *z_near, *z_far));
                 valid = false;
             }
             if (fov && z_near && z_far) {
@@ -235,6 +288,14 @@ void Parser::parse_camera(const XMLElement* e) {
         }
         check_attributes(c, {"x", "y", "z"});
         if (const auto v = vec3(c, "x", "y", "z")) {
+            if (glm::any(glm::greaterThan(glm::abs(*v), glm::vec3(max_camera_coordinate)))) {
+                fail(c, fmt::format("the camera's {} ({}, {}, {}) is beyond ±1e18: camera "
+                                    "coordinates that large overflow the single-precision view "
+                                    "matrix",
+                                    tag(c->Name()), v->x, v->y, v->z));
+                valid = false;
+                continue;
+            }
             (slot == &position ? cam.position : slot == &look_at ? cam.look_at : cam.up) = *v;
         } else {
             valid = false;
@@ -251,16 +312,19 @@ void Parser::parse_camera(const XMLElement* e) {
     if (!valid) {
         return;
     }
-    const glm::vec3 view = cam.look_at - cam.position;
-    if (glm::length(view) == 0.0F) {
+    // Decided in double from the floats evaluate() uses, so that an overflow is never taken for
+    // parallel vectors; then the float view matrix itself must come out finite and orthonormal.
+    const glm::dvec3 view = glm::dvec3(cam.look_at) - glm::dvec3(cam.position);
+    const glm::dvec3 up_vector(cam.up);
+    if (view == glm::dvec3(0.0)) {
         fail(look_at, "the camera's <lookAt> equals its <position>: there is no view direction");
         return;
     }
-    if (glm::length(cam.up) == 0.0F) {
+    if (up_vector == glm::dvec3(0.0)) {
         fail(up, "the camera's <up> vector has zero length");
         return;
     }
-    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(cam.up))) < 1e-6F) {
+    if (glm::length(glm::cross(glm::normalize(view), glm::normalize(up_vector))) < 1e-6) {
         if (up != nullptr) {
             fail(up, "the camera's <up> vector is parallel to the view direction "
                      "(lookAt - position); choose an up vector across the view");
@@ -268,6 +332,13 @@ void Parser::parse_camera(const XMLElement* e) {
             fail(e, "the camera's default up vector (0, 1, 0) is parallel to the view direction "
                     "(lookAt - position); add an <up> across the view");
         }
+        return;
+    }
+    if (!view_is_finite(glm::lookAt(cam.position, cam.look_at, cam.up))) {
+        fail(e, fmt::format("the camera's view matrix underflows single precision: lookAt - "
+                            "position (length {:.3g}) and up (length {:.3g}) must be longer than "
+                            "about 1e-18",
+                            glm::length(view), glm::length(up_vector)));
     }
 }
 
@@ -305,13 +376,10 @@ LoadReport load_scene_report(const std::filesystem::path& xml) {
     if (!std::filesystem::is_regular_file(status)) {
         return report_error(xml, "cannot read the scene: not a regular file");
     }
-    std::ifstream in(xml, std::ios::binary);
-    if (!in) {
-        return report_error(xml, "cannot read the scene: the file cannot be opened");
-    }
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) {
-        return report_error(xml, "cannot read the scene: a read error occurred");
+    // The same reader as the model files: race-free refusal of FIFOs and devices, bounded size.
+    std::string text;
+    if (const Status read = geometry::read_text_file(xml, text, max_scene_file_bytes); !read) {
+        return report_error(xml, "cannot read the scene: " + read.error().message);
     }
     return parse_scene(text, xml);
 }

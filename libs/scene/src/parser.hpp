@@ -30,9 +30,12 @@ public:
     Parser(std::string source_name, std::filesystem::path folder);
     LoadReport run(std::string_view text);
 
-    // --- reporting
+    // --- reporting. Only the max_reported_errors problems with the smallest lines are kept
+    // (a million unknown elements must not print a million lines); the rest are counted.
     void fail(int line, std::string message);
     void fail(const tinyxml2::XMLElement* e, std::string message);
+    /// Whether a problem at `line` would be kept: callers skip building messages that are not.
+    [[nodiscard]] bool keeps(int line) const noexcept;
 
     // --- names and attributes (all comparisons ASCII case-insensitive)
     /// Reports attributes not in `allowed` (with a did-you-mean) and case-insensitive duplicates.
@@ -84,9 +87,16 @@ public:
                                                    bool texture);
 
 private:
+    LoadReport finish();
+
+    struct Problem {
+        Error error;
+        std::uint64_t order; ///< when it was found: ties on a line keep that order
+    };
     std::string source_;
     std::filesystem::path folder_;
-    std::vector<Error> errors_;
+    std::vector<Problem> errors_; ///< at most max_reported_errors
+    std::uint64_t found_ = 0;     ///< every problem found, kept or not
     Scene scene_;
     // resolved path → table index, or no_parent when the file was already reported missing
     std::unordered_map<std::string, std::uint32_t> model_index_;

@@ -8,18 +8,25 @@ namespace orrery::scene {
 
 Result<std::filesystem::path> resolve_scene_path(std::string_view written,
                                                  const std::filesystem::path& scene_folder) {
-    std::string text(detail::trim(written));
-    if (text.empty()) {
+    const std::string_view trimmed = detail::trim(written);
+    if (trimmed.empty()) {
         return Error{"", 0, "the file name is empty"};
     }
+    if (trimmed.size() > max_scene_path_bytes) {
+        return Error{"", 0,
+                     "path " + detail::quote_path(trimmed) + " is " +
+                         detail::grouped(trimmed.size()) + " bytes long, more than the " +
+                         std::to_string(max_scene_path_bytes) + " a path may have"};
+    }
+    std::string text(trimmed);
     // Windows-authored scenes write `\`; on every platform Orrery reads it as a separator.
     std::replace(text.begin(), text.end(), '\\', '/');
     const bool drive = text.size() >= 2 && text[1] == ':' &&
                        ((text[0] >= 'A' && text[0] <= 'Z') || (text[0] >= 'a' && text[0] <= 'z'));
     if (text.front() == '/' || drive) {
         return Error{"", 0,
-                     "absolute path '" + text +
-                         "' is not allowed: write it relative to the scene's folder"};
+                     "absolute path " + detail::quote_path(text) +
+                         " is not allowed: write it relative to the scene's folder"};
     }
     // Lexical containment: `..` may undo a folder named before it, never climb above the scene's
     // folder, so a scene folder can be moved or shared as a unit.
@@ -30,8 +37,8 @@ Result<std::filesystem::path> resolve_scene_path(std::string_view written,
         if (s == "..") {
             if (--depth < 0) {
                 return Error{"", 0,
-                             "path '" + text +
-                                 "' leaves the scene's folder through '..': Orrery reads only "
+                             "path " + detail::quote_path(text) +
+                                 " leaves the scene's folder through '..': Orrery reads only "
                                  "files in the scene's folder and below it"};
             }
         } else if (!s.empty() && s != ".") {
@@ -39,7 +46,8 @@ Result<std::filesystem::path> resolve_scene_path(std::string_view written,
         }
     }
     if (depth == 0) {
-        return Error{"", 0, "path '" + text + "' names the scene's folder, not a file"};
+        return Error{"", 0,
+                     "path " + detail::quote_path(text) + " names the scene's folder, not a file"};
     }
     return (scene_folder / relative).lexically_normal();
 }

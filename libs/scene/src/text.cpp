@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -50,31 +49,7 @@ std::string_view trim(std::string_view s) noexcept {
 }
 
 NumberStatus parse_float(std::string_view text, float& out) noexcept {
-    text = trim(text);
-    if (text.empty()) {
-        return NumberStatus::Empty;
-    }
-    // from_chars rejects a leading '+', which people do write.
-    if (text.front() == '+' && text.size() > 1 && text[1] != '-' && text[1] != '+') {
-        text.remove_prefix(1);
-    }
-    double value = 0.0;
-    const auto [ptr, ec] =
-        std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
-    if (ec == std::errc::result_out_of_range) {
-        return NumberStatus::OutOfRange;
-    }
-    if (ec != std::errc() || ptr != text.data() + text.size()) {
-        return NumberStatus::Invalid;
-    }
-    if (!std::isfinite(value)) {
-        return NumberStatus::NonFinite;
-    }
-    if (std::fabs(value) > static_cast<double>(std::numeric_limits<float>::max())) {
-        return NumberStatus::OutOfRange;
-    }
-    out = static_cast<float>(value);
-    return NumberStatus::Ok;
+    return geometry::parse_number(trim(text), out);
 }
 
 NumberStatus parse_int(std::string_view text, int& out) noexcept {
@@ -82,8 +57,11 @@ NumberStatus parse_int(std::string_view text, int& out) noexcept {
     if (text.empty()) {
         return NumberStatus::Empty;
     }
-    if (text.front() == '+' && text.size() > 1 && text[1] != '-' && text[1] != '+') {
+    if (text.front() == '+') {
         text.remove_prefix(1);
+        if (text.empty() || text.front() == '-' || text.front() == '+') {
+            return NumberStatus::Invalid;
+        }
     }
     int value = 0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value, 10);
@@ -95,6 +73,18 @@ NumberStatus parse_int(std::string_view text, int& out) noexcept {
     }
     out = value;
     return NumberStatus::Ok;
+}
+
+std::string grouped(std::uint64_t n) {
+    std::string digits = std::to_string(n);
+    std::string out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) {
+            out += ' ';
+        }
+        out += digits[i];
+    }
+    return out;
 }
 
 std::optional<bool> parse_bool(std::string_view text) noexcept {
@@ -113,6 +103,11 @@ std::optional<std::string_view> closest_name(std::string_view word,
     std::optional<std::string_view> best;
     std::size_t best_distance = std::numeric_limits<std::size_t>::max();
     for (std::string_view c : candidates) {
+        // The distance is at least the difference in length: a long word is never close, and
+        // its distance is not worth computing (a 10 MB element name took half a minute).
+        if (std::max(word.size(), c.size()) - std::min(word.size(), c.size()) > 2) {
+            continue;
+        }
         const std::size_t d = edit_distance(word, c);
         const std::size_t longer = std::max(word.size(), c.size());
         if (d <= 2 && 2 * d < longer && d < best_distance) {

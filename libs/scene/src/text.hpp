@@ -1,12 +1,16 @@
 #pragma once
-// Private helpers for reading attribute values and names: locale-independent numbers, ASCII
-// case-insensitive comparison, did-you-mean suggestions.
+// Private helpers for reading attribute values and names: the readers' shared number rule and
+// message quoting (<orrery/geometry/input_text.hpp>), ASCII case-insensitive comparison,
+// did-you-mean suggestions.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+
+#include <orrery/geometry/input_text.hpp>
 
 namespace orrery::scene::detail {
 
@@ -14,20 +18,30 @@ namespace orrery::scene::detail {
 [[nodiscard]] std::string to_lower(std::string_view s);
 [[nodiscard]] std::string_view trim(std::string_view s) noexcept;
 
-/// 'name' and <name>, for messages.
+/// 'name' and <name>, for messages: escaped and clipped like all input shown in a message.
 [[nodiscard]] inline std::string quote(std::string_view s) {
-    return "'" + std::string(s) + "'";
+    return geometry::quoted(s);
 }
 [[nodiscard]] inline std::string tag(std::string_view s) {
-    return "<" + std::string(s) + ">";
+    return "<" + geometry::printable(s) + ">";
+}
+/// A file name or path from the input, for messages (longer than a token, both ends kept).
+[[nodiscard]] inline std::string quote_path(std::string_view s) {
+    return geometry::quoted(s, geometry::shown_path_chars, geometry::Clip::Middle);
+}
+[[nodiscard]] inline std::string show_path(std::string_view s) {
+    return geometry::printable(s, geometry::shown_path_chars, geometry::Clip::Middle);
 }
 
-enum class NumberStatus { Ok, Empty, Invalid, NonFinite, OutOfRange };
+/// `1 000 000`: digits in groups of three, as the documentation writes counts.
+[[nodiscard]] std::string grouped(std::uint64_t n);
 
-/// A decimal number (optional sign, optional exponent, surrounding whitespace allowed) that fits
-/// a finite float. Never depends on the C locale.
+using geometry::NumberStatus;
+
+/// The number rule of every reader (geometry::parse_number()), with the whitespace XML allows
+/// around a value.
 [[nodiscard]] NumberStatus parse_float(std::string_view text, float& out) noexcept;
-/// A decimal integer that fits an int.
+/// A decimal integer that fits an int (an optional single sign, digits only).
 [[nodiscard]] NumberStatus parse_int(std::string_view text, int& out) noexcept;
 /// `true` or `false`, any case.
 [[nodiscard]] std::optional<bool> parse_bool(std::string_view text) noexcept;

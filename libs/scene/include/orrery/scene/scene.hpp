@@ -4,6 +4,7 @@
 // file exists; model contents are read by load_models() (models.hpp). The dialect, its defaults
 // and its path rule are documented in docs/scene-format.md.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -129,27 +130,51 @@ struct Scene {
     friend bool operator==(const Scene&, const Scene&) = default;
 };
 
+// Limits of the scene reader (docs/LIMITS.md). Each is far above any real scene; each ends hostile
+// input with one clear error instead of minutes of parsing (tinyxml2's attribute handling is
+// quadratic in the attributes of one element) or a million lines of messages.
+
+/// The largest scene file: 32 MiB (the demo scene has 30 KiB).
+inline constexpr std::uint64_t max_scene_file_bytes = std::uint64_t{32} << 20;
+/// Elements (start tags) in one scene file.
+inline constexpr std::uint64_t max_scene_elements = 1'000'000;
+/// Attributes of one element (a spot light with every option has 12).
+inline constexpr std::size_t max_attributes_per_element = 32;
+/// A `file` attribute's length in bytes (Linux's PATH_MAX).
+inline constexpr std::size_t max_scene_path_bytes = 4096;
+/// Problems a LoadReport lists; the rest are counted in a last entry `... and N more errors`.
+inline constexpr std::size_t max_reported_errors = 10;
+/// Camera position, lookAt and up components must lie within ±this: beyond, the single-precision
+/// view matrix (squares of differences of coordinates) overflows.
+inline constexpr float max_camera_coordinate = 1e18F;
+
 /// Every problem a scene file has, in document order, and the scene when there is none.
 struct LoadReport {
     std::optional<Scene> scene; ///< set exactly when errors is empty
-    std::vector<Error> errors;  ///< each names the file and, where there is one, the line
+    /// Each names the file and, where there is one, the line. At most max_reported_errors
+    /// problems, those with the smallest lines; when there were more, a last entry (line 0) says
+    /// `... and N more errors`.
+    std::vector<Error> errors;
     [[nodiscard]] bool ok() const noexcept { return errors.empty(); }
 };
 
-/// Reads and validates the scene at `xml`. On failure the Error is the first problem found.
+/// Reads and validates the scene at `xml` (a regular file of at most max_scene_file_bytes). On
+/// failure the Error is the first problem found.
 [[nodiscard]] Result<Scene> load_scene(const std::filesystem::path& xml);
 
 /// As load_scene(), but keeps going after a problem where that makes sense and reports all.
 [[nodiscard]] LoadReport load_scene_report(const std::filesystem::path& xml);
 
 /// Parses scene text that claims to come from `source`: errors name `source`, and relative file
-/// paths resolve against its folder (the referenced files must exist).
+/// paths resolve against its folder (the referenced files must exist). The limits above apply to
+/// the text as they do to a file.
 [[nodiscard]] LoadReport parse_scene(std::string_view xml_text,
                                      const std::filesystem::path& source);
 
-/// The path rule for `file` attributes: `\` is read as `/`; the path must be relative, non-empty
-/// and stay inside `scene_folder` (`..` may not climb above it; checked lexically). Returns
-/// scene_folder / path, lexically normal, or an Error with an empty file and line 0.
+/// The path rule for `file` attributes: `\` is read as `/`; the path must be relative, non-empty,
+/// at most max_scene_path_bytes long and stay inside `scene_folder` (`..` may not climb above it;
+/// checked lexically). Returns scene_folder / path, lexically normal, or an Error with an empty
+/// file and line 0.
 [[nodiscard]] Result<std::filesystem::path>
 resolve_scene_path(std::string_view written, const std::filesystem::path& scene_folder);
 
