@@ -183,21 +183,32 @@ std::string printable(std::string_view text, std::size_t max_chars, Clip clip) {
         }
         return out;
     }
-    std::vector<std::size_t> starts; // of every character
+    // Both ends: the first `head` characters, and the last `max_chars` in a ring (enough for the
+    // tail, or for the whole text when it is short), in one pass and bounded memory.
+    const std::size_t head = (max_chars + 1) / 2;
+    std::vector<std::size_t> ring(std::max<std::size_t>(max_chars, 1));
+    std::size_t count = 0;
     for (std::size_t i = 0; i < text.size(); i += unit_at(text, i).length) {
-        starts.push_back(i);
+        ring[count % ring.size()] = i;
+        ++count;
     }
-    const std::size_t head = starts.size() > max_chars ? (max_chars + 1) / 2 : starts.size();
-    const std::size_t tail = starts.size() > max_chars ? max_chars - head : 0;
-    for (std::size_t k = 0; k < head; ++k) {
-        append_unit(out, text, starts[k], unit_at(text, starts[k]));
+    const auto append_chars = [&](std::size_t from, std::size_t to) {
+        for (std::size_t k = from; k < to; ++k) {
+            const std::size_t at = ring[k % ring.size()];
+            append_unit(out, text, at, unit_at(text, at));
+        }
+    };
+    if (count <= max_chars) {
+        append_chars(0, count);
+        return out;
     }
-    if (tail > 0 || head < starts.size()) {
-        out += "...";
+    for (std::size_t i = 0, n = 0; n < head; ++n) {
+        const Unit u = unit_at(text, i);
+        append_unit(out, text, i, u);
+        i += u.length;
     }
-    for (std::size_t k = starts.size() - tail; k < starts.size(); ++k) {
-        append_unit(out, text, starts[k], unit_at(text, starts[k]));
-    }
+    out += "...";
+    append_chars(count - (max_chars - head), count);
     return out;
 }
 
