@@ -19,6 +19,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OrreryWarnings)
 include(OrreryLibraries)
 include(OrreryTesting)
+include(OrreryFuzzing)
 
 # Resolve the dependency closure of the requested libraries (the napkin DAG, docs/ARCHITECTURE.md:
 # geometry <- scene; geometry <- render <- postfx; scene + postfx <- stage <- viewer;
@@ -46,4 +47,9 @@ endif()
 
 if(ORRERY_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+
+if(ORRERY_BUILD_FUZZERS)
+    enable_testing()
+    add_subdirectory(tests/fuzz)
 endif()

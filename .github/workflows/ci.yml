@@ -16,3 +16,4 @@ jobs:
       - uses: actions/checkout@v4
       - run: scripts/test.sh
       - run: scripts/test.sh asan
+      - run: scripts/fuzz.sh 60

@@ -1,6 +1,6 @@
 orrery_add_test(geometry_tests
     SOURCES mesh_checks.cpp test_primitives.cpp test_bezier.cpp test_model_file.cpp
-            test_teapot.cpp test_gltf.cpp test_obj.cpp
+            test_teapot.cpp test_gltf.cpp test_obj.cpp test_regressions.cpp
     LIBS orrery::geometry
     LABELS cpu)
 target_compile_definitions(geometry_tests PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
