@@ -40,26 +40,17 @@ void check_clean(const orrery::Error& e, const fs::path& path) {
 } // namespace
 
 TEST_CASE("regressions: every .3d, .obj and .patch input is rejected cleanly") {
-    struct Reader {
-        const char* folder;
-        const char* extension;
-    };
-    for (const Reader reader : {Reader{"3d", ".3d"}, Reader{"obj", ".obj"}}) {
-        const auto files = inputs(reader.folder, reader.extension);
+    const auto reject_all = [](const char* folder, const char* extension, auto read) {
+        const auto files = inputs(folder, extension);
         REQUIRE_FALSE(files.empty());
         for (const fs::path& path : files) {
             CAPTURE(path);
-            const auto mesh = geo::read_model(path);
-            REQUIRE_FALSE(mesh.ok());
-            check_clean(mesh.error(), path);
+            const auto result = read(path);
+            REQUIRE_FALSE(result.ok());
+            check_clean(result.error(), path);
         }
-    }
-    const auto files = inputs("patch", ".patch");
-    REQUIRE_FALSE(files.empty());
-    for (const fs::path& path : files) {
-        CAPTURE(path);
-        const auto set = geo::read_patches(path);
-        REQUIRE_FALSE(set.ok());
-        check_clean(set.error(), path);
-    }
+    };
+    reject_all("3d", ".3d", [](const fs::path& p) { return geo::read_model(p); });
+    reject_all("obj", ".obj", [](const fs::path& p) { return geo::read_model(p); });
+    reject_all("patch", ".patch", [](const fs::path& p) { return geo::read_patches(p); });
 }
