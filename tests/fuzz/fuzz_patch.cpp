@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             orrery::fuzz::require(index < set->points.size(), "accepted an index out of range");
         }
     }
-    const geo::MeshData mesh = geo::tessellate(*set, 2, geo::Tangents::yes);
+    const geo::MeshData mesh = geo::tessellate(*set, 2, geo::Tangents::Yes);
     orrery::fuzz::check_mesh(mesh);
     return 0;
 }

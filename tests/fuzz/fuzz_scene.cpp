@@ -76,7 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const scene::Scene& s = *report.scene;
     require(!s.nodes.empty() && s.nodes[0].parent == scene::no_parent, "no top-level group");
     for (const scene::Light& light : s.lights) {
-        if (light.type != scene::LightType::point) {
+        if (light.type != scene::LightType::Point) {
             require(unit(light.direction), "light direction not unit");
         }
     }
