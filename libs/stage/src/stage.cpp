@@ -1,5 +1,6 @@
 #include <orrery/stage/stage.hpp>
 
+#include <orrery/scene/plan.hpp>
 #include <orrery/stage/presenter.hpp>
 
 namespace orrery::stage {
@@ -9,6 +10,9 @@ struct Stage::Impl {
     render::Renderer renderer;
     std::vector<int> texture_layers;
     Presenter presenter;
+    // The time-independent part of evaluation, made once: without paths (most frames draw none;
+    // a frame that shows them samples them itself).
+    scene::EvaluationPlan plan;
     // Reused every frame.
     scene::Frame frame;
     render::FrameInput input;
@@ -37,8 +41,14 @@ Result<Stage> Stage::create(const LoadedScene& scene, int width, int height,
     if (!presenter) {
         return presenter.error();
     }
-    return Stage(std::unique_ptr<Impl>(
-        new Impl{&scene, std::move(*renderer), std::move(layers), std::move(*presenter), {}, {}}));
+    return Stage(
+        std::unique_ptr<Impl>(new Impl{&scene,
+                                       std::move(*renderer),
+                                       std::move(layers),
+                                       std::move(*presenter),
+                                       scene::EvaluationPlan(scene.scene, {.curves = false}),
+                                       {},
+                                       {}}));
 }
 
 Status Stage::resize(int width, int height) {
@@ -58,7 +68,8 @@ Status Stage::draw(const FrameRequest& request, unsigned destination) {
     const scene::Scene& scene = s.scene->scene;
     const render::ViewOptions view = request.view.value_or(default_view(scene));
     const float aspect = static_cast<float>(width()) / static_cast<float>(height());
-    scene::evaluate_into(scene, request.time, s.frame, {.curves = view.paths, .aspect = aspect});
+    scene::evaluate_into(scene, s.plan, request.time, s.frame,
+                         {.curves = view.paths, .aspect = aspect});
     if (request.camera) {
         s.frame.camera = scene::camera_frame(*request.camera, aspect);
     }
