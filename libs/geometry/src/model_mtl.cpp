@@ -2,6 +2,9 @@
 // lists the statements read, those ignored, and what is an error or a warning.
 #include <orrery/geometry/model.hpp>
 
+#include <orrery/geometry/input_text.hpp>
+#include <orrery/geometry/model_file.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -253,7 +256,7 @@ Result<MaterialLibrary> parse_mtl(std::string_view content, const std::string& f
 
 Result<ModelData> read_obj(const fs::path& path) {
     std::string content;
-    if (Status s = text::read_file(path, content); !s) {
+    if (Status s = read_text_file(path, content, max_model_file_bytes); !s) {
         return s.error();
     }
     const std::string file = path.string();
@@ -288,7 +291,7 @@ Result<ModelData> read_obj(const fs::path& path) {
             }
             loaded.push_back(library_path);
             std::string text;
-            if (Status s = text::read_file(library_path, text); !s) {
+            if (Status s = read_text_file(library_path, text, max_material_file_bytes); !s) {
                 return Error{file, statement.line,
                              "cannot open material library " + text::quote(name) + ": " +
                                  s.error().message};

@@ -22,6 +22,9 @@
 
 namespace orrery::geometry {
 
+/// The largest .mtl material library read_obj() reads: 64 MiB (a real one is kilobytes).
+inline constexpr std::uint64_t max_material_file_bytes = std::uint64_t{64} << 20;
+
 /// How a material's opacity is used (glTF's alpha modes; an MTL with d < 1 is Blend).
 enum class AlphaMode { Opaque, Mask, Blend };
 
