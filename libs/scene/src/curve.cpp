@@ -1,5 +1,7 @@
 #include <orrery/scene/curve.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -60,8 +62,8 @@ LoopLocation loop_location(std::size_t point_count, double laps) {
 CurveSample catmull_rom_loop(std::span<const glm::vec3> points, double laps) {
     const std::size_t n = points.size();
     if (n < 4) {
-        throw PreconditionError("scene::catmull_rom_loop(): expected at least 4 points, got " +
-                                std::to_string(n));
+        throw PreconditionError(
+            fmt::format("scene::catmull_rom_loop(): expected at least 4 points, got {}", n));
     }
     const LoopLocation at = loop_location(n, laps);
     const std::size_t i = at.segment;

@@ -1,5 +1,7 @@
 #include <orrery/scene/frame.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -42,8 +44,8 @@ void evaluate_globals(const Scene& scene, double t, Frame& out, const EvaluateOp
 
 CameraFrame camera_frame(const Camera& pose, float aspect) {
     if (!(aspect > 0.0F) || !std::isfinite(aspect)) {
-        throw PreconditionError("scene::camera_frame(): expected a finite aspect > 0, got " +
-                                std::to_string(aspect));
+        throw PreconditionError(
+            fmt::format("scene::camera_frame(): expected a finite aspect > 0, got {}", aspect));
     }
     return {.pose = pose,
             .aspect = aspect,

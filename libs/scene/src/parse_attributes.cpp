@@ -146,9 +146,9 @@ void Parser::unknown_element(const XMLElement* child, const XMLElement* parent, 
 
 bool Parser::take_once(const XMLElement*& slot, const XMLElement* child, const XMLElement* parent) {
     if (slot != nullptr) {
-        fail(child, "second " + tag(child->Name()) + " inside " + tag(parent->Name()) +
-                        " (the first is at line " + std::to_string(slot->GetLineNum()) +
-                        "; only one is allowed)");
+        fail(child,
+             fmt::format("second {} inside {} (the first is at line {}; only one is allowed)",
+                         tag(child->Name()), tag(parent->Name()), slot->GetLineNum()));
         return false;
     }
     slot = child;

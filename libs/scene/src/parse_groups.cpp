@@ -1,6 +1,8 @@
 // <group> hierarchies, <transform>, <models>, <color> and the model / texture tables.
 #include "parser.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <system_error>
 
@@ -140,8 +142,9 @@ void Parser::parse_translate(const XMLElement* e) {
         }
     }
     if (valid && curve.points.size() < 4) {
-        fail(e, "a timed <translate> needs at least 4 <point>s for a Catmull-Rom loop, got " +
-                    std::to_string(curve.points.size()));
+        fail(e, fmt::format(
+                    "a timed <translate> needs at least 4 <point>s for a Catmull-Rom loop, got {}",
+                    curve.points.size()));
         valid = false;
     }
     if (valid) {

@@ -38,9 +38,10 @@ std::string describe_xml_error(const tinyxml2::XMLDocument& doc) {
     case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
         return "not an XML scene: the file holds no XML element";
     case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
-        return "elements are nested deeper than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
-               " levels, the XML parser's limit (<world>, each <group> and the elements inside "
-               "count); flatten the hierarchy";
+        return fmt::format("elements are nested deeper than {} levels, the XML parser's limit "
+                           "(<world>, each <group> and the elements inside count); flatten the "
+                           "hierarchy",
+                           TINYXML2_MAX_ELEMENT_DEPTH);
     case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
         what = "a closing tag does not match";
         break;
@@ -181,9 +182,9 @@ void Parser::parse_world(const XMLElement* world) {
             }
         } else if (iequals(name, "group")) {
             if (group != nullptr) {
-                fail(c, "second top-level <group> (the first is at line " +
-                            std::to_string(group->GetLineNum()) +
-                            "); a world has one top-level group: put both inside it");
+                fail(c, fmt::format("second top-level <group> (the first is at line {}); a world "
+                                    "has one top-level group: put both inside it",
+                                    group->GetLineNum()));
             } else {
                 group = c;
                 parse_groups(c);
@@ -212,9 +213,10 @@ void Parser::parse_window(const XMLElement* e) {
         }
         int value = 0;
         if (parse_int(a->Value(), value) != NumberStatus::Ok || value < 1 || value > max_size) {
-            fail(a->GetLineNum(), "attribute " + quote(a->Name()) +
-                                      " of <window> must be a whole number of pixels in [1, " +
-                                      std::to_string(max_size) + "], got " + quote(a->Value()));
+            fail(a->GetLineNum(),
+                 fmt::format("attribute {} of <window> must be a whole number of pixels in [1, "
+                             "{}], got {}",
+                             quote(a->Name()), max_size, quote(a->Value())));
             return;
         }
         out = value;

@@ -1,5 +1,7 @@
 #include <orrery/scene/scene.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "text.hpp"
@@ -14,9 +16,9 @@ Result<std::filesystem::path> resolve_scene_path(std::string_view written,
     }
     if (trimmed.size() > max_scene_path_bytes) {
         return Error{"", 0,
-                     "path " + detail::quote_path(trimmed) + " is " +
-                         detail::grouped(trimmed.size()) + " bytes long, more than the " +
-                         std::to_string(max_scene_path_bytes) + " a path may have"};
+                     fmt::format("path {} is {} bytes long, more than the {} a path may have",
+                                 detail::quote_path(trimmed), detail::grouped(trimmed.size()),
+                                 max_scene_path_bytes)};
     }
     std::string text(trimmed);
     // Windows-authored scenes write `\`; on every platform Orrery reads it as a separator.

@@ -1,5 +1,7 @@
 #include <orrery/scene/plan.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -171,12 +173,11 @@ EvaluationPlan::EvaluationPlan(const Scene& scene, const EvaluateOptions& option
 void EvaluationPlan::check(const Scene& scene) const {
     if (scene.nodes.size() != node_count_ || scene.ops.size() != op_count_ ||
         scene.instances.size() != instance_count_) {
-        throw PreconditionError(
-            "scene::evaluate_into(): the plan was made for a scene of " +
-            std::to_string(node_count_) + " nodes, " + std::to_string(op_count_) +
-            " operations and " + std::to_string(instance_count_) + " instances, got " +
-            std::to_string(scene.nodes.size()) + ", " + std::to_string(scene.ops.size()) + " and " +
-            std::to_string(scene.instances.size()));
+        throw PreconditionError(fmt::format(
+            "scene::evaluate_into(): the plan was made for a scene of {} nodes, {} operations and "
+            "{} instances, got {}, {} and {}",
+            node_count_, op_count_, instance_count_, scene.nodes.size(), scene.ops.size(),
+            scene.instances.size()));
     }
 }
 

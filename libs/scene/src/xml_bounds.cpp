@@ -163,9 +163,10 @@ private:
                 return std::nullopt;
             } else if (c == '=') {
                 if (++attributes > max_attributes_per_element) {
-                    return TextProblem{line, tag(name) + " has more than " +
-                                                 std::to_string(max_attributes_per_element) +
-                                                 " attributes, the limit for one element"};
+                    return TextProblem{
+                        line,
+                        fmt::format("{} has more than {} attributes, the limit for one element",
+                                    tag(name), max_attributes_per_element)};
                 }
             } else if (is_control(c)) {
                 return text_char();
