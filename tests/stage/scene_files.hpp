@@ -1,8 +1,8 @@
 #pragma once
-// Scene files for the stage tests: a scratch folder with a scene text and the models it names.
+// Scene files for the stage tests: a scene text with the models it names, in a scratch folder
+// (tests/support's files.hpp).
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <string_view>
 
@@ -10,21 +10,12 @@
 
 #include <orrery/geometry/model_file.hpp>
 #include <orrery/geometry/primitives.hpp>
+#include <orrery/testing/files.hpp>
 
 namespace orrery::stage::testing {
 
-/// A fresh folder under the test's output folder.
-inline std::filesystem::path scratch_dir(std::string_view name) {
-    const std::filesystem::path dir = std::filesystem::path(ORRERY_TEST_OUTPUT_DIR) / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
-inline void write_text(const std::filesystem::path& path, std::string_view text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
+using orrery::testing::scratch_dir;
+using orrery::testing::write_text;
 
 /// `folder`/plane.3d (side 2 in XZ, facing +Y) and `folder`/sphere.3d (radius 1).
 inline void write_models(const std::filesystem::path& folder) {
