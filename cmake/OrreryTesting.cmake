@@ -5,6 +5,15 @@
 set(ORRERY_CONFORMANCE_DIR "${CMAKE_SOURCE_DIR}/../shared/conformance" CACHE PATH
     "Folder of the official course scenes (reference data, not part of the repository)")
 
+# Mesa's software GL driver, which gl_main.cpp keeps loaded under AddressSanitizer (see there).
+find_file(ORRERY_MESA_SOFTWARE_DRIVER swrast_dri.so
+    PATHS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri" /usr/lib/dri /usr/lib64/dri
+    NO_DEFAULT_PATH
+    DOC "Mesa's swrast_dri.so (pinned in memory by the GL test main under ASan); may be absent")
+if(NOT ORRERY_MESA_SOFTWARE_DRIVER)
+    set(ORRERY_MESA_SOFTWARE_DRIVER "")
+endif()
+
 # orrery_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
 # One doctest executable, its test cases discovered into ctest, linked with orrery::test_support
 # (tests/support) and its main: gl_main.cpp for the labels gl and window (a GL error reported by
@@ -25,6 +34,7 @@ function(orrery_add_test name)
     add_executable(${name} ${ARG_SOURCES} ${main})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} orrery::test_support orrery::warnings)
     target_compile_definitions(${name} PRIVATE
+        ORRERY_MESA_SOFTWARE_DRIVER="${ORRERY_MESA_SOFTWARE_DRIVER}"
         ORRERY_CONFORMANCE_DIR="${ORRERY_CONFORMANCE_DIR}"
         ORRERY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
         ORRERY_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${name}-output")

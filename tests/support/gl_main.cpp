@@ -2,14 +2,33 @@
 // reported through debug output during them (<orrery/render/debug_output.hpp>, on in every build
 // but Release) fails the executable, even when every check passed. ctest runs one test case per
 // process, so the failure is the case's.
+//
+// Under AddressSanitizer it first pins Mesa's GLX front end and software driver in memory: GLFW's
+// glfwTerminate() unloads them, and LeakSanitizer, which reports at exit, can then name neither
+// the library nor the function of an allocation they made, so cmake/lsan.supp cannot suppress it
+// (the window tests failed with "Indirect leak ... libasan.so+0x78edd3"). Pinned, their frames
+// keep their names and the suppressions apply as they do for OSMesa.
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
 #include <cstdio>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#endif
+
 #include <orrery/render/debug_output.hpp>
 
 int main(int argc, char** argv) {
+#if defined(__SANITIZE_ADDRESS__)
+    // The window tests load these later, through GLFW, and then find them resident. A library
+    // that is not installed is not pinned, and the test runs as it would without this.
+    for (const char* library : {"libGLX_mesa.so.0", ORRERY_MESA_SOFTWARE_DRIVER}) {
+        if (library[0] != '\0') {
+            dlopen(library, RTLD_NOW | RTLD_GLOBAL | RTLD_NODELETE);
+        }
+    }
+#endif
     doctest::Context context(argc, argv);
     const int result = context.run();
     if (context.shouldExit()) {
