@@ -28,6 +28,8 @@ function(orrery_resolve_libraries requested out_var)
     set(${out_var} "${ordered}" PARENT_SCOPE)
 endfunction()
 
+include(GNUInstallDirs)
+
 # orrery_add_library(NAME SOURCES ...): static library orrery_<NAME>, alias orrery::<NAME>,
 # public headers in libs/<NAME>/include, warnings on.
 function(orrery_add_library name)
@@ -35,9 +37,13 @@ function(orrery_add_library name)
     add_library(orrery_${name} STATIC ${ARG_SOURCES})
     add_library(orrery::${name} ALIAS orrery_${name})
     target_include_directories(orrery_${name} PUBLIC
-        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_compile_features(orrery_${name} PUBLIC cxx_std_20)
-    target_link_libraries(orrery_${name} PRIVATE orrery::warnings)
+    # Installed and exported as orrery::<NAME> (cmake/OrreryInstall.cmake); the warning flags are
+    # the build's own business.
+    set_target_properties(orrery_${name} PROPERTIES EXPORT_NAME ${name})
+    target_link_libraries(orrery_${name} PRIVATE $<BUILD_INTERFACE:orrery::warnings>)
 endfunction()
 
 function(orrery_library_enabled name out_var)

@@ -11,3 +11,4 @@ add_executable(engine
     postfx_options.cpp
     window_mode.cpp)
 target_link_libraries(engine PRIVATE orrery::viewer orrery::stage CLI11::CLI11 orrery::warnings)
+target_compile_definitions(engine PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

@@ -1,9 +1,10 @@
-// engine SCENE --headless -o OUT.png [--size WxH] [--time T] [--frames N --fps F] [debug views]:
-// renders the scene off-screen (OSMesa) to PNG files through stage::OffscreenRenderer, the same
-// Stage the window draws with, so both show the same picture of the same instant. Everything that
-// can fail on bad input (the scene, its models and textures, the arguments, the output folders)
-// is checked before the first frame is rendered; each PNG is written to a temporary file and
-// renamed, so no partial PNG is ever left behind.
+// engine SCENE --headless -o OUT.png [--size WxH] [--time T] [--frames N --fps F]
+// [--first-frame K] [--gl auto|egl|osmesa] [debug views]:
+// renders the scene off-screen (EGL or OSMesa) to PNG files through stage::OffscreenRenderer, the
+// same Stage the window draws with, so both show the same picture of the same instant. Everything
+// that can fail on bad input (the scene, its models and textures, the arguments, the output
+// folders) is checked before the first frame is rendered; each PNG is written to a temporary file
+// and renamed, so no partial PNG is ever left behind.
 #include "options.hpp"
 
 #include <cmath>
@@ -55,10 +56,22 @@ void progress(long long done, long long total) {
 
 void add_headless_options(CLI::App& app, Options& options) {
     app.add_flag("--headless", options.headless,
-                 "Render off-screen (OSMesa) to PNG: one frame at --time, or --frames N");
+                 "Render off-screen (EGL or OSMesa, see --gl) to PNG: one frame at --time, or "
+                 "--frames N");
     app.add_option("-o,--output", options.output,
-                   "Headless: output PNG; with --frames N > 1 a pattern with one %d or %0Nd, "
-                   "e.g. 'out_%04d.png' (frame index from 0)");
+                   "Headless: output PNG; with --frames N > 1 or --first-frame a pattern with one "
+                   "%d or %0Nd, e.g. 'out_%04d.png' (the frame's index in the whole sequence, from "
+                   "0)");
+    app.add_option("--first-frame", options.first_frame,
+                   "Headless: render frames K..K+N-1 of the sequence (N from --frames, default 1) "
+                   "instead of 0..N-1; frame i is still at time T + i / F and named by its global "
+                   "index i, so shards of one sequence never collide (docs/engine.md)")
+        ->check(CLI::Range(0LL, 1'000'000'000LL));
+    app.add_option("--gl", options.gl,
+                   "Headless: the OpenGL context: egl (a GPU through EGL, or Mesa's llvmpipe), "
+                   "osmesa (Mesa's CPU renderer) or auto (EGL when it gives a 4.5 core context, "
+                   "else OSMesa). Default: the environment variable ORRERY_GL, else auto")
+        ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
     app.add_option("--size", options.size,
                    "Headless: image size WIDTHxHEIGHT (default: the scene's <window>, 512x512 "
                    "without one)");
@@ -92,8 +105,11 @@ int run_headless(const Options& options) {
         return fail("--explode must be a finite number");
     }
     const long long frames = options.frames > 0 ? options.frames : 1;
-    const Result<stage::FramePattern> pattern =
-        stage::FramePattern::parse(options.output.string(), frames > 1);
+    const long long first = options.first_frame.value_or(0);
+    // A shard (--first-frame) is part of a sequence even when it has one frame: its file is named
+    // by the frame's global index.
+    const Result<stage::FramePattern> pattern = stage::FramePattern::parse(
+        options.output.string(), frames > 1 || options.first_frame.has_value());
     if (!pattern) {
         print_error(pattern.error());
         return exit_bad_input;
@@ -116,12 +132,19 @@ int run_headless(const Options& options) {
         height = size->second;
     }
     // Every output folder must exist: found now, not after rendering.
-    if (Status folders = pattern->check_folders(0, frames); !folders) {
+    if (Status folders = pattern->check_folders(first, frames); !folders) {
         print_error(folders.error());
         return exit_bad_input;
     }
 
-    auto context = render::HeadlessContext::create(width, height);
+    Result<render::GlBackend> backend =
+        options.gl.empty() ? render::gl_backend_from_environment()
+                           : Result<render::GlBackend>(*render::parse_gl_backend(options.gl));
+    if (!backend) {
+        print_error(backend.error());
+        return exit_bad_input;
+    }
+    auto context = render::HeadlessContext::create(width, height, *backend);
     if (!context) {
         print_error(context.error());
         return exit_bad_input;
@@ -145,7 +168,7 @@ int run_headless(const Options& options) {
                   .post = options.no_postfx ? std::nullopt : std::optional(options.postfx)},
         .start_time = options.time.value_or(0.0),
         .fps = options.fps,
-        .first = 0,
+        .first = first,
         .count = frames,
         .progress = frames > 1 ? progress : std::function<void(long long, long long)>{}};
     if (Status done = stage::render_sequence(*renderer, sequence, sink); !done) {

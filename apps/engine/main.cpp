@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
                  "instant (--inspect) or renders it off-screen to PNG (--headless).\n"
                  "Exit status: 0 on success, 2 on a bad scene, a missing file or a bad argument.",
                  "engine"};
+    app.set_version_flag("--version", "engine (Orrery) " ORRERY_VERSION,
+                         "Print the version (engine (Orrery) X.Y.Z) and exit");
     app.add_option("scene", options.scene, "The XML scene file")->required();
     app.add_option("--time", options.time,
                    "The instant to evaluate, in seconds (default 0): --inspect's instant, "
@@ -82,6 +84,9 @@ int main(int argc, char** argv) {
     }
     if (options.inspect) {
         return run_inspect(options);
+    }
+    if (!options.headless && (options.first_frame || !options.gl.empty())) {
+        return fail("--first-frame and --gl need --headless");
     }
     if (options.headless) {
         return run_headless(options);

@@ -31,8 +31,10 @@ struct Options {
     bool headless = false;       ///< --headless
 
     // Pictures (--headless and the window).
-    int frames = 0;                   ///< --frames N; 0 = not given
-    bool no_postfx = false;           ///< --no-postfx: the plain sRGB resolve instead of postfx
+    int frames = 0;                       ///< --frames N; 0 = not given
+    std::optional<long long> first_frame; ///< --headless --first-frame K: frames K..K+N-1
+    std::string gl;                       ///< --headless --gl auto|egl|osmesa; empty = ORRERY_GL
+    bool no_postfx = false;               ///< --no-postfx: the plain sRGB resolve instead of postfx
     postfx::Settings postfx;          ///< --bloom, --exposure, --tonemap, ... (postfx_options.cpp)
     std::filesystem::path output;     ///< --headless -o OUT.png, or a pattern with one %d
     std::string size;                 ///< --headless --size WxH; empty = the scene's window

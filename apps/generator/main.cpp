@@ -103,7 +103,8 @@ void print_usage(std::FILE* to) {
     std::fputs(
         "\noptions:\n  --tangents  also store per-vertex tangents (xyz + handedness) in .3d and\n"
         "              glTF files (OBJ has no tangents)\n"
-        "  -h, --help  this text; `generator PRIMITIVE --help` for one primitive\n\n"
+        "  -h, --help  this text; `generator PRIMITIVE --help` for one primitive\n"
+        "  --version   print the version (generator (Orrery) X.Y.Z) and exit\n\n"
         "examples: generator sphere 1 10 10 sphere_1_10_10.3d\n"
         "          generator sphere 1 32 16 sphere.glb --tangents\n",
         to);
@@ -245,6 +246,9 @@ int run(int argc, char** argv) {
         const std::string_view a = argv[i];
         if (a == "--help" || a == "-h") {
             help = true;
+        } else if (a == "--version") {
+            std::puts("generator (Orrery) " ORRERY_VERSION);
+            return 0;
         } else if (a == "--tangents") {
             tangents = true;
         } else if (a.size() > 1 && a[0] == '-' && !(a[1] >= '0' && a[1] <= '9') && a[1] != '.') {

@@ -1,11 +1,29 @@
 # orrery::render: OpenGL 4.5 core rendering. Depends on geometry, GLM, glad (generated), stb (image
-# resizing only: render opens no file), OSMesa, fmt.
+# resizing only: render opens no file), fmt, and the headless context's libraries: EGL and/or
+# OSMesa (at least one; ORRERY_WITH_EGL / ORRERY_WITH_OSMESA turn either off).
 include(OrreryGlad)
 include(OrreryShaders)
 find_package(fmt CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+option(ORRERY_WITH_EGL "Headless contexts through EGL (libegl-dev)" ON)
+option(ORRERY_WITH_OSMESA "Headless contexts through OSMesa (libosmesa6-dev)" ON)
+set(ORRERY_HAVE_EGL 0)
+set(ORRERY_HAVE_OSMESA 0)
+if(ORRERY_WITH_EGL)
+    pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+    set(ORRERY_HAVE_EGL 1)
+endif()
+if(ORRERY_WITH_OSMESA)
+    pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+    set(ORRERY_HAVE_OSMESA 1)
+endif()
+if(NOT ORRERY_HAVE_EGL AND NOT ORRERY_HAVE_OSMESA)
+    message(FATAL_ERROR "orrery::render needs a headless GL backend: ORRERY_WITH_EGL or ORRERY_WITH_OSMESA")
+endif()
+# Read by cmake/OrreryInstall.cmake: the package config looks for the same libraries.
+set(ORRERY_HAVE_EGL ${ORRERY_HAVE_EGL} PARENT_SCOPE)
+set(ORRERY_HAVE_OSMESA ${ORRERY_HAVE_OSMESA} PARENT_SCOPE)
 
 orrery_add_library(render SOURCES
     src/buffer.cpp
@@ -14,6 +32,8 @@ orrery_add_library(render SOURCES
     src/framebuffer.cpp
     src/gl_object.cpp
     src/headless_context.cpp
+    $<$<BOOL:${ORRERY_HAVE_EGL}>:src/headless_egl.cpp>
+    $<$<BOOL:${ORRERY_HAVE_OSMESA}>:src/headless_osmesa.cpp>
     src/image.cpp
     src/mesh.cpp
     src/renderer.cpp
@@ -23,7 +43,11 @@ orrery_add_library(render SOURCES
     src/texture_array.cpp)
 target_link_libraries(orrery_render
     PUBLIC orrery::geometry glm::glm orrery::glad
-    PRIVATE PkgConfig::OSMESA PkgConfig::STB fmt::fmt)
+    PRIVATE $<BUILD_INTERFACE:PkgConfig::STB> fmt::fmt
+            $<$<BOOL:${ORRERY_HAVE_EGL}>:PkgConfig::EGL>
+            $<$<BOOL:${ORRERY_HAVE_OSMESA}>:PkgConfig::OSMESA>)
+target_compile_definitions(orrery_render PRIVATE
+    ORRERY_HAVE_EGL=${ORRERY_HAVE_EGL} ORRERY_HAVE_OSMESA=${ORRERY_HAVE_OSMESA})
 # GL debug output on in every configuration but Release (the dev, asan and ci presets):
 # <orrery/render/debug_output.hpp>.
 target_compile_definitions(orrery_render PRIVATE

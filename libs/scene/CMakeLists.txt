@@ -8,6 +8,8 @@ else()
     pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
     set(_orrery_tinyxml2 PkgConfig::TINYXML2)
 endif()
+# Read by cmake/OrreryInstall.cmake: the package config looks tinyxml2 up the same way.
+set(ORRERY_TINYXML2_TARGET ${_orrery_tinyxml2} PARENT_SCOPE)
 find_package(fmt CONFIG REQUIRED) # messages; private, never in a public header
 
 orrery_add_library(scene SOURCES

@@ -18,7 +18,7 @@ add_test(NAME "build: scene configures without GL packages"
     COMMAND ${CMAKE_COMMAND}
         -DSOURCE=${CMAKE_SOURCE_DIR} -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/scene-only
         -DGENERATOR=${CMAKE_GENERATOR} -DLIBS=scene
-        "-DFORBIDDEN=OSMESA|IMGUI|GLFW|glfw3|OPENGL|OpenGL|ORRERY_GLAD|GLSLANG"
+        "-DFORBIDDEN=OSMESA|EGL_|IMGUI|GLFW|glfw3|OPENGL|OpenGL|ORRERY_GLAD|GLSLANG"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/configure_without.cmake)
 set_tests_properties("build: scene configures without GL packages" PROPERTIES LABELS "cpu;build")
 

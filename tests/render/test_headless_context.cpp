@@ -4,15 +4,107 @@
 
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 using namespace orrery::render;
 
-TEST_CASE("OSMesa gives a core context of at least 4.5") {
+TEST_CASE("the headless context (the backend ORRERY_GL names) is a core context of >= 4.5") {
     auto context = HeadlessContext::create(16, 16);
     REQUIRE_MESSAGE(context.ok(), context.error().describe());
     CHECK(context->gl_version() >= 45);
     CHECK(context->version_string().find("Core Profile") != std::string::npos);
+    CHECK(context->backend() != GlBackend::Auto);
+    CHECK_FALSE(context->platform().empty());
+    CHECK_FALSE(context->vendor_string().empty());
+}
+
+namespace {
+
+// The test pattern drawn under `backend`, or nothing (with the reason) when it does not open.
+std::optional<Image> pattern_under(GlBackend backend, int size, std::string& why) {
+    auto context = HeadlessContext::create(size, size, backend);
+    if (!context) {
+        why = context.error().describe();
+        return std::nullopt;
+    }
+    REQUIRE(context->backend() == backend);
+    if (context->renderer_string().find("llvmpipe") == std::string::npos) {
+        why = "renderer is " + context->renderer_string() + ", not llvmpipe";
+        return std::nullopt;
+    }
+    const auto drawn = draw_test_pattern(size, size);
+    REQUIRE_MESSAGE(drawn.ok(), drawn.error().describe());
+    return context->read_default_framebuffer();
+}
+
+} // namespace
+
+TEST_CASE("EGL and OSMesa give the same pixels on llvmpipe") {
+    std::string why;
+    const auto egl = pattern_under(GlBackend::Egl, 64, why);
+    const auto osmesa = egl ? pattern_under(GlBackend::OSMesa, 64, why) : std::nullopt;
+    if (!egl || !osmesa) {
+        MESSAGE("skipped: " << why);
+        return;
+    }
+    CHECK(*egl == *osmesa);
+    // Not an empty picture: the triangle's top-left corner is there.
+    CHECK(egl->at(1, 0) == Image::Pixel{6, 254, 255, 255});
+}
+
+TEST_CASE("contexts of two backends cannot be alive at once; one after the other can") {
+    {
+        auto egl = HeadlessContext::create(8, 8, GlBackend::Egl);
+        if (!egl) {
+            MESSAGE("skipped: no EGL context: " << egl.error().describe());
+            return;
+        }
+        auto osmesa = HeadlessContext::create(8, 8, GlBackend::OSMesa);
+        REQUIRE_FALSE(osmesa.ok());
+        CHECK(osmesa.error().message.find("process-wide") != std::string::npos);
+        // A second EGL context shares the display; closing it leaves the first one working.
+        {
+            auto second = HeadlessContext::create(8, 8, GlBackend::Egl);
+            REQUIRE_MESSAGE(second.ok(), second.error().describe());
+        }
+        egl->make_current();
+        const auto drawn = draw_test_pattern(8, 8);
+        CHECK_MESSAGE(drawn.ok(), drawn.error().describe());
+        CHECK(egl->read_default_framebuffer().at(1, 0).b == 255);
+    }
+    auto osmesa = HeadlessContext::create(8, 8, GlBackend::OSMesa);
+    if (!osmesa) {
+        MESSAGE("skipped: no OSMesa context: " << osmesa.error().describe());
+        return;
+    }
+    CHECK(osmesa->backend() == GlBackend::OSMesa);
+}
+
+TEST_CASE("gl backend names and ORRERY_GL") {
+    for (GlBackend b : {GlBackend::Auto, GlBackend::Egl, GlBackend::OSMesa}) {
+        CHECK(parse_gl_backend(gl_backend_name(b)) == b);
+    }
+    CHECK_FALSE(parse_gl_backend("EGL").has_value());
+    CHECK_FALSE(parse_gl_backend("").has_value());
+    const char* saved = std::getenv("ORRERY_GL");
+    const std::string kept = saved != nullptr ? saved : "";
+    ::setenv("ORRERY_GL", "osmesa", 1);
+    CHECK(gl_backend_from_environment().value() == GlBackend::OSMesa);
+    ::setenv("ORRERY_GL", "", 1);
+    CHECK(gl_backend_from_environment().value() == GlBackend::Auto);
+    ::setenv("ORRERY_GL", "vulkan", 1);
+    const auto bad = gl_backend_from_environment();
+    REQUIRE_FALSE(bad.ok());
+    CHECK(bad.error().message == "ORRERY_GL must be auto, egl or osmesa, got 'vulkan'");
+    CHECK_FALSE(HeadlessContext::create(8, 8).ok());
+    if (saved != nullptr) {
+        ::setenv("ORRERY_GL", kept.c_str(), 1);
+    } else {
+        ::unsetenv("ORRERY_GL");
+    }
 }
 
 TEST_CASE("a triangle drawn by a shader reads back pixel for pixel") {

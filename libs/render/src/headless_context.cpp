@@ -1,43 +1,128 @@
 #include <orrery/render/headless_context.hpp>
 
-// glad first: it defines the GL types and guards against <GL/gl.h>, which osmesa.h includes.
+#include "headless_backend.hpp"
+
 #include <glad/gl.h>
 
-#include <GL/osmesa.h>
-
+#include <array>
+#include <cstdlib>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include <orrery/render/debug_output.hpp>
-#include <vector>
 
 namespace orrery::render {
 
 namespace {
-
-GLADapiproc osmesa_load(const char* name) {
-    // OSMesa hands out plain function pointers; glad wants its own pointer type.
-    return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name));
-}
 
 const char* gl_string(GLenum name) {
     const auto* s = reinterpret_cast<const char*>(glGetString(name));
     return s != nullptr ? s : "";
 }
 
+constexpr auto compiled_backends = std::to_array<GlBackend>({
+#if ORRERY_HAVE_EGL
+    GlBackend::Egl,
+#endif
+#if ORRERY_HAVE_OSMESA
+        GlBackend::OSMesa,
+#endif
+});
+
+// glad's function pointers are process-wide, so contexts of different backends cannot coexist:
+// the live contexts of each backend are counted.
+std::mutex live_mutex;
+int live_egl = 0;
+int live_osmesa = 0;
+
+int& live_count(GlBackend backend) {
+    return backend == GlBackend::Egl ? live_egl : live_osmesa;
+}
+
+Result<std::unique_ptr<detail::ContextBackend>> open_backend(GlBackend backend, int width,
+                                                             int height) {
+    const GlBackend other = backend == GlBackend::Egl ? GlBackend::OSMesa : GlBackend::Egl;
+    if (live_count(other) > 0) {
+        return Error{"", 0,
+                     fmt::format("cannot open an {} context while an {} context is alive in this "
+                                 "process (the GL function pointers are process-wide)",
+                                 gl_backend_name(backend), gl_backend_name(other))};
+    }
+#if ORRERY_HAVE_EGL
+    if (backend == GlBackend::Egl) {
+        return detail::create_egl_context(width, height);
+    }
+#endif
+#if ORRERY_HAVE_OSMESA
+    if (backend == GlBackend::OSMesa) {
+        return detail::create_osmesa_context(width, height);
+    }
+#endif
+    return Error{"", 0,
+                 fmt::format("this build of orrery::render has no {} backend (configured without "
+                             "{})",
+                             gl_backend_name(backend),
+                             backend == GlBackend::Egl ? "libegl-dev" : "libosmesa6-dev")};
+}
+
 } // namespace
 
+std::string_view gl_backend_name(GlBackend backend) noexcept {
+    switch (backend) {
+    case GlBackend::Auto:
+        return "auto";
+    case GlBackend::Egl:
+        return "egl";
+    case GlBackend::OSMesa:
+        return "osmesa";
+    }
+    return "?";
+}
+
+std::optional<GlBackend> parse_gl_backend(std::string_view name) noexcept {
+    for (GlBackend b : {GlBackend::Auto, GlBackend::Egl, GlBackend::OSMesa}) {
+        if (name == gl_backend_name(b)) {
+            return b;
+        }
+    }
+    return std::nullopt;
+}
+
+std::span<const GlBackend> compiled_gl_backends() noexcept {
+    return compiled_backends;
+}
+
+Result<GlBackend> gl_backend_from_environment() {
+    const char* text = std::getenv("ORRERY_GL");
+    if (text == nullptr || *text == '\0') {
+        return GlBackend::Auto;
+    }
+    if (const auto backend = parse_gl_backend(text)) {
+        return *backend;
+    }
+    return Error{"", 0,
+                 fmt::format("ORRERY_GL must be auto, egl or osmesa, got '{}'",
+                             std::string_view(text).substr(0, 40))};
+}
+
 struct HeadlessContext::Impl {
-    OSMesaContext context = nullptr;
-    std::vector<unsigned char> buffer; // the default framebuffer OSMesa renders into
+    std::unique_ptr<detail::ContextBackend> backend;
+    GlBackend kind = GlBackend::OSMesa;
     int width = 0;
     int height = 0;
     int version = 0;
 
+    Impl() = default;
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
     ~Impl() {
-        if (context != nullptr) {
-            OSMesaDestroyContext(context);
+        if (backend) {
+            backend.reset();
+            const std::lock_guard lock(live_mutex);
+            --live_count(kind);
         }
     }
 };
@@ -48,59 +133,69 @@ HeadlessContext& HeadlessContext::operator=(HeadlessContext&&) noexcept = defaul
 HeadlessContext::~HeadlessContext() = default;
 
 Result<HeadlessContext> HeadlessContext::create(int width, int height) {
+    const Result<GlBackend> backend = gl_backend_from_environment();
+    if (!backend) {
+        return backend.error();
+    }
+    return create(width, height, *backend);
+}
+
+Result<HeadlessContext> HeadlessContext::create(int width, int height, GlBackend backend) {
     if (width < 1 || height < 1 || width > 16384 || height > 16384) {
         throw PreconditionError(fmt::format(
             "render::HeadlessContext::create(): expected a size in [1, 16384], got {}x{}", width,
             height));
     }
-    auto impl = std::make_unique<Impl>();
-    // Newest first: OSMesa returns a context of at least the requested version or nothing.
-    static constexpr int versions[][2] = {{4, 6}, {4, 5}, {4, 3}, {4, 1}, {3, 3}};
-    for (const auto& v : versions) {
-        const int attribs[] = {OSMESA_FORMAT,
-                               OSMESA_RGBA,
-                               OSMESA_DEPTH_BITS,
-                               24,
-                               OSMESA_STENCIL_BITS,
-                               8,
-                               OSMESA_PROFILE,
-                               OSMESA_CORE_PROFILE,
-                               OSMESA_CONTEXT_MAJOR_VERSION,
-                               v[0],
-                               OSMESA_CONTEXT_MINOR_VERSION,
-                               v[1],
-                               0};
-        impl->context = OSMesaCreateContextAttribs(attribs, nullptr);
-        if (impl->context != nullptr) {
-            break;
+    const std::lock_guard lock(live_mutex);
+    std::vector<GlBackend> order;
+    if (backend == GlBackend::Auto) {
+        order.assign(compiled_backends.begin(), compiled_backends.end());
+    } else {
+        order.push_back(backend);
+    }
+    std::string refusals;
+    for (const GlBackend kind : order) {
+        auto opened = open_backend(kind, width, height);
+        if (!opened) {
+            refusals += (refusals.empty() ? "" : "; ") + opened.error().message;
+            continue;
         }
+        auto impl = std::make_unique<Impl>();
+        impl->backend = std::move(*opened);
+        impl->kind = kind;
+        impl->width = width;
+        impl->height = height;
+        ++live_count(kind);
+        const int loaded = gladLoadGL(impl->backend->loader());
+        if (loaded == 0) {
+            refusals += (refusals.empty() ? "" : "; ") +
+                        fmt::format("{}: glad could not load the OpenGL functions",
+                                    impl->backend->platform());
+            impl->backend.reset();
+            --live_count(kind);
+            continue;
+        }
+        impl->version = GLAD_VERSION_MAJOR(loaded) * 10 + GLAD_VERSION_MINOR(loaded);
+        // Auto wants the 4.5 core context Orrery is written for (OSMesa may give less).
+        if (backend == GlBackend::Auto && kind == GlBackend::Egl && impl->version < 45) {
+            refusals += fmt::format("egl gives OpenGL {}.{}, not 4.5", impl->version / 10,
+                                    impl->version % 10);
+            impl->backend.reset();
+            --live_count(kind);
+            continue;
+        }
+        if (gl_debug_default() && GLAD_GL_VERSION_4_3 != 0) {
+            enable_gl_debug_output();
+        }
+        glViewport(0, 0, width, height);
+        return HeadlessContext(std::move(impl));
     }
-    if (impl->context == nullptr) {
-        return Error{"", 0,
-                     "OSMesa could not create an OpenGL 3.3 or newer core context "
-                     "(is libosmesa6 installed and is LIBGL_ALWAYS_SOFTWARE unset?)"};
+    if (order.empty()) {
+        return Error{"", 0, "this build of orrery::render has no headless GL backend"};
     }
-    impl->width = width;
-    impl->height = height;
-    impl->buffer.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-    if (OSMesaMakeCurrent(impl->context, impl->buffer.data(), GL_UNSIGNED_BYTE, width, height) ==
-        GL_FALSE) {
-        return Error{"", 0,
-                     fmt::format("OSMesaMakeCurrent failed for a {}x{} buffer", width, height)};
-    }
-    const int loaded = gladLoadGL(osmesa_load);
-    if (loaded == 0) {
-        return Error{"", 0,
-                     "glad could not load the OpenGL functions through OSMesaGetProcAddress"};
-    }
-    impl->version = GLAD_VERSION_MAJOR(loaded) * 10 + GLAD_VERSION_MINOR(loaded);
-    if (gl_debug_default() && GLAD_GL_VERSION_4_3 != 0) {
-        enable_gl_debug_output();
-    }
-    // OSMesa's buffer is bottom-up like GL's; keep y pointing up so readback is uniform.
-    OSMesaPixelStore(OSMESA_Y_UP, 1);
-    glViewport(0, 0, width, height);
-    return HeadlessContext(std::move(impl));
+    return Error{
+        "", 0,
+        fmt::format("no headless OpenGL context ({}): {}", gl_backend_name(backend), refusals)};
 }
 
 int HeadlessContext::width() const noexcept {
@@ -108,6 +203,12 @@ int HeadlessContext::width() const noexcept {
 }
 int HeadlessContext::height() const noexcept {
     return impl_->height;
+}
+GlBackend HeadlessContext::backend() const noexcept {
+    return impl_->kind;
+}
+std::string HeadlessContext::platform() const {
+    return impl_->backend->platform();
 }
 int HeadlessContext::gl_version() const noexcept {
     return impl_->version;
@@ -118,10 +219,12 @@ std::string HeadlessContext::version_string() const {
 std::string HeadlessContext::renderer_string() const {
     return gl_string(GL_RENDERER);
 }
+std::string HeadlessContext::vendor_string() const {
+    return gl_string(GL_VENDOR);
+}
 
 void HeadlessContext::make_current() {
-    OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width,
-                      impl_->height);
+    impl_->backend->make_current();
 }
 
 Image HeadlessContext::read_default_framebuffer() const {

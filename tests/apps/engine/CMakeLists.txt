@@ -1,7 +1,8 @@
 # The engine program end to end (the real binary, its exit status, stdout and stderr):
 #   engine_tests              --check, --inspect, the command line (label cpu)
 #   engine_gl_tests           --headless with the post-processing flags; conformance with the
-#                             course's screenshots (label gl; skip without the course's data)
+#                             course's screenshots (label gl; skip without the course's data);
+#                             --first-frame shards; --gl egl and osmesa give the same pixels
 #   engine_window_tests       the window program around libs/viewer (label window)
 set(_engine_defs
     ORRERY_PROGRAM_ENGINE="$<TARGET_FILE:engine>"
@@ -32,7 +33,7 @@ endif()
 
 if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(engine_gl_tests
-        SOURCES test_postfx_flags.cpp test_conformance.cpp
+        SOURCES test_postfx_flags.cpp test_conformance.cpp test_shards.cpp test_gl_backends.cpp
         LIBS orrery::render
         LABELS gl)
     target_compile_definitions(engine_gl_tests PRIVATE ${_engine_defs}
