@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(Orrery VERSION 0.1.0 DESCRIPTION "C++20 scene engine: generator, XML scenes, OpenGL 4.5 renderer"
+project(Orrery VERSION 0.2.0 DESCRIPTION "C++20 scene engine: generator, XML scenes, OpenGL 4.5 renderer"
         LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -39,6 +39,10 @@ if(ORRERY_BUILD_APPS)
     add_subdirectory(scenes)
 endif()
 include(OrreryConformance) # after apps: stages the course scenes with generated models
+
+# Install rules, the package config (find_package(orrery)) and the .deb (cpack -G DEB).
+include(OrreryInstall)
+include(OrreryPackage)
 
 if(ORRERY_BUILD_TESTS)
     enable_testing()
