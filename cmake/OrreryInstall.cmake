@@ -21,10 +21,9 @@ else()
     string(APPEND _orrery_find_scene "\n    find_dependency(PkgConfig)\n"
            "    pkg_check_modules(TINYXML2 REQUIRED QUIET IMPORTED_TARGET tinyxml2)")
 endif()
-set(_orrery_find_render "find_dependency(glm)\n    find_dependency(fmt CONFIG)")
-if(ORRERY_HAVE_EGL OR ORRERY_HAVE_OSMESA)
-    string(APPEND _orrery_find_render "\n    find_dependency(PkgConfig)")
-endif()
+# Debian's stb is a library (libstb.so), not headers only.
+string(CONCAT _orrery_find_render "find_dependency(glm)\n    find_dependency(fmt CONFIG)\n"
+    "    find_dependency(PkgConfig)\n    pkg_check_modules(STB REQUIRED QUIET IMPORTED_TARGET stb)")
 if(ORRERY_HAVE_EGL)
     string(APPEND _orrery_find_render "\n    pkg_check_modules(EGL REQUIRED QUIET IMPORTED_TARGET egl)")
 endif()
@@ -33,7 +32,8 @@ if(ORRERY_HAVE_OSMESA)
            "\n    pkg_check_modules(OSMESA REQUIRED QUIET IMPORTED_TARGET osmesa)")
 endif()
 set(_orrery_find_postfx "find_dependency(fmt CONFIG)")
-set(_orrery_find_stage "find_dependency(fmt CONFIG)")
+string(CONCAT _orrery_find_stage "find_dependency(fmt CONFIG)\n    find_dependency(PkgConfig)\n"
+    "    pkg_check_modules(STB REQUIRED QUIET IMPORTED_TARGET stb)")
 
 set(ORRERY_INSTALLED_LIBS "")
 set(ORRERY_CONFIG_COMPONENTS "")

@@ -12,3 +12,5 @@ if(ORRERY_BUILD_APPS)
     add_subdirectory(apps)
 endif()
 add_subdirectory(build)
+# Orrery as a user's project sees it: installed, then found with find_package (tests/consumer).
+include(consumer/tests.cmake)

@@ -43,7 +43,7 @@ orrery_add_library(render SOURCES
     src/texture_array.cpp)
 target_link_libraries(orrery_render
     PUBLIC orrery::geometry glm::glm orrery::glad
-    PRIVATE $<BUILD_INTERFACE:PkgConfig::STB> fmt::fmt
+    PRIVATE PkgConfig::STB fmt::fmt
             $<$<BOOL:${ORRERY_HAVE_EGL}>:PkgConfig::EGL>
             $<$<BOOL:${ORRERY_HAVE_OSMESA}>:PkgConfig::OSMESA>)
 target_compile_definitions(orrery_render PRIVATE

@@ -19,4 +19,4 @@ orrery_add_library(stage SOURCES
     src/stage.cpp)
 target_link_libraries(orrery_stage
     PUBLIC orrery::scene orrery::render orrery::postfx glm::glm
-    PRIVATE $<BUILD_INTERFACE:PkgConfig::STB> fmt::fmt) # stb: header-only, never installed
+    PRIVATE PkgConfig::STB fmt::fmt)
