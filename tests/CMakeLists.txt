@@ -14,3 +14,5 @@ endif()
 add_subdirectory(build)
 # Orrery as a user's project sees it: installed, then found with find_package (tests/consumer).
 include(consumer/tests.cmake)
+# The Debian package, made by cpack and run unpacked (tests/package).
+include(package/tests.cmake)
