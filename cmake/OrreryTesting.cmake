@@ -5,13 +5,22 @@
 set(ORRERY_CONFORMANCE_DIR "${CMAKE_SOURCE_DIR}/../shared/conformance" CACHE PATH
     "Folder of the official course scenes (reference data, not part of the repository)")
 
-# orrery_add_test(NAME SOURCES ... LIBS ... [LABELS ...])
+# The GL suite under each headless backend (docs/rendering.md, "Headless backends"). The gl tests
+# run once with the backend ORRERY_GL names (auto when unset: EGL when it gives 4.5 core, else
+# OSMesa). Each test's BACKEND_SUBSET (the golden images) runs again under OSMesa, labelled
+# gl-osmesa, so both backends are exercised without doubling the suite's time. The backends listed
+# here get the whole gl suite again instead, labelled gl-<backend> (e.g. "egl;osmesa", then
+# `ctest -L gl-osmesa`).
+set(ORRERY_GL_SUITES "" CACHE STRING
+    "Headless backends (egl, osmesa) to run the whole gl test suite under again, label gl-<backend>")
+
+# orrery_add_test(NAME SOURCES ... LIBS ... [LABELS ...] [BACKEND_SUBSET doctest-test-spec])
 # One doctest executable, its test cases discovered into ctest, linked with orrery::test_support
 # (tests/support) and its main: gl_main.cpp for the labels gl and window (a GL error reported by
-# the driver fails the test), main.cpp otherwise. Targets are named <folder>_tests (CPU),
-# <folder>_gl_tests, <folder>_window_tests.
+# the driver fails the test; --gl=BACKEND picks the headless backend), main.cpp otherwise. Targets
+# are named <folder>_tests (CPU), <folder>_gl_tests, <folder>_window_tests.
 function(orrery_add_test name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+    cmake_parse_arguments(ARG "" "BACKEND_SUBSET" "SOURCES;LIBS;LABELS" ${ARGN})
     find_package(doctest REQUIRED)
     include("${doctest_DIR}/doctest.cmake") # doctestConfig.cmake adds its module path only once
     set(labels ${ARG_LABELS})
@@ -31,6 +40,21 @@ function(orrery_add_test name)
     file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/${name}-output")
     doctest_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}"
         WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    if(NOT "gl" IN_LIST labels)
+        return()
+    endif()
+    foreach(backend IN ITEMS egl osmesa)
+        if(backend IN_LIST ORRERY_GL_SUITES)
+            set(spec "")
+        elseif(backend STREQUAL "osmesa" AND ARG_BACKEND_SUBSET)
+            set(spec TEST_SPEC "${ARG_BACKEND_SUBSET}")
+        else()
+            continue()
+        endif()
+        doctest_discover_tests(${name} ${spec} EXTRA_ARGS "--gl=${backend}"
+            TEST_PREFIX "${name} [${backend}]: " PROPERTIES LABELS "gl-${backend}"
+            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    endforeach()
 endfunction()
 
 # orrery_add_benchmark(NAME SOURCES ... LIBS ... [LABELS ...])

@@ -5,7 +5,8 @@ if(ORRERY_BUILD_GL_TESTS)
         SOURCES test_headless_context.cpp test_gl_resources.cpp test_lighting.cpp
                 test_views.cpp test_golden.cpp
         LIBS orrery::render orrery::geometry
-        LABELS gl)
+        LABELS gl
+        BACKEND_SUBSET "golden: *") # also under OSMesa: cmake/OrreryTesting.cmake
 endif()
 # glslangValidator checks every embedded shader file (label cpu: no GL context needed).
 orrery_add_shader_tests(orrery_render)

@@ -10,7 +10,9 @@ if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(stage_gl_tests
         SOURCES test_stage_gl.cpp test_demo_golden.cpp
         LIBS orrery::stage
-        LABELS gl)
+        LABELS gl
+        # Also under OSMesa (cmake/OrreryTesting.cmake); not the demo goldens: 20 s each.
+        BACKEND_SUBSET "the presenter: *")
     # The demo and the window scene are built by the programs; without them (a partial build) the
     # cases that need them skip, saying so.
     target_compile_definitions(stage_gl_tests PRIVATE

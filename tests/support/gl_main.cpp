@@ -2,14 +2,32 @@
 // reported through debug output during them (<orrery/render/debug_output.hpp>, on in every build
 // but Release) fails the executable, even when every check passed. ctest runs one test case per
 // process, so the failure is the case's.
+// --gl=BACKEND (auto, egl, osmesa) runs the tests under that headless backend: it sets ORRERY_GL,
+// which HeadlessContext::create() and the programs the tests start (engine) read. ctest's gl-egl
+// and gl-osmesa tests pass it (cmake/OrreryTesting.cmake); doctest ignores it.
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string_view>
 
 #include <orrery/render/debug_output.hpp>
+#include <orrery/render/headless_context.hpp>
 
 int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        if (arg.starts_with("--gl=")) {
+            const std::string_view name = arg.substr(5);
+            if (!orrery::render::parse_gl_backend(name)) {
+                std::fprintf(stderr, "error: --gl must be auto, egl or osmesa, got '%s'\n",
+                             argv[i] + 5);
+                return 2;
+            }
+            ::setenv("ORRERY_GL", argv[i] + 5, 1);
+        }
+    }
     doctest::Context context(argc, argv);
     const int result = context.run();
     if (context.shouldExit()) {
