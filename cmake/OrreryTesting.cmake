@@ -5,7 +5,7 @@
 set(ORRERY_CONFORMANCE_DIR "${CMAKE_SOURCE_DIR}/../shared/conformance" CACHE PATH
     "Folder of the official course scenes (reference data, not part of the repository)")
 
-# The GL suite under each headless backend (docs/rendering.md, "Headless backends"). The gl tests
+# The GL suite under each headless backend (docs/engine.md, "Headless rendering"). The gl tests
 # run once with the backend ORRERY_GL names (auto when unset: EGL when it gives 4.5 core, else
 # OSMesa). Each test's BACKEND_SUBSET (the golden images) runs again under OSMesa, labelled
 # gl-osmesa, so both backends are exercised without doubling the suite's time. The backends listed

@@ -40,6 +40,11 @@ if(ORRERY_BUILD_GL_TESTS)
         # The frame time of the test_3_1 screenshot is unknown: docs/CONFORMANCE.md, "test_3_1".
         ORRERY_TEST_3_1_TIME="26.85")
     add_dependencies(engine_gl_tests ${_engine_deps})
+    if(TARGET orrery-glinfo)
+        target_compile_definitions(engine_gl_tests PRIVATE
+            ORRERY_PROGRAM_GLINFO="$<TARGET_FILE:orrery-glinfo>")
+        add_dependencies(engine_gl_tests orrery-glinfo)
+    endif()
 
     orrery_add_test(engine_window_tests
         SOURCES test_window.cpp

@@ -107,3 +107,34 @@ TEST_CASE("engine --gl: a name that is no backend, in the option or ORRERY_GL, e
     CHECK_MESSAGE(r.status == 0, r.err);
     CHECK(fs::exists(out));
 }
+
+#ifdef ORRERY_PROGRAM_GLINFO
+TEST_CASE("orrery-glinfo lists every backend with its vendor, renderer and version") {
+    const auto r = run_program({ORRERY_PROGRAM_GLINFO});
+    REQUIRE_MESSAGE(r.status == 0, r.err);
+    for (GlBackend b : orrery::render::compiled_gl_backends()) {
+        const std::string name(orrery::render::gl_backend_name(b));
+        CAPTURE(name);
+        const std::size_t at = r.out.find(name + ":\n");
+        REQUIRE(at != std::string::npos);
+        auto context = orrery::render::HeadlessContext::create(8, 8, b);
+        if (!context) {
+            CHECK(r.out.find("not available", at) != std::string::npos);
+            continue;
+        }
+        // What this process sees is what the program printed.
+        CHECK(r.out.find("GL_VENDOR:   " + context->vendor_string(), at) != std::string::npos);
+        CHECK(r.out.find("GL_RENDERER: " + context->renderer_string(), at) != std::string::npos);
+        CHECK(r.out.find("GL_VERSION:  " + context->version_string(), at) != std::string::npos);
+    }
+    CHECK(r.out.find("\nauto: ") != std::string::npos);
+    const fs::path out = orrery::testing::scratch_dir("glinfo") / "pattern.png";
+    const auto drawn = run_program({ORRERY_PROGRAM_GLINFO, "--gl",
+                                    std::string(orrery::render::gl_backend_name(
+                                        orrery::render::compiled_gl_backends().back())),
+                                    out.string()});
+    CHECK_MESSAGE(drawn.status == 0, drawn.err);
+    CHECK(fs::exists(out));
+    CHECK(run_program({ORRERY_PROGRAM_GLINFO, "--gl", "vulkan"}).status == 2);
+}
+#endif
