@@ -75,6 +75,9 @@ endif()
 find_program(ORRERY_HELP2MAN help2man DOC "help2man: man pages from --help (Debian: help2man)")
 find_program(ORRERY_GZIP gzip)
 set(_orrery_man_pages "")
+set(_orrery_man_name_generator "tessellate primitives and Bezier patches into model files")
+set(_orrery_man_name_engine "show, check or render headless an XML scene")
+set(_orrery_man_name_orrery-glinfo "list the headless OpenGL backends and render a test pattern")
 foreach(program IN ITEMS generator engine orrery-glinfo)
     if(NOT TARGET ${program})
         continue()
@@ -85,6 +88,7 @@ foreach(program IN ITEMS generator engine orrery-glinfo)
         add_custom_command(OUTPUT "${_page}"
             COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${ORRERY_HELP2MAN} -DGZIP=${ORRERY_GZIP}
                     -DPROGRAM=$<TARGET_FILE:${program}> -DOUTPUT=${_page}
+                    "-DNAME=${_orrery_man_name_${program}}"
                     -P "${CMAKE_SOURCE_DIR}/cmake/OrreryManPage.cmake"
             DEPENDS ${program} "${CMAKE_SOURCE_DIR}/cmake/OrreryManPage.cmake"
             COMMENT "help2man: ${program}.1" VERBATIM)

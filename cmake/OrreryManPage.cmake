@@ -1,4 +1,5 @@
-# cmake -DHELP2MAN=... -DGZIP=... -DPROGRAM=... -DOUTPUT=page.1.gz -P OrreryManPage.cmake
+# cmake -DHELP2MAN=... -DGZIP=... -DPROGRAM=... -DNAME="what it does" -DOUTPUT=page.1.gz
+#       -P OrreryManPage.cmake
 # One man page from the program's --help and --version, compressed as Debian ships man pages
 # (gzip -9n: no name or time stamp, so the page is the same for the same program).
 get_filename_component(_name "${PROGRAM}" NAME)
@@ -7,7 +8,7 @@ file(MAKE_DIRECTORY "${_dir}")
 set(_plain "${_dir}/${_name}.1")
 execute_process(
     COMMAND "${HELP2MAN}" --no-info --no-discard-stderr --section 1
-            --source "Orrery" --output "${_plain}" "${PROGRAM}"
+            --source "Orrery" --name "${NAME}" --output "${_plain}" "${PROGRAM}"
     RESULT_VARIABLE _status ERROR_VARIABLE _err)
 if(NOT _status EQUAL 0)
     message(FATAL_ERROR "help2man failed for ${PROGRAM}: ${_err}")

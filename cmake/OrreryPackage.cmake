@@ -21,6 +21,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
     "cmake, g++, pkg-config, libglm-dev, libfmt-dev, libtinyxml2-dev, libegl-dev, libosmesa6-dev")
 set(CPACK_DEBIAN_COMPRESSION_TYPE "gzip") # fast: the test suite builds the package too
+set(CPACK_STRIP_FILES ON)                 # the programs, as Debian ships them (not the .a files)
 set(CPACK_PACKAGE_DIRECTORY "${CMAKE_BINARY_DIR}/package")
 set(CPACK_OUTPUT_CONFIG_FILE "${CMAKE_BINARY_DIR}/CPackConfig.cmake")
 include(CPack)
