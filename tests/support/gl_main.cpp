@@ -8,16 +8,23 @@
 // the library nor the function of an allocation they made, so cmake/lsan.supp cannot suppress it
 // (the window tests failed with "Indirect leak ... libasan.so+0x78edd3"). Pinned, their frames
 // keep their names and the suppressions apply as they do for OSMesa.
+//
+// --gl=BACKEND (auto, egl, osmesa) runs the tests under that headless backend: it sets ORRERY_GL,
+// which HeadlessContext::create() and the programs the tests start (engine) read. ctest's gl-egl
+// and gl-osmesa tests pass it (cmake/OrreryTesting.cmake); doctest ignores it.
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <string_view>
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <dlfcn.h>
 #endif
 
 #include <orrery/render/debug_output.hpp>
+#include <orrery/render/headless_context.hpp>
 
 int main(int argc, char** argv) {
 #if defined(__SANITIZE_ADDRESS__)
@@ -29,6 +36,18 @@ int main(int argc, char** argv) {
         }
     }
 #endif
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        if (arg.starts_with("--gl=")) {
+            const std::string_view name = arg.substr(5);
+            if (!orrery::render::parse_gl_backend(name)) {
+                std::fprintf(stderr, "error: --gl must be auto, egl or osmesa, got '%s'\n",
+                             argv[i] + 5);
+                return 2;
+            }
+            ::setenv("ORRERY_GL", argv[i] + 5, 1);
+        }
+    }
     doctest::Context context(argc, argv);
     const int result = context.run();
     if (context.shouldExit()) {
