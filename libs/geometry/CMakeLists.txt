@@ -1,4 +1,5 @@
-# orrery::geometry: meshes and the generators. Depends on GLM only: no GL, no XML.
+# orrery::geometry: meshes and the generators. Depends on GLM and, for glTF import, tinygltf:
+# no GL, no XML.
 orrery_add_library(geometry SOURCES
     src/mesh.cpp
     src/result.cpp
@@ -13,8 +14,13 @@ orrery_add_library(geometry SOURCES
     src/polygon.cpp
     src/model_obj.cpp
     src/model_mtl.cpp
-    src/model_gltf.cpp)
+    src/model_gltf.cpp
+    src/model_parts.cpp
+    src/model_gltf_read.cpp)
 target_link_libraries(orrery_geometry PUBLIC glm::glm)
+# glTF import: Debian's tinygltf (libtinygltf-dev, a shared library), private to geometry.
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(orrery_geometry PRIVATE TinyGLTF::TinyGLTF)
 # asset.generator of the glTF files it writes.
 target_compile_definitions(orrery_geometry PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 # The float tessellator's loops take square roots of sums of squares (never negative): without

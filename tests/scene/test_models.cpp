@@ -23,9 +23,9 @@ TEST_CASE("load_models: one mesh per distinct file, in table order") {
     REQUIRE(report.ok());
     const ModelLoad loaded = load_models(*report.scene);
     CHECK(loaded.ok());
-    REQUIRE(loaded.meshes.size() == 2);
-    CHECK(loaded.meshes[0].triangle_count() == plane.triangle_count());
-    CHECK(loaded.meshes[1] == box); // the .3d format round-trips exactly
+    REQUIRE(loaded.models.size() == 2);
+    CHECK(loaded.models[0].mesh.triangle_count() == plane.triangle_count());
+    CHECK(loaded.models[1].mesh == box); // the .3d format round-trips exactly
 }
 
 TEST_CASE("load_models: every broken model is reported at its first use") {
@@ -47,6 +47,6 @@ TEST_CASE("load_models: every broken model is reported at its first use") {
     CHECK(loaded.errors[0].message.find("cannot load model 'broken.3d': ") == 0);
     CHECK(loaded.errors[0].message.find("broken.3d:1") != std::string::npos); // reader's line
     CHECK(loaded.errors[1].line == 11);
-    CHECK(loaded.meshes[1].triangle_count() == 12);
-    CHECK(loaded.meshes[0].positions.empty());
+    CHECK(loaded.models[1].mesh.triangle_count() == 12);
+    CHECK(loaded.models[0].mesh.positions.empty());
 }

@@ -88,6 +88,7 @@ void evaluate_into(const Scene& scene, double t, Frame& out, const EvaluateOptio
             draw.texture = instance.texture;
             draw.world = m;
             draw.material = instance.material;
+            draw.color_given = instance.color_given;
             draw.node = static_cast<std::uint32_t>(i);
             out.draws.push_back(draw);
         }

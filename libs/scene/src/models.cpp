@@ -1,23 +1,21 @@
 #include <orrery/scene/models.hpp>
 
-#include <orrery/geometry/model_file.hpp>
-
 #include "text.hpp"
 
 namespace orrery::scene {
 
 ModelLoad load_models(const Scene& scene) {
     ModelLoad out;
-    out.meshes.resize(scene.models.size());
+    out.models.resize(scene.models.size());
     for (std::size_t i = 0; i < scene.models.size(); ++i) {
         const FileEntry& entry = scene.models[i];
-        Result<geometry::MeshData> mesh = geometry::read_model(entry.path);
-        if (mesh) {
-            out.meshes[i] = std::move(mesh).value();
+        Result<geometry::ModelData> model = geometry::read_model_data(entry.path);
+        if (model) {
+            out.models[i] = std::move(model).value();
         } else {
             out.errors.push_back(Error{scene.source.string(), entry.line,
                                        "cannot load model " + detail::quote_path(entry.file) +
-                                           ": " + mesh.error().describe()});
+                                           ": " + model.error().describe()});
         }
     }
     return out;

@@ -223,6 +223,7 @@ void Parser::parse_model(const XMLElement* e) {
         } else if (iequals(name, "color")) {
             if (take_once(color, c, e)) {
                 instance.material = parse_color(c);
+                instance.color_given = true;
             }
         } else {
             unknown_element(c, e, {"texture", "color"});

@@ -269,6 +269,7 @@ void EvaluationPlan::evaluate_nodes(const Scene& scene, double t, Frame& out,
             draw->texture = instance.texture;
             draw->world = m;
             draw->material = instance.material;
+            draw->color_given = instance.color_given;
             draw->node = static_cast<std::uint32_t>(i);
             draw->instance = at;
             ++draw;

@@ -8,8 +8,32 @@ glm::vec3 scene_color_to_linear(glm::vec3 display) noexcept {
     return render::srgb_to_linear(display);
 }
 
-void build_frame_input(const scene::Frame& frame, const std::vector<int>& texture_layers,
-                       const FrameSwitches& switches, render::FrameInput& out) {
+render::Material file_material(const geometry::Material& m) noexcept {
+    const auto color = [&](glm::vec3 c) { return m.linear ? c : scene_color_to_linear(c); };
+    return {.diffuse = color(m.diffuse),
+            .ambient = color(m.ambient),
+            .specular = color(m.specular),
+            .emissive = color(m.emissive),
+            .shininess = m.shininess,
+            .texture_layer = -1};
+}
+
+namespace {
+
+render::Material xml_material(const scene::Material& m) noexcept {
+    return {.diffuse = scene_color_to_linear(m.diffuse),
+            .ambient = scene_color_to_linear(m.ambient),
+            .specular = scene_color_to_linear(m.specular),
+            .emissive = scene_color_to_linear(m.emissive),
+            .shininess = m.shininess,
+            .texture_layer = -1};
+}
+
+// Both overloads: without `models` every model is one part, mesh = model index (a scene whose
+// models are all one mesh, as the tests and benchmarks build them by hand).
+void build(const scene::Frame& frame, const std::span<const LoadedModel>* models,
+           const std::vector<int>& texture_layers, const FrameSwitches& switches,
+           render::FrameInput& out) {
     out.camera = {.view = frame.camera.view, .projection = frame.camera.projection};
     out.ambient_light = frame.lit ? frame.global_ambient : glm::vec3(0.0f);
     out.point_lights.clear();
@@ -43,19 +67,32 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
             break;
         }
     }
-    out.draws.resize(frame.draws.size());
-    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
-        const scene::Draw& d = frame.draws[i];
-        render::DrawItem& item = out.draws[i];
-        item.mesh = d.model;
-        item.world = d.world;
-        item.material = {.diffuse = scene_color_to_linear(d.material.diffuse),
-                         .ambient = scene_color_to_linear(d.material.ambient),
-                         .specular = scene_color_to_linear(d.material.specular),
-                         .emissive = scene_color_to_linear(d.material.emissive),
-                         .shininess = d.material.shininess,
-                         .texture_layer =
-                             switches.textures && d.texture ? texture_layers.at(*d.texture) : -1};
+    const auto layer = [&](std::optional<std::uint32_t> texture) {
+        return switches.textures && texture ? texture_layers.at(*texture) : -1;
+    };
+    if (models == nullptr) {
+        out.draws.resize(frame.draws.size());
+        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+            const scene::Draw& d = frame.draws[i];
+            render::DrawItem& item = out.draws[i];
+            item.mesh = d.model;
+            item.world = d.world;
+            item.material = xml_material(d.material);
+            item.material.texture_layer = layer(d.texture);
+        }
+    } else {
+        out.draws.clear();
+        for (const scene::Draw& d : frame.draws) {
+            for (const ModelPart& part : (*models)[d.model].parts) {
+                render::DrawItem& item = out.draws.emplace_back();
+                item.mesh = part.mesh;
+                item.world = d.world;
+                item.material = d.color_given || !part.material.defined
+                                    ? xml_material(d.material)
+                                    : file_material(part.material);
+                item.material.texture_layer = layer(d.texture ? d.texture : part.texture);
+            }
+        }
     }
     out.paths.resize(frame.curves.size());
     for (std::size_t i = 0; i < frame.curves.size(); ++i) {
@@ -64,6 +101,19 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
         out.paths[i].points.assign(first, first + c.count);
         out.paths[i].closed = true;
     }
+}
+
+} // namespace
+
+void build_frame_input(const scene::Frame& frame, const std::vector<int>& texture_layers,
+                       const FrameSwitches& switches, render::FrameInput& out) {
+    build(frame, nullptr, texture_layers, switches, out);
+}
+
+void build_frame_input(const scene::Frame& frame, std::span<const LoadedModel> models,
+                       const std::vector<int>& texture_layers, const FrameSwitches& switches,
+                       render::FrameInput& out) {
+    build(frame, &models, texture_layers, switches, out);
 }
 
 render::ViewOptions default_view(const scene::Scene& scene) {

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <memory>
+#include <string>
 #include <thread>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -20,15 +23,20 @@ struct Decoded {
     std::vector<std::optional<Error>> errors; // per texture
 };
 
+using Embedded = std::shared_ptr<const std::vector<std::byte>>;
+
 // Every texture of the scene decoded, spread over the machine's cores (decoding a few large JPEGs
-// is most of a scene's load time).
-Decoded decode_textures(const scene::Scene& s) {
+// is most of a scene's load time). `embedded[i]`, when set, holds texture i's encoded bytes (an
+// image inside a glTF file) instead of its file.
+Decoded decode_textures(const scene::Scene& s, const std::vector<Embedded>& embedded) {
     const std::size_t count = s.textures.size();
     Decoded out{std::vector<render::Image>(count), std::vector<std::optional<Error>>(count)};
     std::atomic<std::size_t> next{0};
     const auto work = [&] {
         for (std::size_t i = next++; i < count; i = next++) {
-            Result<render::Image> image = read_image(s.textures[i].path);
+            Result<render::Image> image = embedded[i]
+                                              ? decode_image(*embedded[i], s.textures[i].file)
+                                              : read_image(s.textures[i].path);
             if (image) {
                 out.images[i] = std::move(image).value();
             } else {
@@ -74,30 +82,104 @@ std::vector<Error> check_renderer_limits(const scene::Scene& s) {
     return errors;
 }
 
+namespace {
+
+// The model files' parts as meshes of their own, and their textures as entries of the scene's
+// texture table, so they are decoded, limited and uploaded like the XML's own.
+struct Parts {
+    std::vector<geometry::MeshData> meshes;
+    std::vector<LoadedModel> models;
+    std::vector<Embedded> embedded;          // per Scene::textures entry
+    std::vector<std::string> texture_origin; // per entry: "" (the XML's) or the model's file
+};
+
+Parts split_models(scene::Scene& s, std::vector<geometry::ModelData>& files) {
+    Parts out;
+    out.models.resize(files.size());
+    out.embedded.resize(s.textures.size());
+    out.texture_origin.resize(s.textures.size());
+    std::unordered_map<std::string, std::uint32_t> by_path;
+    for (std::uint32_t i = 0; i < s.textures.size(); ++i) {
+        by_path.emplace(s.textures[i].path.lexically_normal().string(), i);
+    }
+    const std::filesystem::path folder = s.source.parent_path();
+    for (std::size_t m = 0; m < files.size(); ++m) {
+        geometry::ModelData& file = files[m];
+        const scene::FileEntry& entry = s.models[m];
+        for (const geometry::MeshPart& part : file.parts) {
+            ModelPart drawn;
+            drawn.mesh = static_cast<std::uint32_t>(out.meshes.size());
+            out.meshes.push_back(geometry::part_mesh(file, part));
+            // An embedded image's bytes move to the texture table (the part keeps its label).
+            geometry::TextureRef& texture = file.materials[part.material].diffuse_texture;
+            if (!texture.embedded.empty()) {
+                drawn.texture = static_cast<std::uint32_t>(s.textures.size());
+                s.textures.push_back({entry.path, texture.label, entry.line});
+                out.embedded.push_back(
+                    std::make_shared<const std::vector<std::byte>>(std::move(texture.embedded)));
+                texture.embedded.clear();
+                out.texture_origin.push_back(entry.file);
+            } else if (!texture.path.empty()) {
+                const std::string key = texture.path.lexically_normal().string();
+                auto [at, added] =
+                    by_path.emplace(key, static_cast<std::uint32_t>(s.textures.size()));
+                if (added) {
+                    const std::filesystem::path relative = texture.path.lexically_relative(folder);
+                    const bool inside = !relative.empty() && *relative.begin() != "..";
+                    s.textures.push_back(
+                        {texture.path, inside ? relative.generic_string() : texture.path.string(),
+                         entry.line});
+                    out.embedded.emplace_back();
+                    out.texture_origin.push_back(entry.file);
+                }
+                drawn.texture = at->second;
+            }
+            drawn.material = file.materials[part.material];
+            out.models[m].parts.push_back(std::move(drawn));
+        }
+    }
+    return out;
+}
+
+} // namespace
+
 LoadReport load_scene_report(const std::filesystem::path& xml) {
     scene::LoadReport parsed = scene::load_scene_report(xml);
     if (!parsed.ok()) {
-        return {std::nullopt, std::move(parsed.errors)};
+        return {std::nullopt, std::move(parsed.errors), {}};
     }
     scene::Scene& s = *parsed.scene;
     LoadReport report;
-    report.errors = check_renderer_limits(s);
     scene::ModelLoad models = scene::load_models(s);
     report.errors.insert(report.errors.end(), models.errors.begin(), models.errors.end());
-    Decoded textures = decode_textures(s);
+    for (std::size_t m = 0; m < models.models.size(); ++m) {
+        for (const Error& warning : models.models[m].warnings) {
+            report.warnings.push_back(
+                Error{s.source.string(), s.models[m].line,
+                      fmt::format("model '{}': {}", s.models[m].file, warning.describe())});
+        }
+    }
+    Parts parts = split_models(s, models.models);
+    // After the model files' textures joined the table: they count towards the limit too.
+    const std::vector<Error> limits = check_renderer_limits(s);
+    report.errors.insert(report.errors.end(), limits.begin(), limits.end());
+    Decoded textures = decode_textures(s, parts.embedded);
     for (std::size_t i = 0; i < s.textures.size(); ++i) {
         if (const auto& error = textures.errors[i]) {
             const scene::FileEntry& t = s.textures[i];
+            const std::string& origin = parts.texture_origin[i];
             report.errors.push_back(
                 Error{s.source.string(), t.line,
-                      fmt::format("texture '{}': {}", t.file, error->describe())});
+                      origin.empty() ? fmt::format("texture '{}': {}", t.file, error->describe())
+                                     : fmt::format("texture '{}' of model '{}': {}", t.file, origin,
+                                                   error->describe())});
         }
     }
     std::stable_sort(report.errors.begin(), report.errors.end(),
                      [](const Error& a, const Error& b) { return a.line < b.line; });
     if (report.errors.empty()) {
-        report.scene =
-            LoadedScene{std::move(s), std::move(models.meshes), std::move(textures.images)};
+        report.scene = LoadedScene{std::move(s), std::move(parts.meshes), std::move(parts.models),
+                                   std::move(textures.images)};
     }
     return report;
 }

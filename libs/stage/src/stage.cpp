@@ -29,8 +29,10 @@ Result<Stage> Stage::create(const LoadedScene& scene, int width, int height,
     if (!renderer) {
         return renderer.error();
     }
-    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
-        (void)renderer->add_mesh(scene.meshes[i], scene.scene.models[i].file);
+    for (std::size_t m = 0; m < scene.models.size(); ++m) {
+        for (const ModelPart& part : scene.models[m].parts) {
+            (void)renderer->add_mesh(scene.meshes[part.mesh], scene.scene.models[m].file);
+        }
     }
     std::vector<int> layers;
     layers.reserve(scene.textures.size());
@@ -73,7 +75,7 @@ Status Stage::draw(const FrameRequest& request, unsigned destination) {
     if (request.camera) {
         s.frame.camera = scene::camera_frame(*request.camera, aspect);
     }
-    build_frame_input(s.frame, s.texture_layers, request.switches, s.input);
+    build_frame_input(s.frame, s.scene->models, s.texture_layers, request.switches, s.input);
     if (Status drawn = s.renderer.render(s.input, view, s.presenter.hdr_target()); !drawn) {
         // Loading checked the renderer's limits, so this is rare; name the scene at least.
         return Error{scene.source.string(), 0, drawn.error().describe()};

@@ -8,6 +8,7 @@
 // Orrery does not use (an undefined material, an unknown MTL statement, a texture found only by its
 // file name) are warnings, `file:line: message` values in ModelData::warnings, not errors.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -28,20 +29,29 @@ inline constexpr std::uint64_t max_material_file_bytes = std::uint64_t{64} << 20
 /// How a material's opacity is used (glTF's alpha modes; an MTL with d < 1 is Blend).
 enum class AlphaMode { Opaque, Mask, Blend };
 
-/// A texture a material names: the image file and the uv transform given with it.
+/// A texture a material names: the image file (or the encoded image a glTF file embeds) and the
+/// uv transform given with it.
 struct TextureRef {
     /// The image, resolved: relative names against the folder of the file that names it (the
-    /// .mtl), `\` read as `/`, lexically normal. Empty: no texture. Existence is not checked.
+    /// .mtl, the .gltf), `\` read as `/`, lexically normal. Empty: no texture, or an embedded
+    /// one. Existence is checked by read_gltf (a missing image is an error), not by parse_mtl.
     std::filesystem::path path;
+    /// An image embedded in the model file (a glTF data URI or buffer view): the encoded bytes
+    /// (PNG, JPEG), decoded by whoever draws it. Empty for an image file.
+    std::vector<std::byte> embedded;
+    /// For messages about an embedded image: where it is, `file.glb: images[0]`.
+    std::string label;
     glm::vec2 offset{0.0f}; ///< MTL `-o u v`: added to the texture coordinates
     glm::vec2 scale{1.0f};  ///< MTL `-s u v`: multiplies the texture coordinates (before offset)
 
-    [[nodiscard]] bool empty() const noexcept { return path.empty(); }
+    [[nodiscard]] bool empty() const noexcept { return path.empty() && embedded.empty(); }
     friend bool operator==(const TextureRef&, const TextureRef&) = default;
 };
 
-/// A surface material in Blinn-Phong terms, linear RGB. Defaults are the course's <color>
-/// defaults, used for anything a material library does not say.
+/// A surface material in Blinn-Phong terms. Defaults are the course's <color> defaults, used for
+/// anything a material library does not say. Colours are display values like the XML's <color>
+/// (MTL: the values the fixed-function pipeline showed), decoded with the sRGB curve when drawn,
+/// unless `linear` (glTF's factors are linear by the specification).
 struct Material {
     std::string name;                   ///< as in `newmtl`/`usemtl`; "" for the default material
     glm::vec3 ambient{50.0f / 255.0f};  ///< MTL Ka
@@ -54,6 +64,7 @@ struct Material {
     float alpha_cutoff = 0.5f;                ///< for AlphaMode::Mask
     TextureRef diffuse_texture;               ///< MTL map_Kd (multiplies the diffuse colour)
     TextureRef emissive_texture;              ///< MTL map_Ke
+    bool linear = false; ///< the colours are linear RGB (glTF), not display values (MTL)
     /// Whether a material library defined it (false: the default material, or a name `usemtl`
     /// used that no library defines, which is drawn with the defaults).
     bool defined = false;
@@ -107,5 +118,29 @@ struct MaterialLibrary {
 
 /// Checks the ModelData invariants (and validate(mesh)); the error names the first one broken.
 [[nodiscard]] Status validate(const ModelData& model);
+
+/// The triangles of `part` as a mesh of their own: the vertices they use, in order of first use,
+/// renumbered (tangents kept when the model has them). Precondition: `part` lies inside
+/// model.mesh.indices (validate(model) holds).
+[[nodiscard]] MeshData part_mesh(const ModelData& model, const MeshPart& part);
+
+/// The largest glTF file (.gltf JSON or .glb) read_gltf reads: 2 GiB (a GLB's sizes are 32-bit).
+/// External .bin buffers and images count separately, each bounded the same way.
+inline constexpr std::uint64_t max_gltf_file_bytes = std::uint64_t{2} << 30;
+
+/// Reads a glTF 2.0 file (.gltf with external or data-URI buffers and images, or .glb) with
+/// Debian's tinygltf, as one model in the file's own units: every mesh primitive of the default
+/// scene (else of scene 0; else every root node) transformed by its node's world matrix (TRS or
+/// matrix, parents first), triangles only; primitives sharing a material are one part. Materials:
+/// base colour factor and texture -> diffuse, emissive factor -> emissive, metallic-roughness ->
+/// Blinn-Phong by the rule in docs/formats.md ("glTF"), alpha modes kept, linear = true.
+/// External images are TextureRef::path (checked to exist), embedded ones TextureRef::embedded.
+/// Cameras, lights, animations, skins and morph targets are not read (a warning says so).
+/// Errors name the file and the JSON element: `x.gltf: accessors[2]: ...`.
+[[nodiscard]] Result<ModelData> read_gltf(const std::filesystem::path& path);
+
+/// A model file with its materials, by extension: read_obj for .obj, read_gltf for .gltf/.glb,
+/// read_model (one part, the default material) for anything else.
+[[nodiscard]] Result<ModelData> read_model_data(const std::filesystem::path& path);
 
 } // namespace orrery::geometry

@@ -34,6 +34,7 @@ struct Draw {
     std::optional<std::uint32_t> texture; ///< index into Scene::textures
     glm::mat4 world{1.0F};                ///< object → world
     Material material;
+    bool color_given = false;   ///< ModelInstance::color_given: `material` overrides the file's
     std::uint32_t node = 0;     ///< index into Scene::nodes of the group that holds the model
     std::uint32_t instance = 0; ///< index into Scene::instances (its line, for messages)
 };

@@ -88,6 +88,9 @@ struct ModelInstance {
     std::uint32_t model = 0;              ///< index into Scene::models
     std::optional<std::uint32_t> texture; ///< index into Scene::textures
     Material material;
+    /// Whether the <model> has a <color> (else `material` is the defaults): a model file's own
+    /// materials (OBJ/MTL, glTF) are drawn unless the XML gives one (docs/scene-format.md).
+    bool color_given = false;
     int line = 0;
     friend bool operator==(const ModelInstance&, const ModelInstance&) = default;
 };

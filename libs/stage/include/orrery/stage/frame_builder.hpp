@@ -2,6 +2,7 @@
 // From an evaluated scene (scene::Frame) to what the renderer draws (render::FrameInput), and the
 // one colour rule every colour of a scene file goes through on the way.
 
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -9,6 +10,7 @@
 #include <orrery/render/renderer.hpp>
 #include <orrery/scene/frame.hpp>
 #include <orrery/scene/scene.hpp>
+#include <orrery/stage/loaded_scene.hpp>
 
 namespace orrery::stage {
 
@@ -33,6 +35,19 @@ struct FrameSwitches {
 /// the course's reference pictures do.
 void build_frame_input(const scene::Frame& frame, const std::vector<int>& texture_layers,
                        const FrameSwitches& switches, render::FrameInput& out);
+
+/// As above for a scene whose models have parts (LoadedScene::models, one per Scene::models
+/// entry): each Frame::draws entry becomes one DrawItem per part of its model (mesh =
+/// ModelPart::mesh). A part's material is the file's (display colours through
+/// scene_color_to_linear(), a glTF's linear ones as they are) unless the <model> has a <color>
+/// or the file defines none; its texture is the file's unless the <model> has a <texture>.
+void build_frame_input(const scene::Frame& frame, std::span<const LoadedModel> models,
+                       const std::vector<int>& texture_layers, const FrameSwitches& switches,
+                       render::FrameInput& out);
+
+/// The renderer's material for `material` (a model file's): its colours in linear RGB (display
+/// values decoded by scene_color_to_linear(), linear ones kept), shininess as written, no texture.
+[[nodiscard]] render::Material file_material(const geometry::Material& material) noexcept;
 
 /// The views a scene starts with: wireframe for an unlit scene (the course's phase 1-3 pictures
 /// are white wireframes), filled otherwise.

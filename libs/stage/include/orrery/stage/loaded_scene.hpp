@@ -4,20 +4,40 @@
 // meshes and images. Loading checks everything the renderer would refuse later (its per-kind light
 // limit, its texture limits), so a scene that loads is a scene that renders.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <vector>
 
 #include <orrery/geometry/mesh.hpp>
+#include <orrery/geometry/model.hpp>
 #include <orrery/geometry/result.hpp>
 #include <orrery/render/image.hpp>
 #include <orrery/scene/scene.hpp>
 
 namespace orrery::stage {
 
+/// One draw of a model: the triangles of one material (geometry::MeshPart) as a mesh of their own.
+struct ModelPart {
+    std::uint32_t mesh = 0;      ///< index into LoadedScene::meshes
+    geometry::Material material; ///< the file's; `defined == false`: the <model>'s <color> is used
+    /// The file's diffuse texture (MTL map_Kd, glTF baseColorTexture) as an index into
+    /// Scene::textures; a <texture> on the <model> replaces it.
+    std::optional<std::uint32_t> texture;
+};
+
+/// How one Scene::models entry is drawn: one part per material, in the file's order.
+struct LoadedModel {
+    std::vector<ModelPart> parts;
+};
+
 struct LoadedScene {
+    /// The scene as parsed, with the textures the model files name appended to Scene::textures
+    /// (after the XML's own; a file both name is one entry). Such an entry's line is the line of
+    /// the model's first use; an embedded glTF image has the model's path and `file` is its label.
     scene::Scene scene;
-    std::vector<geometry::MeshData> meshes; ///< one per Scene::models entry, same order
+    std::vector<geometry::MeshData> meshes; ///< one per model part, model by model
+    std::vector<LoadedModel> models;        ///< one per Scene::models entry, same order
     std::vector<render::Image> textures;    ///< one per Scene::textures entry, same order
 };
 
@@ -27,6 +47,10 @@ struct LoadReport {
     /// Each names the scene file and the line of the element at fault (a model's or texture's
     /// own reader message follows), sorted by line.
     std::vector<Error> errors;
+    /// What a model file carries that is not drawn (an undefined material, an unknown MTL
+    /// statement, a glTF camera): each names the scene file and the model's line, then the
+    /// reader's `file:line: message`. Never fatal.
+    std::vector<Error> warnings;
     [[nodiscard]] bool ok() const noexcept { return errors.empty(); }
 };
 

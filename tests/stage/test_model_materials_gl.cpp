@@ -1,0 +1,111 @@
+// An OBJ's MTL materials drawn under OSMesa: each part with its own emissive colour and its own
+// map_Kd texture, and the XML's <color> / <texture> replacing them. The pixel values follow from
+// the lighting formula: under an empty <lights/> (global ambient 1, no light) a fragment is
+// ambient * Ka + Ke, times the texture; with Ka = 0 that is Ke * texture exactly (0 and 1 survive
+// the sRGB decode and encode unchanged). The XML's default ambient 50/255 comes back as 50 after
+// decode, light and encode; +-1 allows for the 8-bit rounding of the two conversions.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+
+#include <orrery/render/headless_context.hpp>
+#include <orrery/stage/loaded_scene.hpp>
+#include <orrery/stage/offscreen.hpp>
+
+#include <orrery/testing/gltf_fixtures.hpp>
+
+#include "model_files.hpp"
+
+using namespace orrery;
+using namespace orrery::stage;
+using namespace orrery::stage::testing;
+using Pixel = render::Image::Pixel;
+
+namespace {
+
+// Column of x = -2.25 (the left quad's middle) and x = 2.25 (the right's) on a 64 px picture
+// that spans x = -5..5: 32 -+ 2.25 / 5 * 32.
+constexpr int left_x = 18;
+constexpr int right_x = 46;
+constexpr int row = 32;
+
+bool near(Pixel a, Pixel b) {
+    const auto close = [](int u, int v) { return std::abs(u - v) <= 1; };
+    return close(a.r, b.r) && close(a.g, b.g) && close(a.b, b.b);
+}
+
+render::Image draw_model(const std::string& name, const std::string& model_xml) {
+    const auto dir = scratch_dir(name);
+    write_two_part_obj(dir);
+    write_text(dir / "scene.xml", scene_text(model_xml, "<lights/>"));
+    auto loaded = load_scene(dir / "scene.xml");
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
+    auto image = render_offscreen(*loaded, {.post = std::nullopt}, 64, 64);
+    REQUIRE_MESSAGE(image.ok(), image.error().describe());
+    return std::move(image).value();
+}
+
+} // namespace
+
+TEST_CASE("an OBJ's parts are drawn with their MTL materials and map_Kd; the XML overrides") {
+    auto context = render::HeadlessContext::create(64, 64);
+    REQUIRE_MESSAGE(context.ok(), context.error().describe());
+
+    const render::Image own = draw_model("obj_gl_own", "      <model file=\"two.obj\"/>\n");
+    CHECK(own.at(left_x, row) == Pixel{255, 0, 0, 255});  // Ke 1 0 0
+    CHECK(own.at(right_x, row) == Pixel{0, 255, 0, 255}); // Ke 1 1 1 times green.png
+    CHECK(own.at(32, row) == Pixel{0, 0, 0, 255});        // the gap between the parts
+    CHECK(own.at(left_x, 2) == Pixel{0, 0, 0, 255});      // beyond z = -3
+
+    // <color>: every part gets the XML's material (ambient 50/255 under ambient light 1, plus
+    // emissive blue); the textured part keeps green.png, which keeps only green.
+    const render::Image colored =
+        draw_model("obj_gl_color", "      <model file=\"two.obj\"><color><emissive R=\"0\" "
+                                   "G=\"0\" B=\"255\"/></color></model>\n");
+    CHECK(near(colored.at(left_x, row), Pixel{50, 50, 255, 255}));
+    CHECK(near(colored.at(right_x, row), Pixel{0, 50, 0, 255}));
+
+    // <texture>: the file's materials with the XML's white texture on every part.
+    const render::Image textured =
+        draw_model("obj_gl_texture", "      <model file=\"two.obj\"><texture "
+                                     "file=\"white.png\"/></model>\n");
+    CHECK(textured.at(left_x, row) == Pixel{255, 0, 0, 255});
+    CHECK(textured.at(right_x, row) == Pixel{255, 255, 255, 255});
+}
+
+TEST_CASE("a .glb's embedded base colour texture is decoded and drawn like a scene texture") {
+    auto context = render::HeadlessContext::create(64, 64);
+    REQUIRE_MESSAGE(context.ok(), context.error().describe());
+    const auto dir = scratch_dir("glb_gl_texture");
+    REQUIRE(write_png(flat_image({0, 255, 0, 255}), dir / "green.png").ok());
+    const std::string png = orrery::testing::read_text(dir / "green.png");
+    // The square of gltf_fixtures.hpp (x, z in [-1, 1]) scaled by its node to x in [-3, 3],
+    // black base colour (so no ambient: b / 4 = 0) and white emission, times the texture: the
+    // green of the PNG, exactly (a linear 1 stays 255). The blue part's base colour is linear
+    // 0.5 with metallic 1: diffuse 0, ambient 0.125, so under ambient light 1 it shows
+    // linear 0.125 = sRGB 99 (+-1), the XML's colour rule not applied to glTF's linear factors.
+    orrery::testing::GltfSquare g;
+    g.nodes = R"([{"mesh":0,"scale":[3,1,3]}])";
+    g.materials = R"([{"name":"Lit","emissiveFactor":[1,1,1],"pbrMetallicRoughness":{)"
+                  R"("baseColorFactor":[0,0,0,1],"baseColorTexture":{"index":0}}}])";
+    g.extra = R"(,"textures":[{"source":0}],"images":[{"mimeType":"image/png","bufferView":4}])";
+    write_text(dir / "tile.glb", orrery::testing::glb_square(g, png));
+    orrery::testing::GltfSquare blue;
+    blue.nodes = R"([{"mesh":0,"translation":[0,0,-4]}])";
+    blue.materials = R"([{"name":"Blue","pbrMetallicRoughness":{"baseColorFactor":)"
+                     R"([0,0,0.5,1],"metallicFactor":1,"roughnessFactor":1}}])";
+    write_text(dir / "blue.gltf", orrery::testing::gltf_square(blue));
+    write_text(dir / "scene.xml", scene_text("      <model file=\"tile.glb\"/>\n"
+                                             "      <model file=\"blue.gltf\"/>\n",
+                                             "<lights/>"));
+    auto loaded = load_scene(dir / "scene.xml");
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
+    REQUIRE(loaded->scene.textures.size() == 1);
+    CHECK(loaded->scene.textures[0].file == "tile.glb: images[0]");
+    auto image = render_offscreen(*loaded, {.post = std::nullopt}, 64, 64);
+    REQUIRE_MESSAGE(image.ok(), image.error().describe());
+    CHECK(image->at(32, 32) == Pixel{0, 255, 0, 255});
+    CHECK(image->at(8, 32) == Pixel{0, 0, 0, 255}); // x = -3.75: beyond the scaled tile
+    // z = -4 is 4 / 5 * 32 = 25.6 rows above the centre.
+    CHECK(near(image->at(32, 6), Pixel{0, 0, 99, 255}));
+}
