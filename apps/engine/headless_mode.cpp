@@ -1,5 +1,6 @@
 // engine SCENE --headless -o OUT.png [--size WxH] [--time T] [--frames N --fps F] [debug views]:
-// renders the scene off-screen (OSMesa) to PNG files through stage::OffscreenRenderer, the same
+// renders the scene off-screen (OSMesa) to PNG files, or with -o OUT.mp4 to an H.264 video
+// through the ffmpeg program (stage::Mp4Sink), through stage::OffscreenRenderer, the same
 // Stage the window draws with, so both show the same picture of the same instant. Everything that
 // can fail on bad input (the scene, its models and textures, the arguments, the output folders)
 // is checked before the first frame is rendered; each PNG is written to a temporary file and
@@ -8,6 +9,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -16,6 +18,7 @@
 #include <orrery/stage/loaded_scene.hpp>
 #include <orrery/stage/offscreen.hpp>
 #include <orrery/stage/sequence.hpp>
+#include <orrery/stage/video.hpp>
 
 namespace orrery::engine {
 
@@ -58,7 +61,8 @@ void add_headless_options(CLI::App& app, Options& options) {
                  "Render off-screen (OSMesa) to PNG: one frame at --time, or --frames N");
     app.add_option("-o,--output", options.output,
                    "Headless: output PNG; with --frames N > 1 a pattern with one %d or %0Nd, "
-                   "e.g. 'out_%04d.png' (frame index from 0)");
+                   "e.g. 'out_%04d.png' (frame index from 0); or a video OUT.mp4 of the N "
+                   "frames at --fps (H.264, yuv420p, even sizes only; needs the ffmpeg program)");
     app.add_option("--size", options.size,
                    "Headless: image size WIDTHxHEIGHT (default: the scene's <window>, 512x512 "
                    "without one)");
@@ -92,8 +96,19 @@ int run_headless(const Options& options) {
         return fail("--explode must be a finite number");
     }
     const long long frames = options.frames > 0 ? options.frames : 1;
+    const bool video = stage::is_video_path(options.output);
+    // A video needs ffmpeg: found before the scene is read, let alone rendered.
+    Result<std::filesystem::path> ffmpeg = std::filesystem::path();
+    if (video) {
+        ffmpeg = stage::find_ffmpeg();
+        if (!ffmpeg) {
+            print_error(ffmpeg.error());
+            return exit_bad_input;
+        }
+    }
+    // A video is one file: its name is literal, frames or not.
     const Result<stage::FramePattern> pattern =
-        stage::FramePattern::parse(options.output.string(), frames > 1);
+        stage::FramePattern::parse(options.output.string(), frames > 1 && !video);
     if (!pattern) {
         print_error(pattern.error());
         return exit_bad_input;
@@ -116,7 +131,7 @@ int run_headless(const Options& options) {
         height = size->second;
     }
     // Every output folder must exist: found now, not after rendering.
-    if (Status folders = pattern->check_folders(0, frames); !folders) {
+    if (Status folders = pattern->check_folders(0, video ? 1 : frames); !folders) {
         print_error(folders.error());
         return exit_bad_input;
     }
@@ -139,7 +154,18 @@ int run_headless(const Options& options) {
     view.normals = options.normals;
     view.explode = static_cast<float>(options.explode);
 
-    stage::PngSequence sink(*pattern);
+    std::unique_ptr<stage::FrameSink> sink;
+    if (video) {
+        auto mp4 = stage::Mp4Sink::open(*ffmpeg, options.output,
+                                        {.width = width, .height = height, .fps = options.fps});
+        if (!mp4) {
+            print_error(mp4.error());
+            return exit_bad_input;
+        }
+        sink = std::make_unique<stage::Mp4Sink>(std::move(*mp4));
+    } else {
+        sink = std::make_unique<stage::PngSequence>(*pattern);
+    }
     const stage::Sequence sequence{
         .frame = {.view = view,
                   .post = options.no_postfx ? std::nullopt : std::optional(options.postfx)},
@@ -148,7 +174,7 @@ int run_headless(const Options& options) {
         .first = 0,
         .count = frames,
         .progress = frames > 1 ? progress : std::function<void(long long, long long)>{}};
-    if (Status done = stage::render_sequence(*renderer, sequence, sink); !done) {
+    if (Status done = stage::render_sequence(*renderer, sequence, *sink); !done) {
         if (frames > 1) {
             std::cerr << '\n';
         }

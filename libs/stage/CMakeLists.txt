@@ -16,7 +16,8 @@ orrery_add_library(stage SOURCES
     src/offscreen.cpp
     src/presenter.cpp
     src/sequence.cpp
-    src/stage.cpp)
+    src/stage.cpp
+    src/video.cpp)
 target_link_libraries(orrery_stage
     PUBLIC orrery::scene orrery::render orrery::postfx glm::glm
     PRIVATE PkgConfig::STB fmt::fmt)
