@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <orrery/geometry/bezier.hpp>
+#include <orrery/geometry/model.hpp>
 #include <orrery/geometry/model_file.hpp>
 #include <orrery/geometry/primitives.hpp>
 
@@ -261,12 +262,59 @@ void BM_plain_file_write(benchmark::State& state) { // baseline: fwrite of the s
     std::filesystem::remove(path);
 }
 
+// ---- glTF import: the same 1e6-vertex sphere as a .glb (positions, normals, uvs, u32 indices:
+// about 56 MB), read by read_gltf against a plain read of the same bytes. ----
+
+const std::filesystem::path& written_glb() {
+    struct File {
+        std::filesystem::path path = file_path("read.glb");
+        File() { (void)geo::write_model(file_mesh(), path); }
+        ~File() {
+            std::error_code ec;
+            std::filesystem::remove(path, ec);
+        }
+    };
+    static const File file;
+    return file.path;
+}
+
+void BM_read_gltf_glb(benchmark::State& state) { // whole file read + tinygltf + checks + mesh
+    const auto& path = written_glb();
+    for (auto _ : state) {
+        auto model = geo::read_gltf(path);
+        if (!model) {
+            state.SkipWithError(model.error().describe().c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(model->mesh.positions.data());
+    }
+    set_file_counters(state, static_cast<std::size_t>(std::filesystem::file_size(path)));
+}
+
+void BM_plain_file_read_glb(benchmark::State& state) { // baseline: fread of the same .glb
+    const auto& path = written_glb();
+    const auto size = static_cast<std::size_t>(std::filesystem::file_size(path));
+    std::string buffer(size, '\0'); // reused
+    for (auto _ : state) {
+        std::FILE* f = std::fopen(path.string().c_str(), "rb");
+        const std::size_t n = f != nullptr ? std::fread(buffer.data(), 1, size, f) : 0;
+        if (f != nullptr) {
+            std::fclose(f);
+        }
+        benchmark::DoNotOptimize(n);
+        benchmark::DoNotOptimize(buffer.data());
+    }
+    set_file_counters(state, size);
+}
+
 BENCHMARK(BM_format_3d)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_parse_3d)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_write_model_3d)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_plain_file_write)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_read_model_3d)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_plain_file_read)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_read_gltf_glb)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_plain_file_read_glb)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
