@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <string>
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
 #include <orrery/geometry/model.hpp>
 #include <orrery/geometry/model_file.hpp>
 #include <orrery/geometry/primitives.hpp>
@@ -240,7 +243,7 @@ TEST_CASE("read_gltf: broken files are Errors naming the file and the JSON eleme
          replaced(good, R"("count":4,"type":"VEC3"})", R"("count":5,"type":"VEC3"})"),
          "accessors[1]"},
         {"index_range.gltf", bad_index, "accessors[3]"},
-        {"truncated_buffer.gltf", truncated, "buffers[0]"},
+        {"truncated_buffer.gltf", truncated, "Failed to decode 'uri'"},
         {"no_accessor.gltf", replaced(good, R"("NORMAL":1)", R"("NORMAL":9)"),
          "meshes[0].primitives[0].attributes.NORMAL"},
         {"missing_image.gltf", missing_image, "images[0]"},

@@ -3,19 +3,21 @@
 # the presenter and the demo's golden image under OSMesa (label gl).
 orrery_add_test(stage_tests
     SOURCES test_camera.cpp test_frame_builder.cpp test_image_file.cpp test_loaded_scene.cpp
-            test_sequence.cpp
+            test_model_materials.cpp test_sequence.cpp
     LIBS orrery::stage
     LABELS cpu)
 if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(stage_gl_tests
-        SOURCES test_stage_gl.cpp test_demo_golden.cpp
+        SOURCES test_stage_gl.cpp test_demo_golden.cpp test_model_materials_gl.cpp
+                test_models_golden.cpp
         LIBS orrery::stage
         LABELS gl)
     # The demo and the window scene are built by the programs; without them (a partial build) the
     # cases that need them skip, saying so.
     target_compile_definitions(stage_gl_tests PRIVATE
-        ORRERY_WINDOW_SCENE="${ORRERY_WINDOW_SCENE}" ORRERY_DEMO_DIR="${ORRERY_DEMO_DIR}")
-    foreach(_needed IN ITEMS orrery_window_scene demo-scene)
+        ORRERY_WINDOW_SCENE="${ORRERY_WINDOW_SCENE}" ORRERY_DEMO_DIR="${ORRERY_DEMO_DIR}"
+        ORRERY_MODELS_SCENE="${ORRERY_MODELS_SCENE}")
+    foreach(_needed IN ITEMS orrery_window_scene orrery_models_scene demo-scene)
         if(TARGET ${_needed})
             add_dependencies(stage_gl_tests ${_needed})
         endif()

@@ -9,6 +9,8 @@
 // colour times its texture.
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include <orrery/render/image.hpp>
 #include <orrery/stage/image_file.hpp>
@@ -16,6 +18,14 @@
 #include "scene_files.hpp"
 
 namespace orrery::stage::testing {
+
+/// scene_text(models) with an empty `<lights/>`: lit (global ambient 1) without any light. The
+/// first model is on line 12.
+inline std::string lit_scene_text(std::string_view models) {
+    std::string s = scene_text(models);
+    s.insert(s.find("  <group>"), "  <lights/>\n");
+    return s;
+}
 
 /// A 2 x 2 image of one colour.
 inline render::Image flat_image(render::Image::Pixel p) {

@@ -18,10 +18,10 @@ using namespace orrery::stage::testing;
 TEST_CASE("an OBJ with an MTL loads as one part per material, its map_Kd a scene texture") {
     const auto dir = scratch_dir("obj_materials");
     write_two_part_obj(dir);
-    write_text(dir / "scene.xml",
-               scene_text("      <model file=\"two.obj\"/>\n"
-                          "      <model file=\"two.obj\"><texture file=\"white.png\"/></model>\n",
-                          "<lights/>"));
+    write_text(
+        dir / "scene.xml",
+        lit_scene_text("      <model file=\"two.obj\"/>\n"
+                       "      <model file=\"two.obj\"><texture file=\"white.png\"/></model>\n"));
     auto loaded = load_scene(dir / "scene.xml");
     REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
     REQUIRE(loaded->models.size() == 1);
@@ -40,23 +40,23 @@ TEST_CASE("an OBJ with an MTL loads as one part per material, its map_Kd a scene
     CHECK(glow.material.shininess == 250.0f);
     CHECK_FALSE(glow.texture);
     // The XML's white.png is texture 0; the MTL's green.png joins the table after it, at the line
-    // of the model's first use (line 10 of scene_text()).
+    // of the model's first use (line 12 of lit_scene_text()).
     REQUIRE(loaded->scene.textures.size() == 2);
     REQUIRE(painted.texture == 1U);
     CHECK(loaded->scene.textures[1].file == "mat/tex/green.png");
-    CHECK(loaded->scene.textures[1].line == 10);
+    CHECK(loaded->scene.textures[1].line == 12);
     CHECK(loaded->textures[1].at(0, 0) == render::Image::Pixel{0, 255, 0, 255});
 }
 
 TEST_CASE("the frame builder draws each part with the file's material unless the XML gives one") {
     const auto dir = scratch_dir("obj_override");
     write_two_part_obj(dir);
-    write_text(dir / "scene.xml",
-               scene_text("      <model file=\"two.obj\"/>\n"
-                          "      <model file=\"two.obj\"><color><emissive R=\"0\" G=\"0\" "
-                          "B=\"255\"/></color></model>\n"
-                          "      <model file=\"two.obj\"><texture file=\"white.png\"/></model>\n",
-                          "<lights/>"));
+    write_text(
+        dir / "scene.xml",
+        lit_scene_text("      <model file=\"two.obj\"/>\n"
+                       "      <model file=\"two.obj\"><color><emissive R=\"0\" G=\"0\" "
+                       "B=\"255\"/></color></model>\n"
+                       "      <model file=\"two.obj\"><texture file=\"white.png\"/></model>\n"));
     auto loaded = load_scene(dir / "scene.xml");
     REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
     const std::vector<int> layers{10, 11}; // white.png, green.png
@@ -70,7 +70,7 @@ TEST_CASE("the frame builder draws each part with the file's material unless the
     CHECK(input.draws[1].material.texture_layer == 11);
     // <color>: both parts get the XML's material (emissive blue, the default ambient), the file's
     // texture stays.
-    for (int k : {2, 3}) {
+    for (std::size_t k : {2U, 3U}) {
         CHECK(input.draws[k].material.emissive == glm::vec3(0, 0, 1));
         CHECK(input.draws[k].material.ambient.r ==
               doctest::Approx(scene_color_to_linear(glm::vec3(50.0f / 255.0f)).r));
@@ -91,18 +91,17 @@ TEST_CASE("a model's broken material files are errors at the <model>'s line") {
     write_two_part_obj(dir);
     std::filesystem::remove(dir / "mat/tex/green.png");
     write_text(dir / "nomtl.obj", "mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 0 -1\nf 1 2 3\n");
-    write_text(dir / "scene.xml", scene_text("      <model file=\"two.obj\"/>\n"
-                                             "      <model file=\"nomtl.obj\"/>\n",
-                                             "<lights/>"));
+    write_text(dir / "scene.xml", lit_scene_text("      <model file=\"two.obj\"/>\n"
+                                                 "      <model file=\"nomtl.obj\"/>\n"));
     const LoadReport report = load_scene_report(dir / "scene.xml");
     REQUIRE(report.errors.size() == 2);
     const std::string scene_file = (dir / "scene.xml").string();
     // The missing map_Kd image, named with the model that wants it.
     CHECK(report.errors[0].file == scene_file);
-    CHECK(report.errors[0].line == 10);
+    CHECK(report.errors[0].line == 12);
     CHECK(report.errors[0].message.find("texture 'mat/tex/green.png' of model 'two.obj'") == 0);
     // The missing .mtl: the OBJ reader's error at its mtllib line.
-    CHECK(report.errors[1].line == 11);
+    CHECK(report.errors[1].line == 13);
     CHECK(report.errors[1].message.find("cannot load model 'nomtl.obj'") == 0);
     CHECK(report.errors[1].message.find("nomtl.obj:1") != std::string::npos);
     CHECK(report.errors[1].message.find("missing.mtl") != std::string::npos);
@@ -111,11 +110,11 @@ TEST_CASE("a model's broken material files are errors at the <model>'s line") {
 TEST_CASE("what a model file has that is not drawn is a warning at the <model>'s line") {
     const auto dir = scratch_dir("obj_warnings");
     write_text(dir / "m.obj", "v 0 0 0\nv 1 0 0\nv 0 0 -1\nusemtl nowhere\nf 1 2 3\n");
-    write_text(dir / "scene.xml", scene_text("      <model file=\"m.obj\"/>\n", "<lights/>"));
+    write_text(dir / "scene.xml", lit_scene_text("      <model file=\"m.obj\"/>\n"));
     const LoadReport report = load_scene_report(dir / "scene.xml");
     REQUIRE(report.ok());
     REQUIRE(report.warnings.size() == 1);
-    CHECK(report.warnings[0].line == 10);
+    CHECK(report.warnings[0].line == 12);
     CHECK(report.warnings[0].message.find("model 'm.obj': ") == 0);
     CHECK(report.warnings[0].message.find("nowhere") != std::string::npos);
 }

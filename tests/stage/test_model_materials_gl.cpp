@@ -37,7 +37,7 @@ bool near(Pixel a, Pixel b) {
 render::Image draw_model(const std::string& name, const std::string& model_xml) {
     const auto dir = scratch_dir(name);
     write_two_part_obj(dir);
-    write_text(dir / "scene.xml", scene_text(model_xml, "<lights/>"));
+    write_text(dir / "scene.xml", lit_scene_text(model_xml));
     auto loaded = load_scene(dir / "scene.xml");
     REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
     auto image = render_offscreen(*loaded, {.post = std::nullopt}, 64, 64);
@@ -95,9 +95,8 @@ TEST_CASE("a .glb's embedded base colour texture is decoded and drawn like a sce
     blue.materials = R"([{"name":"Blue","pbrMetallicRoughness":{"baseColorFactor":)"
                      R"([0,0,0.5,1],"metallicFactor":1,"roughnessFactor":1}}])";
     write_text(dir / "blue.gltf", orrery::testing::gltf_square(blue));
-    write_text(dir / "scene.xml", scene_text("      <model file=\"tile.glb\"/>\n"
-                                             "      <model file=\"blue.gltf\"/>\n",
-                                             "<lights/>"));
+    write_text(dir / "scene.xml", lit_scene_text("      <model file=\"tile.glb\"/>\n"
+                                                 "      <model file=\"blue.gltf\"/>\n"));
     auto loaded = load_scene(dir / "scene.xml");
     REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
     REQUIRE(loaded->scene.textures.size() == 1);

@@ -742,13 +742,26 @@ Result<ModelData> read_gltf(const fs::path& path) {
             err.pop_back();
         }
         std::replace(err.begin(), err.end(), '\n', ';');
+        // tinygltf quotes a data URI it cannot decode whole: keep its first characters.
+        for (std::size_t at = err.find(";base64,"); at != std::string::npos;
+             at = err.find(";base64,", at + 1)) {
+            const std::size_t start = at + 8;
+            std::size_t end = start;
+            while (end < err.size() && (std::isalnum(static_cast<unsigned char>(err[end])) != 0 ||
+                                        err[end] == '+' || err[end] == '/' || err[end] == '=')) {
+                ++end;
+            }
+            if (end - start > 16) {
+                err.replace(start + 12, end - start - 12, "...");
+            }
+        }
         return Error{file, 0, "not a valid glTF file: " + printable(err, 400)};
     }
     for (const std::string& required : model.extensionsRequired) {
         if (required != "KHR_mesh_quantization" && required != "KHR_texture_transform" &&
             required != "KHR_materials_emissive_strength") {
             return Error{file, 0,
-                         "extensionsRequired: " + geometry::quoted(required) +
+                         "extensionsRequired: " + geometry::quoted(required, 80) +
                              " is not supported (Orrery reads KHR_mesh_quantization and "
                              "KHR_texture_transform)"};
         }
