@@ -108,3 +108,44 @@ TEST_CASE("a .glb's embedded base colour texture is decoded and drawn like a sce
     // z = -4 is 4 / 5 * 32 = 25.6 rows above the centre.
     CHECK(near(image->at(32, 6), Pixel{0, 0, 99, 255}));
 }
+
+TEST_CASE("glTF alpha modes: a blended part over an opaque one, a masked part dropped or drawn") {
+    auto context = render::HeadlessContext::create(64, 64);
+    REQUIRE_MESSAGE(context.ok(), context.error().describe());
+    const auto dir = scratch_dir("gltf_gl_alpha");
+    // Emissive squares (black base colour: no ambient), so each shows its emissive colour:
+    //  - red.gltf, opaque, at y = 0, x, z in [-3, 3];
+    //  - blue.gltf, BLEND with alpha 0.25, at y = 1 (in front of the red one, drawn after it in
+    //    any case): linear 0.25 blue + 0.75 red = sRGB (225, 0, 137) where they overlap;
+    //  - two MASK squares (cutoff 0.5) at z = -4: alpha 0.4 is dropped (black), 0.6 drawn (green).
+    const auto square = [&](const std::string& name, const std::string& node,
+                            const std::string& material) {
+        orrery::testing::GltfSquare g;
+        g.nodes = "[{\"mesh\":0," + node + "}]";
+        g.materials = "[" + material + "]";
+        write_text(dir / name, orrery::testing::gltf_square(g));
+    };
+    const std::string black = R"("pbrMetallicRoughness":{"baseColorFactor":[0,0,0,)";
+    square("red.gltf", R"("scale":[3,1,3])", R"({"emissiveFactor":[1,0,0],)" + black + "1]}}");
+    square("blue.gltf", R"("translation":[1.5,1,0],"scale":[1,1,1])",
+           R"({"emissiveFactor":[0,0,1],"alphaMode":"BLEND",)" + black + "0.25]}}");
+    square("dropped.gltf", R"("translation":[-2,0,-4],"scale":[0.8,1,0.8])",
+           R"({"emissiveFactor":[0,1,0],"alphaMode":"MASK",)" + black + "0.4]}}");
+    square("kept.gltf", R"("translation":[2,0,-4],"scale":[0.8,1,0.8])",
+           R"({"emissiveFactor":[0,1,0],"alphaMode":"MASK",)" + black + "0.6]}}");
+    // The blended square first in the file: the renderer still draws it after the opaque one.
+    write_text(dir / "scene.xml", lit_scene_text("      <model file=\"blue.gltf\"/>\n"
+                                                 "      <model file=\"red.gltf\"/>\n"
+                                                 "      <model file=\"dropped.gltf\"/>\n"
+                                                 "      <model file=\"kept.gltf\"/>\n"));
+    auto loaded = load_scene(dir / "scene.xml");
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
+    auto image = render_offscreen(*loaded, {.post = std::nullopt}, 64, 64);
+    REQUIRE_MESSAGE(image.ok(), image.error().describe());
+    // Columns: x = -2 -> 32 - 2 / 5 * 32 = 19.2; x = 1.5 seen from y = 5 at height 1: the square
+    // is 4 units from the camera, x / 4 * 32 = 12 px right of centre, so x = 1.5 -> 44.
+    CHECK(image->at(20, 32) == Pixel{255, 0, 0, 255}); // red alone
+    CHECK(near(image->at(44, 32), Pixel{225, 0, 137, 255}));
+    CHECK(image->at(19, 6) == Pixel{0, 0, 0, 255});   // alpha 0.4 < 0.5: not drawn
+    CHECK(image->at(45, 6) == Pixel{0, 255, 0, 255}); // alpha 0.6: drawn, opaque
+}

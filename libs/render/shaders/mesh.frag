@@ -22,8 +22,8 @@ void main() { o_Color = vec4(u_UnlitColor, 1.0); }
 #define MAX_LIGHTS 16
 #endif
 
-// Per object, 4 texels: (diffuse, shininess), (ambient, texture layer or -1), (specular, 0),
-// (emissive, 0).
+// Per object, 4 texels: (diffuse, shininess), (ambient, texture layer or -1), (specular,
+// opacity), (emissive, alpha rule: -1 opaque, -2 blend, >= 0 the mask's cutoff).
 layout(binding = 1) uniform samplerBuffer u_Materials;
 layout(binding = 2) uniform sampler2DArray u_Textures;
 
@@ -87,8 +87,9 @@ void main() {
     int base = g_Object * 4;
     vec4 t0 = texelFetch(u_Materials, base);
     vec4 t1 = texelFetch(u_Materials, base + 1);
-    Material m = Material(t0.rgb, t1.rgb, texelFetch(u_Materials, base + 2).rgb,
-                          texelFetch(u_Materials, base + 3).rgb, t0.w, t1.w);
+    vec4 t2 = texelFetch(u_Materials, base + 2);
+    vec4 t3 = texelFetch(u_Materials, base + 3);
+    Material m = Material(t0.rgb, t1.rgb, t2.rgb, t3.rgb, t0.w, t1.w);
 
     vec3 n = normalize(g_Normal);
     vec3 v = normalize(-g_Position);
@@ -127,10 +128,17 @@ void main() {
     }
 
     color += m.emissive;
+    float alpha = t2.w;
     if (m.layer >= 0.0) {
-        color *= texture(u_Textures, vec3(g_TexCoord, m.layer)).rgb;
+        vec4 texel = texture(u_Textures, vec3(g_TexCoord, m.layer));
+        color *= texel.rgb;
+        alpha *= texel.a;
     }
-    o_Color = vec4(color, 1.0);
+    // The alpha rule (renderer.cpp): a mask drops what is below its cutoff, a blend keeps alpha.
+    if (t3.w >= 0.0 && alpha < t3.w) {
+        discard;
+    }
+    o_Color = vec4(color, t3.w == -2.0 ? alpha : 1.0);
 }
 
 #endif

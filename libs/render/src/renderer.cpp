@@ -63,6 +63,10 @@ struct LineVertex {
     glm::vec3 color;
 };
 
+bool blended(const DrawItem& draw) {
+    return draw.material.alpha_mode == AlphaMode::Blend;
+}
+
 glm::vec4 rgb(glm::vec3 c, float w = 0.0f) {
     return {c, w};
 }
@@ -259,12 +263,15 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
 void Renderer::Impl::pack_objects(const FrameInput& frame) {
     const glm::mat4& view_matrix = frame.camera.view;
     // Objects sorted by mesh (stable: equal meshes keep submission order), so each mesh is one
-    // contiguous run of per-object texels: one instanced draw per run.
+    // contiguous run of per-object texels: one instanced draw per run. Blended objects go after
+    // all the others (for_each_run splits runs there too).
     const std::size_t count = frame.draws.size();
     order.resize(count);
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return frame.draws[a].mesh < frame.draws[b].mesh;
+        const bool blend_a = blended(frame.draws[a]);
+        const bool blend_b = blended(frame.draws[b]);
+        return blend_a != blend_b ? blend_b : frame.draws[a].mesh < frame.draws[b].mesh;
     });
     transform_data.resize(count * transform_texels);
     material_data.resize(count * material_texels);
@@ -282,8 +289,12 @@ void Renderer::Impl::pack_objects(const FrameInput& frame) {
         glm::vec4* mt = &material_data[slot * material_texels];
         mt[0] = rgb(m.diffuse, m.shininess);
         mt[1] = rgb(m.ambient, static_cast<float>(m.texture_layer));
-        mt[2] = rgb(m.specular);
-        mt[3] = rgb(m.emissive);
+        // The alpha rule for mesh.frag: -1 opaque, -2 blend, else the mask's cutoff.
+        const float alpha_rule = m.alpha_mode == AlphaMode::Opaque  ? -1.0f
+                                 : m.alpha_mode == AlphaMode::Blend ? -2.0f
+                                                                    : m.alpha_cutoff;
+        mt[2] = rgb(m.specular, m.opacity);
+        mt[3] = rgb(m.emissive, alpha_rule);
     }
     if (count > 0) {
         transforms.update(transform_data);
@@ -350,8 +361,10 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
     std::size_t begin = 0;
     while (begin < count) {
         const MeshId mesh = frame.draws[order[begin]].mesh;
+        const bool blend = blended(frame.draws[order[begin]]);
         std::size_t end = begin + 1;
-        while (end < count && frame.draws[order[end]].mesh == mesh) {
+        while (end < count && frame.draws[order[end]].mesh == mesh &&
+               blended(frame.draws[order[end]]) == blend) {
             ++end;
         }
         draw_run(meshes[mesh], begin, end);
@@ -378,7 +391,16 @@ void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& vie
     texture_array.bind(unit_textures);
     lights.bind_uniform(binding_lights);
     const int base_location = program.uniform_location("u_ObjectBase");
+    bool blending = false;
     for_each_run(frame, [&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
+        if (!blending && !view.wireframe && blended(frame.draws[order[begin]])) {
+            // The blended runs come last: source-over onto what the opaque ones drew, keeping
+            // the target's alpha, depth tested but not written.
+            blending = true;
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+            glDepthMask(GL_FALSE);
+        }
         glBindVertexArray(mesh.vertex_array());
         const auto indices = static_cast<GLsizei>(mesh.index_count());
         stats.triangles += (end - begin) * mesh.index_count() / 3;
@@ -395,6 +417,10 @@ void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& vie
             }
         }
     });
+    if (blending) {
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+    }
     if (view.wireframe) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }

@@ -15,7 +15,10 @@ render::Material file_material(const geometry::Material& m) noexcept {
             .specular = color(m.specular),
             .emissive = color(m.emissive),
             .shininess = m.shininess,
-            .texture_layer = -1};
+            .texture_layer = -1,
+            .alpha_mode = m.alpha_mode,
+            .opacity = m.opacity,
+            .alpha_cutoff = m.alpha_cutoff};
 }
 
 namespace {

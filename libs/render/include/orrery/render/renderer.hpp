@@ -18,6 +18,7 @@
 #include <glm/vec4.hpp>
 
 #include <orrery/geometry/mesh.hpp>
+#include <orrery/geometry/model.hpp>
 #include <orrery/geometry/result.hpp>
 #include <orrery/render/framebuffer.hpp>
 #include <orrery/render/image.hpp>
@@ -75,6 +76,9 @@ struct SpotLight {
     Attenuation attenuation;
 };
 
+/// How a material's alpha (opacity times the texture's alpha) is used (glTF's alpha modes).
+using AlphaMode = geometry::AlphaMode;
+
 /// Blinn-Phong material (linear colours). texture_layer is a layer returned by
 /// Renderer::add_texture() or -1 for none; the texture multiplies the lit colour.
 struct Material {
@@ -84,6 +88,12 @@ struct Material {
     glm::vec3 emissive{0.0f};
     float shininess = 0.0f; ///< Blinn-Phong exponent, >= 0 (0 = specular everywhere lit)
     int texture_layer = -1;
+    /// Opaque: alpha ignored. Mask: fragments whose alpha is below alpha_cutoff are not drawn.
+    /// Blend: drawn after every opaque and masked draw, over them (source-over, in linear HDR
+    /// colour; depth tested, not written; blended draws are not sorted among themselves).
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float opacity = 1.0f;      ///< in [0, 1], multiplied by the texture's alpha
+    float alpha_cutoff = 0.5f; ///< AlphaMode::Mask, in [0, 1]
 };
 
 /// Index of a mesh uploaded with Renderer::add_mesh().

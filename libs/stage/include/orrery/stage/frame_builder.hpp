@@ -46,7 +46,8 @@ void build_frame_input(const scene::Frame& frame, std::span<const LoadedModel> m
                        render::FrameInput& out);
 
 /// The renderer's material for `material` (a model file's): its colours in linear RGB (display
-/// values decoded by scene_color_to_linear(), linear ones kept), shininess as written, no texture.
+/// values decoded by scene_color_to_linear(), linear ones kept), shininess, alpha mode, opacity
+/// and cutoff as the file says, no texture.
 [[nodiscard]] render::Material file_material(const geometry::Material& material) noexcept;
 
 /// The views a scene starts with: wireframe for an unlit scene (the course's phase 1-3 pictures
