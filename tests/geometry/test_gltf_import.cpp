@@ -233,7 +233,8 @@ TEST_CASE("read_gltf: broken files are Errors naming the file and the JSON eleme
     };
     const Case cases[] = {
         {"wrong_magic.glb", "glTX" + glb.substr(4), "not a GLB file"},
-        {"truncated.glb", glb.substr(0, glb.size() - 40), "not a valid glTF file"},
+        {"truncated.glb", glb.substr(0, glb.size() - 40), "truncated GLB: its header says"},
+        {"bad_chunk.glb", glb.substr(0, 16) + "JSNO" + glb.substr(20), "not a valid glTF file"},
         {"not_json.gltf", "{\"asset\": {\"version\": \"2.0\"", "not a valid glTF file"},
         {"short_buffer.gltf",
          replaced(good, R"("byteLength":48,"byteOffset":48)",

@@ -327,7 +327,7 @@ TextureRef Reader::texture(const tinygltf::TextureInfo& info, const std::string&
     std::error_code ec;
     if (!fs::is_regular_file(resolved, ec)) {
         throw Bad{element("images", ii) + ": image " + geometry::quoted(image.uri) +
-                  " not found (looked for " + geometry::quoted(resolved.string()) + ")"};
+                  " not found (looked for " + geometry::quoted(resolved.string(), 400) + ")"};
     }
     out.path = resolved;
     return out;
@@ -721,7 +721,17 @@ Result<ModelData> read_gltf(const fs::path& path) {
     if (ext == ".glb" && !glb_magic) {
         return Error{file, 0,
                      "not a GLB file: it starts with " + geometry::quoted(bytes.substr(0, 4)) +
-                         ", a GLB with the magic 'glTF'"};
+                         ", not the magic 'glTF'"};
+    }
+    if (glb_magic && bytes.size() >= 12) {
+        // tinygltf says only "Invalid glTF binary." for a file cut short: say by how much.
+        std::uint32_t total = 0;
+        std::memcpy(&total, bytes.data() + 8, 4);
+        if (total > bytes.size()) {
+            return Error{file, 0,
+                         "truncated GLB: its header says " + std::to_string(total) +
+                             " bytes, the file has " + std::to_string(bytes.size())};
+        }
     }
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keep_encoded, nullptr);
