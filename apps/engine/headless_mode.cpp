@@ -1,14 +1,16 @@
 // engine SCENE --headless -o OUT.png [--size WxH] [--time T] [--frames N --fps F]
 // [--first-frame K] [--gl auto|egl|osmesa] [debug views]:
-// renders the scene off-screen (EGL or OSMesa) to PNG files through stage::OffscreenRenderer, the
-// same Stage the window draws with, so both show the same picture of the same instant. Everything
-// that can fail on bad input (the scene, its models and textures, the arguments, the output
-// folders) is checked before the first frame is rendered; each PNG is written to a temporary file
-// and renamed, so no partial PNG is ever left behind.
+// renders the scene off-screen (EGL or OSMesa) to PNG files, or with -o OUT.mp4 to an H.264 video
+// through the ffmpeg program (stage::Mp4Sink), through stage::OffscreenRenderer, the same Stage
+// the window draws with, so both show the same picture of the same instant. Everything that can
+// fail on bad input (the scene, its models and textures, the arguments, the output folders) is
+// checked before the first frame is rendered; each PNG is written to a temporary file and
+// renamed, so no partial PNG is ever left behind.
 #include "options.hpp"
 
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +19,7 @@
 #include <orrery/stage/loaded_scene.hpp>
 #include <orrery/stage/offscreen.hpp>
 #include <orrery/stage/sequence.hpp>
+#include <orrery/stage/video.hpp>
 
 namespace orrery::engine {
 
@@ -61,7 +64,8 @@ void add_headless_options(CLI::App& app, Options& options) {
     app.add_option("-o,--output", options.output,
                    "Headless: output PNG; with --frames N > 1 or --first-frame a pattern with one "
                    "%d or %0Nd, e.g. 'out_%04d.png' (the frame's index in the whole sequence, from "
-                   "0)");
+                   "0); or a video OUT.mp4 of the N frames at --fps (H.264, yuv420p, even sizes "
+                   "only; needs the ffmpeg program)");
     app.add_option("--first-frame", options.first_frame,
                    "Headless: render frames K..K+N-1 of the sequence (N from --frames, default 1) "
                    "instead of 0..N-1; frame i is still at time T + i / F and named by its global "
@@ -106,10 +110,20 @@ int run_headless(const Options& options) {
     }
     const long long frames = options.frames > 0 ? options.frames : 1;
     const long long first = options.first_frame.value_or(0);
-    // A shard (--first-frame) is part of a sequence even when it has one frame: its file is named
-    // by the frame's global index.
+    const bool video = stage::is_video_path(options.output);
+    // A video needs ffmpeg: found before the scene is read, let alone rendered.
+    Result<std::filesystem::path> ffmpeg = std::filesystem::path();
+    if (video) {
+        ffmpeg = stage::find_ffmpeg();
+        if (!ffmpeg) {
+            print_error(ffmpeg.error());
+            return exit_bad_input;
+        }
+    }
+    // A video is one file: its name is literal, frames or not. A PNG shard (--first-frame) is part
+    // of a sequence even when it has one frame: its file is named by the frame's global index.
     const Result<stage::FramePattern> pattern = stage::FramePattern::parse(
-        options.output.string(), frames > 1 || options.first_frame.has_value());
+        options.output.string(), !video && (frames > 1 || options.first_frame.has_value()));
     if (!pattern) {
         print_error(pattern.error());
         return exit_bad_input;
@@ -132,7 +146,7 @@ int run_headless(const Options& options) {
         height = size->second;
     }
     // Every output folder must exist: found now, not after rendering.
-    if (Status folders = pattern->check_folders(first, frames); !folders) {
+    if (Status folders = pattern->check_folders(first, video ? 1 : frames); !folders) {
         print_error(folders.error());
         return exit_bad_input;
     }
@@ -162,7 +176,18 @@ int run_headless(const Options& options) {
     view.normals = options.normals;
     view.explode = static_cast<float>(options.explode);
 
-    stage::PngSequence sink(*pattern);
+    std::unique_ptr<stage::FrameSink> sink;
+    if (video) {
+        auto mp4 = stage::Mp4Sink::open(*ffmpeg, options.output,
+                                        {.width = width, .height = height, .fps = options.fps});
+        if (!mp4) {
+            print_error(mp4.error());
+            return exit_bad_input;
+        }
+        sink = std::make_unique<stage::Mp4Sink>(std::move(*mp4));
+    } else {
+        sink = std::make_unique<stage::PngSequence>(*pattern);
+    }
     const stage::Sequence sequence{
         .frame = {.view = view,
                   .post = options.no_postfx ? std::nullopt : std::optional(options.postfx)},
@@ -171,7 +196,7 @@ int run_headless(const Options& options) {
         .first = first,
         .count = frames,
         .progress = frames > 1 ? progress : std::function<void(long long, long long)>{}};
-    if (Status done = stage::render_sequence(*renderer, sequence, sink); !done) {
+    if (Status done = stage::render_sequence(*renderer, sequence, *sink); !done) {
         if (frames > 1) {
             std::cerr << '\n';
         }
