@@ -1,7 +1,7 @@
 # `cmake --install` and the package config: the libraries a C++ project can use with
 #   find_package(orrery 0.2 REQUIRED COMPONENTS geometry scene render postfx stage)
 # (each component brings the ones it depends on, and find_dependency looks up only the packages
-# those components need: geometry alone needs GLM only), their public headers, the programs and
+# those components need: geometry alone needs GLM and tinygltf), their public headers, the programs and
 # their man pages. docs/install.md is the user's side of this file; cmake/OrreryPackage.cmake
 # makes the .deb from the same rules.
 include(GNUInstallDirs)
@@ -13,7 +13,7 @@ set(ORRERY_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/orrery" CACHE STRING
 set(_orrery_installable geometry scene render postfx stage)
 
 # What each component needs found before its targets load, as CMake code for the config file.
-set(_orrery_find_geometry "find_dependency(glm)")
+set(_orrery_find_geometry "find_dependency(glm)\n    find_dependency(TinyGLTF)")
 set(_orrery_find_scene "find_dependency(glm)\n    find_dependency(fmt CONFIG)")
 if(ORRERY_TINYXML2_TARGET STREQUAL "tinyxml2::tinyxml2")
     string(APPEND _orrery_find_scene "\n    find_dependency(tinyxml2 CONFIG)")

@@ -15,9 +15,9 @@ add_test(NAME "consumer: cmake --install into a temporary prefix"
 set_tests_properties("consumer: cmake --install into a temporary prefix" PROPERTIES
     LABELS "cpu;build" FIXTURES_SETUP orrery_installed)
 
-add_test(NAME "consumer: find_package(orrery COMPONENTS geometry) with GLM only"
+add_test(NAME "consumer: find_package(orrery COMPONENTS geometry) with GLM and tinygltf only"
     COMMAND ${CMAKE_COMMAND} -DSTEP=geometry ${_consumer_args} -P ${_consumer_script})
-set_tests_properties("consumer: find_package(orrery COMPONENTS geometry) with GLM only" PROPERTIES
+set_tests_properties("consumer: find_package(orrery COMPONENTS geometry) with GLM and tinygltf only" PROPERTIES
     LABELS "cpu;build" FIXTURES_REQUIRED orrery_installed
     FAIL_REGULAR_EXPRESSION "looked for a forbidden package")
 
