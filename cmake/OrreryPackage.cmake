@@ -19,7 +19,7 @@ set(CPACK_DEBIAN_FILE_NAME "DEB-DEFAULT") # orrery_0.2.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION "graphics")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
-    "cmake, g++, pkg-config, libglm-dev, libfmt-dev, libtinyxml2-dev, libegl-dev, libosmesa6-dev")
+    "cmake, g++, pkg-config, libglm-dev, libfmt-dev, libtinyxml2-dev, libstb-dev, libegl-dev, libosmesa6-dev")
 set(CPACK_DEBIAN_COMPRESSION_TYPE "gzip") # fast: the test suite builds the package too
 set(CPACK_STRIP_FILES ON)                 # the programs, as Debian ships them (not the .a files)
 set(CPACK_PACKAGE_DIRECTORY "${CMAKE_BINARY_DIR}/package")
