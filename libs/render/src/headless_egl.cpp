@@ -90,8 +90,10 @@ bool has_extension(const char* list, std::string_view name) {
 // lose it when the first one calls eglTerminate. This counts the live users of each display.
 std::mutex display_mutex;
 std::map<EGLDisplay, int>& display_users() {
-    static std::map<EGLDisplay, int> users;
-    return users;
+    // Never destroyed: a context kept in a static (a benchmark's fixture) may be destroyed after
+    // this function's statics would be.
+    static auto* users = new std::map<EGLDisplay, int>;
+    return *users;
 }
 
 bool acquire_display(EGLDisplay display, EGLint& major, EGLint& minor) {
