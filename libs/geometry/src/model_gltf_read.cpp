@@ -23,7 +23,7 @@
 
 #include <orrery/geometry/input_text.hpp>
 
-#include <tiny_gltf.h>
+#include "gltf_reader.hpp"
 
 namespace orrery::geometry {
 
@@ -35,10 +35,10 @@ constexpr int mode_triangles = 4;
 constexpr int mode_strip = 5;
 constexpr int mode_fan = 6;
 
-// Thrown inside the reader only, caught in read_gltf: the message names the JSON element.
-struct Bad {
-    std::string message;
-};
+using gltf::Bad;
+using gltf::element;
+using gltf::Reader;
+using gltf::View;
 
 // Reading files for tinygltf (the external .bin buffers): regular files only, bounded, and no
 // shell-style expansion of names (tinygltf's default ExpandFilePath runs wordexp() on them).
@@ -78,137 +78,9 @@ bool keep_encoded(tinygltf::Image* image, const int /*index*/, std::string* /*er
     return true;
 }
 
-std::string element(const char* kind, std::size_t index) {
-    return std::string(kind) + "[" + std::to_string(index) + "]";
-}
+} // namespace
 
-std::size_t component_size(int type) {
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-        return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT:
-        return 4;
-    default:
-        return 0;
-    }
-}
-
-// One accessor, checked: where its elements are and how to read them.
-struct View {
-    const unsigned char* data = nullptr;
-    std::size_t count = 0;
-    std::size_t stride = 0;
-    int component_type = 0;
-    int components = 0;
-    bool normalized = false;
-
-    // Component c of element i as a float (normalised integers mapped as the specification says).
-    [[nodiscard]] float get(std::size_t i, int c) const {
-        const unsigned char* p =
-            data + i * stride + static_cast<std::size_t>(c) * component_size(component_type);
-        switch (component_type) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-            float f;
-            std::memcpy(&f, p, 4);
-            return f;
-        }
-        case TINYGLTF_COMPONENT_TYPE_BYTE: {
-            const auto v = static_cast<float>(static_cast<std::int8_t>(*p));
-            return normalized ? std::max(v / 127.0f, -1.0f) : v;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-            const auto v = static_cast<float>(*p);
-            return normalized ? v / 255.0f : v;
-        }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
-            std::int16_t s;
-            std::memcpy(&s, p, 2);
-            return normalized ? std::max(static_cast<float>(s) / 32767.0f, -1.0f)
-                              : static_cast<float>(s);
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            std::uint16_t u;
-            std::memcpy(&u, p, 2);
-            return normalized ? static_cast<float>(u) / 65535.0f : static_cast<float>(u);
-        }
-        default: {
-            std::uint32_t u;
-            std::memcpy(&u, p, 4);
-            return static_cast<float>(u);
-        }
-        }
-    }
-    // Element i as a vector of N floats (a float accessor is copied, the common case).
-    template <int N>
-    [[nodiscard]] glm::vec<N, float> vec(std::size_t i) const {
-        glm::vec<N, float> v;
-        if (component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-            std::memcpy(&v, data + i * stride, sizeof(v));
-            return v;
-        }
-        for (int c = 0; c < N; ++c) {
-            v[c] = get(i, c);
-        }
-        return v;
-    }
-    [[nodiscard]] std::uint32_t index(std::size_t i) const {
-        const unsigned char* p = data + i * stride;
-        switch (component_type) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-            return *p;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            std::uint16_t u;
-            std::memcpy(&u, p, 2);
-            return u;
-        }
-        default: {
-            std::uint32_t u;
-            std::memcpy(&u, p, 4);
-            return u;
-        }
-        }
-    }
-};
-
-class Reader {
-public:
-    Reader(const tinygltf::Model& model, fs::path path)
-        : m_(model), path_(std::move(path)), folder_(path_.parent_path()) {}
-
-    ModelData read();
-
-private:
-    struct Bucket {
-        MeshData mesh;
-        std::uint32_t material = 0;
-    };
-
-    View accessor(int index, const std::string& user, std::initializer_list<int> types,
-                  std::initializer_list<int> component_types) const;
-    void node(int index, const glm::mat4& parent, int depth);
-    void primitive(const tinygltf::Primitive& p, const std::string& where, const glm::mat4& world);
-    std::uint32_t material(int index);
-    TextureRef texture(const tinygltf::TextureInfo& info, const std::string& where);
-    void warn(std::string message) {
-        warnings_.push_back(Error{path_.string(), 0, std::move(message)});
-    }
-
-    const tinygltf::Model& m_;
-    fs::path path_;
-    fs::path folder_;
-    std::vector<Material> materials_;
-    std::map<int, std::uint32_t> material_of_; // glTF material index (-1: none) -> materials_
-    std::vector<Bucket> buckets_;              // one per materials_ entry, same order
-    std::map<int, glm::vec4> uv_transform_;    // per materials_ entry: scale xy, offset zw
-    std::vector<char> visiting_;
-    std::vector<Error> warnings_;
-    std::size_t skipped_primitives_ = 0;
-};
+namespace gltf {
 
 View Reader::accessor(int index, const std::string& user, std::initializer_list<int> types,
                       std::initializer_list<int> component_types) const {
@@ -276,134 +148,6 @@ View Reader::accessor(int index, const std::string& user, std::initializer_list<
     }
     out.data = buffer.data() + v.byteOffset + a.byteOffset;
     return out;
-}
-
-TextureRef Reader::texture(const tinygltf::TextureInfo& info, const std::string& where) {
-    TextureRef out;
-    if (info.index < 0) {
-        return out;
-    }
-    if (static_cast<std::size_t>(info.index) >= m_.textures.size()) {
-        throw Bad{where + ": texture " + std::to_string(info.index) + " does not exist"};
-    }
-    const tinygltf::Texture& t = m_.textures[static_cast<std::size_t>(info.index)];
-    if (t.source < 0 || static_cast<std::size_t>(t.source) >= m_.images.size()) {
-        throw Bad{element("textures", static_cast<std::size_t>(info.index)) + ": source " +
-                  std::to_string(t.source) + " is not an image of the file"};
-    }
-    const auto ii = static_cast<std::size_t>(t.source);
-    const tinygltf::Image& image = m_.images[ii];
-    if (info.texCoord != 0) {
-        warn(where + ": uses TEXCOORD_" + std::to_string(info.texCoord) +
-             "; Orrery draws every texture with TEXCOORD_0");
-    }
-    const bool external = !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
-    if (!external && !image.image.empty()) {
-        out.embedded.assign(
-            reinterpret_cast<const std::byte*>(image.image.data()),
-            reinterpret_cast<const std::byte*>(image.image.data() + image.image.size()));
-        out.label = path_.filename().string() + ": " + element("images", ii);
-        return out;
-    }
-    if (!external) {
-        throw Bad{element("images", ii) + ": no image data (an empty data URI or buffer view)"};
-    }
-    // An external image is left to the caller's texture loading (one decode, shared with the
-    // scene's other uses of the file); tinygltf keeps its uri as written: percent-decode the
-    // escapes exporters write (a space as %20).
-    std::string name;
-    for (std::size_t k = 0; k < image.uri.size(); ++k) {
-        const char c = image.uri[k];
-        if (c == '%' && k + 2 < image.uri.size() &&
-            std::isxdigit(static_cast<unsigned char>(image.uri[k + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(image.uri[k + 2]))) {
-            name += static_cast<char>(std::stoi(image.uri.substr(k + 1, 2), nullptr, 16));
-            k += 2;
-        } else {
-            name += c == '\\' ? '/' : c;
-        }
-    }
-    const fs::path resolved = (folder_ / name).lexically_normal();
-    std::error_code ec;
-    if (!fs::is_regular_file(resolved, ec)) {
-        throw Bad{element("images", ii) + ": image " + geometry::quoted(image.uri) +
-                  " not found (looked for " + geometry::quoted(resolved.string(), 400) + ")"};
-    }
-    out.path = resolved;
-    return out;
-}
-
-std::uint32_t Reader::material(int index) {
-    if (const auto found = material_of_.find(index); found != material_of_.end()) {
-        return found->second;
-    }
-    Material out; // no material: the course's defaults (the XML's <color> is used)
-    if (index >= 0) {
-        if (static_cast<std::size_t>(index) >= m_.materials.size()) {
-            throw Bad{"a primitive uses material " + std::to_string(index) + " of " +
-                      std::to_string(m_.materials.size())};
-        }
-        const auto mi = static_cast<std::size_t>(index);
-        const tinygltf::Material& g = m_.materials[mi];
-        const std::string where = element("materials", mi);
-        const auto& pbr = g.pbrMetallicRoughness;
-        glm::vec4 base(1.0f);
-        for (std::size_t k = 0; k < 4 && k < pbr.baseColorFactor.size(); ++k) {
-            base[static_cast<int>(k)] = static_cast<float>(pbr.baseColorFactor[k]);
-        }
-        const float metallic = std::clamp(static_cast<float>(pbr.metallicFactor), 0.0f, 1.0f);
-        const float roughness = std::clamp(static_cast<float>(pbr.roughnessFactor), 0.0f, 1.0f);
-        const glm::vec3 rgb(base);
-        // The metallic-roughness to Blinn-Phong rule (docs/formats.md, "glTF").
-        out.diffuse = rgb * (1.0f - metallic);
-        out.ambient = rgb * 0.25f;
-        out.specular = glm::mix(glm::vec3(0.04f), rgb, metallic) * (1.0f - roughness);
-        const float r4 = roughness * roughness * roughness * roughness;
-        out.shininess = std::min(1000.0f, 2.0f / std::max(r4, 1e-6f) - 2.0f);
-        for (std::size_t k = 0; k < 3 && k < g.emissiveFactor.size(); ++k) {
-            out.emissive[static_cast<int>(k)] = static_cast<float>(g.emissiveFactor[k]);
-        }
-        if (const auto e = g.extensions.find("KHR_materials_emissive_strength");
-            e != g.extensions.end() && e->second.Has("emissiveStrength")) {
-            out.emissive *=
-                static_cast<float>(e->second.Get("emissiveStrength").GetNumberAsDouble());
-        }
-        out.opacity = std::clamp(base.a, 0.0f, 1.0f);
-        out.alpha_mode = g.alphaMode == "MASK"    ? AlphaMode::Mask
-                         : g.alphaMode == "BLEND" ? AlphaMode::Blend
-                                                  : AlphaMode::Opaque;
-        out.alpha_cutoff = static_cast<float>(g.alphaCutoff);
-        out.diffuse_texture =
-            texture(pbr.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture");
-        if (g.emissiveTexture.index >= 0) {
-            warn(where + ": emissiveTexture is not drawn (the emissive factor is)");
-        }
-        out.name = g.name;
-        out.defined = true;
-        out.linear = true;
-        if (const auto t = pbr.baseColorTexture.extensions.find("KHR_texture_transform");
-            t != pbr.baseColorTexture.extensions.end()) {
-            glm::vec4 st(1.0f, 1.0f, 0.0f, 0.0f);
-            const tinygltf::Value& v = t->second;
-            if (v.Has("scale") && v.Get("scale").ArrayLen() == 2) {
-                st.x = static_cast<float>(v.Get("scale").Get(0).GetNumberAsDouble());
-                st.y = static_cast<float>(v.Get("scale").Get(1).GetNumberAsDouble());
-            }
-            if (v.Has("offset") && v.Get("offset").ArrayLen() == 2) {
-                st.z = static_cast<float>(v.Get("offset").Get(0).GetNumberAsDouble());
-                st.w = static_cast<float>(v.Get("offset").Get(1).GetNumberAsDouble());
-            }
-            if (v.Has("rotation") && v.Get("rotation").GetNumberAsDouble() != 0.0) {
-                warn(where + ": KHR_texture_transform rotation is not applied");
-            }
-            uv_transform_[static_cast<int>(materials_.size())] = st;
-        }
-    }
-    const auto id = static_cast<std::uint32_t>(materials_.size());
-    materials_.push_back(std::move(out));
-    buckets_.push_back({{}, id});
-    material_of_.emplace(index, id);
-    return id;
 }
 
 void Reader::primitive(const tinygltf::Primitive& p, const std::string& where,
@@ -582,8 +326,11 @@ void Reader::node(int index, const glm::mat4& parent, int depth) {
     }
     const auto ni = static_cast<std::size_t>(index);
     const std::string where = element("nodes", ni);
-    if (visiting_[ni] != 0 || depth > 1000) {
+    if (visiting_[ni] != 0) {
         throw Bad{where + ": the node hierarchy has a cycle"};
+    }
+    if (depth > 1000) {
+        throw Bad{where + ": the node hierarchy is deeper than 1000 levels"};
     }
     visiting_[ni] = 1;
     const tinygltf::Node& n = m_.nodes[ni];
@@ -706,7 +453,7 @@ ModelData Reader::read() {
     return out;
 }
 
-} // namespace
+} // namespace gltf
 
 Result<ModelData> read_gltf(const fs::path& path) {
     const std::string file = path.string();
