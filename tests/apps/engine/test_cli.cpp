@@ -285,6 +285,47 @@ TEST_CASE("engine --check: one file:line: error: line per problem, exit 2") {
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
 }
 
+TEST_CASE("engine --check: a model file's materials and images are checked, its warnings shown") {
+    const fs::path dir = test::scratch_dir("cli-check-models");
+    test::write_text(dir / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 0 -1\n"
+                                    "usemtl brick\nf 1 2 3\nusemtl nowhere\nf 1 2 3\n");
+    test::write_text(dir / "m.mtl", "newmtl brick\nKd 1 0 0\nmap_Kd tex/brick.png\n");
+    const fs::path xml = dir / "models.xml";
+    test::write_text(xml, test::scene_text("<models>\n"
+                                           "<model file=\"m.obj\"/>\n" // line 9
+                                           "</models>\n"));
+    // The map_Kd image is missing: an error at the <model>'s line naming image and model; the
+    // undefined material is a warning there too, printed first.
+    Run r = engine(shell_quote(xml.string()) + " --check");
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find(xml.string() + ":9: warning: model 'm.obj': ") == 0);
+    CHECK(r.err.find("'nowhere' is not defined") != std::string::npos);
+    CHECK(r.err.find(xml.string() + ":9: error: texture 'tex/brick.png' of model 'm.obj': ") !=
+          std::string::npos);
+    // With the image there the scene passes, the warning stays.
+    const fs::path png = dir / "tex" / "brick.png";
+    fs::create_directories(png.parent_path());
+    // A 1 x 1 PNG (IHDR, IDAT, IEND), written here byte for byte.
+    const unsigned char pixel[] = {
+        0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+        0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00,
+        0x00, 0x90, 0x77, 0x53, 0xde, 0x00, 0x00, 0x00, 0x0c, 0x49, 0x44, 0x41, 0x54, 0x78,
+        0x9c, 0x63, 0xf8, 0xcf, 0xc0, 0x00, 0x00, 0x03, 0x01, 0x01, 0x00, 0xc9, 0xfe, 0x92,
+        0xef, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+    test::write_text(png, std::string(reinterpret_cast<const char*>(pixel), sizeof(pixel)));
+    r = engine(shell_quote(xml.string()) + " --check");
+    CHECK(r.status == 0);
+    CHECK(r.err.find(":9: warning: ") != std::string::npos);
+    CHECK(r.err.find("error") == std::string::npos);
+    // A broken .glb: exit 2, the file and what is wrong with it.
+    test::write_text(dir / "bad.glb", "glTX\x02\x00\x00\x00");
+    test::write_text(xml, test::scene_text("<models>\n<model file=\"bad.glb\"/>\n</models>\n"));
+    r = engine(shell_quote(xml.string()) + " --check");
+    CHECK(r.status == 2);
+    CHECK(r.err.find((dir / "bad.glb").string() + ": not a GLB file") != std::string::npos);
+}
+
 TEST_CASE("engine --check: every staged official scene passes") {
     const fs::path staged{ORRERY_STAGED_CONFORMANCE_DIR};
     if (staged.empty() || !fs::is_directory(staged / "phase1")) {
