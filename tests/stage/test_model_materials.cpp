@@ -118,3 +118,20 @@ TEST_CASE("what a model file has that is not drawn is a warning at the <model>'s
     CHECK(report.warnings[0].message.find("model 'm.obj': ") == 0);
     CHECK(report.warnings[0].message.find("nowhere") != std::string::npos);
 }
+
+TEST_CASE("map_Kd -s and -o reach the part's texture coordinates") {
+    const auto dir = scratch_dir("obj_uv_transform");
+    write_two_part_obj(dir);
+    write_text(dir / "mat/two.mtl", "newmtl glow\nKe 1 0 0\n"
+                                    "newmtl painted\nmap_Kd -s 2 3 -o 0.5 0.25 tex/green.png\n");
+    write_text(dir / "scene.xml", lit_scene_text("      <model file=\"two.obj\"/>\n"));
+    auto loaded = load_scene(dir / "scene.xml");
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
+    // The painted quad's corners have vt (0 0) (1 0) (1 1) (0 1): scaled by (2, 3), offset by
+    // (0.5, 0.25). The glow part, without a texture, keeps its own.
+    const auto& uvs = loaded->meshes.at(1).uvs;
+    REQUIRE(uvs.size() == 4);
+    CHECK(uvs[0] == glm::vec2(0.5f, 0.25f));
+    CHECK(uvs[2] == glm::vec2(2.5f, 3.25f));
+    CHECK(loaded->meshes.at(0).uvs[2] == glm::vec2(1.0f, 1.0f));
+}

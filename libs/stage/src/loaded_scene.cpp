@@ -110,6 +110,14 @@ Parts split_models(scene::Scene& s, std::vector<geometry::ModelData>& files) {
             ModelPart drawn;
             drawn.mesh = static_cast<std::uint32_t>(out.meshes.size());
             out.meshes.push_back(geometry::part_mesh(file, part));
+            // MTL's -s / -o: the part's own texture coordinates carry them (the renderer has no
+            // per-material uv transform).
+            const geometry::TextureRef& uv = file.materials[part.material].diffuse_texture;
+            if (uv.scale != glm::vec2(1.0f) || uv.offset != glm::vec2(0.0f)) {
+                for (glm::vec2& t : out.meshes.back().uvs) {
+                    t = t * uv.scale + uv.offset;
+                }
+            }
             // An embedded image's bytes move to the texture table (the part keeps its label).
             geometry::TextureRef& texture = file.materials[part.material].diffuse_texture;
             if (!texture.embedded.empty()) {
