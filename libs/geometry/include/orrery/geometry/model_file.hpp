@@ -4,8 +4,9 @@
 // Formats, chosen by the file extension (any case), all specified in docs/formats.md:
 //  - `.obj`: Wavefront OBJ, read and written; written as `v`, `vt`, `vn` and `f v/vt/vn` with
 //    1-based indices. (The OBJ reader with materials is in <orrery/geometry/model.hpp>.)
-//  - `.glb` and `.gltf`: glTF 2.0, written only (one mesh, one node, one default material; a .gltf
-//    embeds its buffer as a base64 data URI, so it is one file).
+//  - `.glb` and `.gltf`: glTF 2.0, written here (one mesh, one node, one default material; a .gltf
+//    embeds its buffer as a base64 data URI, so it is one file); read by read_gltf in
+//    <orrery/geometry/model.hpp>, not by read_model.
 //  - anything else, normally `.3d`: Orrery's own text format, versioned, exact float round trip
 //    (shortest representation with std::to_chars).
 // Readers report every malformed input as `file:line: what is wrong`.
