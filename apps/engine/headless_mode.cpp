@@ -8,10 +8,14 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string>
+
+#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 
+#include <orrery/geometry/input_text.hpp>
 #include <orrery/render/headless_context.hpp>
 #include <orrery/stage/loaded_scene.hpp>
 #include <orrery/stage/offscreen.hpp>
@@ -43,6 +47,25 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
     return std::pair{values[0], values[1]};
 }
 
+// About what one pixel of the picture costs while it is rendered: OSMesa's colour (4 bytes) and
+// depth-stencil (4) buffers, the Stage's HDR target (RGBA16F 8 + depth 4), the RGBA8 display
+// target (4), the read-back image and its PNG encoding (4 + 4), the bloom levels (about 3), and
+// the driver's copies of the targets. An estimate, made so that a size that cannot fit is named as
+// such before anything is allocated, instead of failing deep in the driver.
+constexpr double bytes_per_pixel = 40.0;
+
+Status check_picture_memory(int width, int height) {
+    const double bytes = static_cast<double>(width) * static_cast<double>(height) * bytes_per_pixel;
+    const geometry::MemoryBudget budget = geometry::memory_budget();
+    if (bytes > budget.bytes) {
+        return Error{"", 0,
+                     fmt::format("--size {}x{}: rendering a picture that large needs about {:.1f} "
+                                 "GiB of memory, more than {}",
+                                 width, height, bytes / (1U << 30), budget.why)};
+    }
+    return Ok{};
+}
+
 void progress(long long done, long long total) {
     constexpr long long width = 30;
     const long long filled = done * width / total;
@@ -65,11 +88,11 @@ void add_headless_options(CLI::App& app, Options& options) {
     app.add_option("--frames", options.frames,
                    "Headless: the number of frames to render (default 1). Window: stop after N "
                    "frames, the scene time advancing exactly 1/60 s a frame")
-        ->check(CLI::Range(1, 1000000));
+        ->check(number_check(1, static_cast<double>(stage::max_sequence_frames), true));
     app.add_option("--fps", options.fps,
                    "Headless: frames per second of a sequence: frame i is at time T + i / F "
                    "(default 25)")
-        ->check(CLI::Range(1e-6, 1e6));
+        ->check(number_check(1e-6, 1e6));
     app.add_flag("--no-postfx", options.no_postfx,
                  "Plain sRGB output instead of the HDR post-processing (bloom, tone mapping): "
                  "headless, and the window's start setting (its menu switches it)");
@@ -81,7 +104,9 @@ void add_headless_options(CLI::App& app, Options& options) {
     app.add_flag("--normals", options.normals,
                  "Headless: draw a short line along every vertex normal");
     app.add_option("--explode", options.explode,
-                   "Headless: move every triangle K world units along its face normal (0 = off)");
+                   "Headless: move every triangle K world units along its face normal (0 = off)")
+        ->check(
+            number_check(-std::numeric_limits<float>::max(), std::numeric_limits<float>::max()));
 }
 
 int run_headless(const Options& options) {
@@ -118,6 +143,11 @@ int run_headless(const Options& options) {
     // Every output folder must exist: found now, not after rendering.
     if (Status folders = pattern->check_folders(0, frames); !folders) {
         print_error(folders.error());
+        return exit_bad_input;
+    }
+
+    if (Status memory = check_picture_memory(width, height); !memory) {
+        print_error(memory.error());
         return exit_bad_input;
     }
 

@@ -3,12 +3,19 @@
 // into Options and dispatches; each mode is its own file.
 #include "options.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <limits>
+#include <new>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <orrery/geometry/input_text.hpp>
 
 namespace orrery::engine {
 
@@ -29,11 +36,78 @@ int fail(const std::string& message) {
     return exit_bad_input;
 }
 
+std::optional<double> parse_cli_number(const std::string& text) {
+    float checked = 0.0F;
+    if (geometry::parse_number(text, checked) != geometry::NumberStatus::Ok) {
+        return std::nullopt;
+    }
+    // The rule says whether it is a number; the value is read in double (a time of 1234.5678 s
+    // keeps its digits).
+    const std::string_view digits =
+        text.front() == '+' ? std::string_view(text).substr(1) : std::string_view(text);
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::result_out_of_range) {
+        return 0.0; // below the smallest double: rounds to zero, as the rule says
+    }
+    if (ec != std::errc() || ptr != digits.data() + digits.size()) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+CLI::Validator number_check(double lo, double hi, bool whole) {
+    // Short bounds: 1000000 as it is, the float range as 3.4028235e+38.
+    const auto bound = [](double v) {
+        return std::abs(v) >= 1e7 ? fmt::format("{:.8g}", v) : fmt::format("{}", v);
+    };
+    const std::string range = fmt::format("[{}, {}]", bound(lo), bound(hi));
+    const std::string kind = whole ? "a whole number" : "a number";
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            const std::optional<double> value = parse_cli_number(text);
+            if (!value || *value < lo || *value > hi ||
+                (whole && (*value != std::floor(*value) ||
+                           text.find_first_of(".eE") != std::string::npos))) {
+                return fmt::format("must be {} in {}, got {}", kind, range, geometry::quoted(text));
+            }
+            return {};
+        },
+        (whole ? "INT in " : "NUMBER in ") + range);
+}
+
 } // namespace orrery::engine
 
+namespace {
+
+int run(int argc, char** argv);
+
+} // namespace
+
 int main(int argc, char** argv) {
+    // Nothing may end the engine with `terminate called ...`: running out of memory (a huge model,
+    // texture or --size) is a message and status 2 like any bad input; another exception is a bug,
+    // reported in one line with status 1.
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        return orrery::engine::fail("out of memory (the scene, its models and textures or the "
+                                    "picture size need more memory than this process may use; "
+                                    "see ulimit -v)");
+    } catch (const std::exception& e) {
+        orrery::engine::print_error(
+            orrery::Error{"", 0, "internal error: " + orrery::geometry::printable(e.what(), 500)});
+        return 1;
+    }
+}
+
+namespace {
+
+int run(int argc, char** argv) {
     using namespace orrery::engine;
     Options options;
+    // The number rule's range (the largest float), as for any number in a scene.
+    constexpr double max_time = std::numeric_limits<float>::max();
     CLI::App app{"Orrery engine: reads a scene in the course's XML dialect (docs/scene-format.md) "
                  "and shows it in a window, checks it (--check), prints it evaluated at an "
                  "instant (--inspect) or renders it off-screen to PNG (--headless).\n"
@@ -43,18 +117,7 @@ int main(int argc, char** argv) {
     app.add_option("--time", options.time,
                    "The instant to evaluate, in seconds (default 0): --inspect's instant, "
                    "--headless's first frame, the window's start time")
-        ->check([](const std::string& text) -> std::string {
-            try {
-                std::size_t used = 0;
-                const double t = std::stod(text, &used);
-                if (used != text.size() || !std::isfinite(t)) {
-                    return "--time must be a finite number of seconds, got '" + text + "'";
-                }
-            } catch (const std::exception&) {
-                return "--time must be a finite number of seconds, got '" + text + "'";
-            }
-            return {};
-        });
+        ->check(number_check(-max_time, max_time));
     add_check_options(app, options);
     add_inspect_options(app, options);
     add_headless_options(app, options);
@@ -67,8 +130,9 @@ int main(int argc, char** argv) {
         if (e.get_exit_code() == 0) {
             return app.exit(e); // --help
         }
-        // One line in the engine's own format, instead of CLI11's two.
-        return fail(std::string(e.what()) + " (see engine --help)");
+        // One line in the engine's own format, instead of CLI11's two; the arguments it quotes
+        // escaped and clipped like any input.
+        return fail(orrery::geometry::printable(e.what(), 300) + " (see engine --help)");
     }
 
     if (options.check + options.inspect + options.headless > 1) {
@@ -88,3 +152,5 @@ int main(int argc, char** argv) {
     }
     return run_window(options);
 }
+
+} // namespace

@@ -16,7 +16,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+} // namespace CLI
 
 namespace orrery::engine {
 
@@ -54,6 +55,15 @@ void print_errors(std::span<const Error> errors);
 void print_error(const Error& error);
 /// An error that belongs to no file, e.g. a bad argument: `engine: error: message`.
 int fail(const std::string& message);
+
+/// A command-line number under the number rule of every Orrery reader
+/// (geometry::parse_number(): decimal, one optional sign, finite, within the float range), read
+/// in double precision; nullopt when the text breaks the rule.
+std::optional<double> parse_cli_number(const std::string& text);
+
+/// A CLI11 check: a number (parse_cli_number()) in [lo, hi], a whole one when `whole`. Its message
+/// follows the option's name: `--fps: must be a number in [1e-06, 1000000], got 'nan'`.
+CLI::Validator number_check(double lo, double hi, bool whole = false);
 
 void add_check_options(CLI::App& app, Options& options);
 int run_check(const Options& options);

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <orrery/geometry/input_text.hpp>
+
 namespace orrery::engine {
 
 namespace {
@@ -21,16 +23,9 @@ CLI::Validator number_at_least(float min, bool strict) {
     const std::string bound = std::string(strict ? "> " : ">= ") + show(min);
     return CLI::Validator(
         [min, strict, bound](std::string& text) -> std::string {
-            std::size_t used = 0;
-            float value = 0.0f;
-            try {
-                value = std::stof(text, &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used == 0 || used != text.size() || !std::isfinite(value) ||
-                (strict ? !(value > min) : !(value >= min))) {
-                return "expected a finite number " + bound + ", got '" + text + "'";
+            const std::optional<double> value = parse_cli_number(text);
+            if (!value || (strict ? !(*value > min) : !(*value >= min))) {
+                return "expected a finite number " + bound + ", got " + geometry::quoted(text);
             }
             return {};
         },

@@ -13,11 +13,6 @@
 #include <string_view>
 #include <vector>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <sys/resource.h>
-#include <unistd.h>
-#endif
-
 #include <orrery/geometry/bezier.hpp>
 #include <orrery/geometry/input_text.hpp>
 #include <orrery/geometry/model_file.hpp>
@@ -163,56 +158,6 @@ std::uint32_t count_arg(std::string_view name, std::string_view text, std::uint3
     return static_cast<std::uint32_t>(value);
 }
 
-// The memory this process may still allocate: half the machine's physical memory (the rest is
-// for everything else running), or less when an address-space or data limit (ulimit -v, -d) leaves
-// less. `why` says which bound applies.
-double memory_budget(std::string& why) {
-    double physical = 8.0 * 1024 * 1024 * 1024; // when the machine cannot tell
-#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
-    const long pages = ::sysconf(_SC_PHYS_PAGES);
-    const long page = ::sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page > 0) {
-        physical = static_cast<double>(pages) * static_cast<double>(page);
-    }
-#endif
-    double budget = physical / 2;
-    char text[128];
-    std::snprintf(text, sizeof text, "half of this machine's %.1f GiB memory",
-                  physical / (1u << 30));
-    why = text;
-#if defined(RLIMIT_AS)
-    // What the process already maps counts against RLIMIT_AS (libraries, stacks, the heap).
-    double mapped = 0.0;
-    if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
-        unsigned long long pages_mapped = 0;
-        if (std::fscanf(statm, "%llu", &pages_mapped) == 1) {
-            mapped =
-                static_cast<double>(pages_mapped) * static_cast<double>(::sysconf(_SC_PAGESIZE));
-        }
-        std::fclose(statm);
-    }
-    const struct {
-        int resource;
-        const char* name;
-    } limits[] = {{RLIMIT_AS, "the address-space limit (ulimit -v)"},
-                  {RLIMIT_DATA, "the data-segment limit (ulimit -d)"}};
-    for (const auto& l : limits) {
-        struct rlimit r {};
-        if (::getrlimit(l.resource, &r) != 0 || r.rlim_cur == RLIM_INFINITY) {
-            continue;
-        }
-        const double left = std::max(0.0, static_cast<double>(r.rlim_cur) - mapped);
-        if (left < budget) {
-            budget = left;
-            std::snprintf(text, sizeof text, "the %.1f GiB that %s leaves this process",
-                          left / (1u << 30), l.name);
-            why = text;
-        }
-    }
-#endif
-    return budget;
-}
-
 // Refuses meshes that would not fit 32-bit indices or the memory this process may use (the mesh
 // plus its file text, at the sizes format_3d and format_obj reserve), before allocating anything.
 void check_size(geo::MeshSizes sizes, bool tangents, bool obj) {
@@ -226,13 +171,13 @@ void check_size(geo::MeshSizes sizes, bool tangents, bool obj) {
     const double index_bytes = 4.0 + (obj ? 35.0 : 11.0);
     const double bytes = static_cast<double>(sizes.vertices) * vertex_bytes +
                          static_cast<double>(sizes.indices) * index_bytes;
-    std::string why;
-    const double budget = memory_budget(why);
-    if (bytes > budget) {
+    const geo::MemoryBudget budget = geo::memory_budget();
+    if (bytes > budget.bytes) {
         char text[256];
-        std::snprintf(
-            text, sizeof text, "mesh too large: %llu vertices need about %.1f GiB, more than %s",
-            static_cast<unsigned long long>(sizes.vertices), bytes / (1u << 30), why.c_str());
+        std::snprintf(text, sizeof text,
+                      "mesh too large: %llu vertices need about %.1f GiB, more than %s",
+                      static_cast<unsigned long long>(sizes.vertices), bytes / (1u << 30),
+                      budget.why.c_str());
         throw UsageError{text};
     }
 }

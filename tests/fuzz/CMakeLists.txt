@@ -20,5 +20,12 @@ orrery_add_fuzzer(obj SOURCES fuzz_model_obj.cpp LIBS orrery::geometry
 orrery_add_fuzzer(patch SOURCES fuzz_patch.cpp LIBS orrery::geometry
     SEEDS "${_seeds}/patch" "${_regressions}/patch" "${ORRERY_CONFORMANCE_DIR}/patches"
     PATTERN "*.patch")
+# Texture decoding needs stage (and so render's libraries); a preset without it has four targets.
+if(TARGET orrery::stage)
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(FUZZ_STB REQUIRED IMPORTED_TARGET stb)
+    orrery_add_fuzzer(image SOURCES fuzz_image.cpp LIBS orrery::stage PkgConfig::FUZZ_STB
+        SEEDS "${_seeds}/image" "${_regressions}/image" "${ORRERY_CONFORMANCE_DIR}/phase4")
+endif()
 
 orrery_write_fuzz_manifest()

@@ -320,7 +320,7 @@ TEST_CASE("write_model is atomic: failures leave nothing behind and keep existin
     if (::mkfifo(fifo.c_str(), 0600) == 0) {
         const auto special = geo::write_model(mesh, fifo);
         REQUIRE_FALSE(special.ok());
-        CHECK(special.error().message == "is not a regular file, refusing to replace it");
+        CHECK(special.error().message == "cannot write: it exists and is not a regular file");
         CHECK(fs::is_fifo(fifo));
         fs::remove(fifo);
     }

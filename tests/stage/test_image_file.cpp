@@ -82,7 +82,8 @@ TEST_CASE("writing a PNG into a missing folder is an error naming the file and t
     const auto status = write_png(Image(2, 2), "/nonexistent-folder/x.png");
     REQUIRE_FALSE(status.ok());
     CHECK(status.error().file == "/nonexistent-folder/x.png");
-    CHECK(status.error().message == "cannot write: No such file or directory");
+    CHECK(status.error().message ==
+          "cannot write: the folder '/nonexistent-folder' does not exist");
 }
 
 TEST_CASE("write_png replaces a regular file but refuses a FIFO, a folder or a device") {
@@ -110,10 +111,10 @@ TEST_CASE("reading a file that is not an image, or is missing, or is a folder, n
     const auto missing = read_image("/nonexistent/missing.jpg");
     REQUIRE_FALSE(missing.ok());
     CHECK(missing.error().describe() ==
-          "/nonexistent/missing.jpg: cannot read image: No such file or directory");
+          "/nonexistent/missing.jpg: cannot read image: cannot open: No such file or directory");
     const auto folder = read_image(ORRERY_SOURCE_DIR);
     REQUIRE_FALSE(folder.ok());
-    CHECK(folder.error().message == "cannot read image: not a regular file");
+    CHECK(folder.error().message == "cannot read image: is a directory, not a file");
 }
 
 TEST_CASE("a truncated PNG is refused, not decoded into a partial picture") {
@@ -166,4 +167,27 @@ TEST_CASE("the course's textures, JPEGs written by other tools, decode to their 
         CHECK(image->at(0, 0).a == 255);
         CHECK_FALSE(image->at(0, 0) == image->at(c.width / 2, c.height / 2));
     }
+}
+
+TEST_CASE("regressions: every image under tests/data/regressions/image/ is refused cleanly") {
+    const fs::path dir = fs::path(ORRERY_SOURCE_DIR) / "tests" / "data" / "regressions" / "image";
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        CAPTURE(entry.path().string());
+        const auto image = read_image(entry.path());
+        REQUIRE_FALSE(image.ok());
+        CHECK(image.error().file == entry.path().string());
+        CHECK_FALSE(image.error().message.empty());
+        CHECK(image.error().message.size() < 300);
+        ++count;
+    }
+    CHECK(count >= 3);
+}
+
+TEST_CASE("a PNG header too large for stb_image's own check is named by its size") {
+    const auto image = read_image(fs::path(ORRERY_SOURCE_DIR) /
+                                  "tests/data/regressions/image/100000x100000_header.png");
+    REQUIRE_FALSE(image.ok());
+    CHECK(image.error().message ==
+          "image is 100000x100000; at most 16384 pixels a side are supported");
 }

@@ -1,16 +1,21 @@
 #include <orrery/geometry/input_text.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <new>
 #include <system_error>
 #include <vector>
 
 #if defined(__unix__) || defined(__APPLE__)
+#include <cstdlib>
+
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #define ORRERY_POSIX_FILES 1
@@ -125,6 +130,11 @@ std::string errno_text(int err) {
 
 Error file_error(const std::filesystem::path& path, std::string message) {
     return Error{path.string(), 0, std::move(message)};
+}
+
+std::string fmt_folder_missing(const std::string& shown, int err) {
+    return err == ENOENT ? "the folder " + shown + " does not exist"
+                         : "cannot reach the folder " + shown + ": " + errno_text(err);
 }
 
 Error too_large(const std::filesystem::path& path, std::uint64_t size, std::uint64_t limit) {
@@ -358,6 +368,146 @@ Status read_text_file(const std::filesystem::path& path, std::string& out,
         return file_error(path, "read error");
     }
     return Ok{};
+}
+
+#endif
+
+#if defined(ORRERY_POSIX_FILES)
+
+Status write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+    const auto fail = [&](std::string why) { return file_error(path, "cannot write: " + why); };
+    struct stat existing {};
+    if (::lstat(path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+        return fail("it exists and is not a regular file");
+    }
+    const std::filesystem::path folder =
+        path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    std::string temp = (folder / ".orrery-XXXXXX").string();
+    const int fd = ::mkstemp(temp.data());
+    if (fd < 0) {
+        // Name the step that failed: the reason belongs to creating a file in the folder (a
+        // missing folder, a read-only one, one such as /proc that takes no new files), not to
+        // `path` itself.
+        const int err = errno;
+        struct stat info {};
+        const std::string shown = quoted(folder.string(), shown_path_chars, Clip::Middle);
+        if (::stat(folder.c_str(), &info) != 0) {
+            return fail(fmt_folder_missing(shown, errno));
+        }
+        if (!S_ISDIR(info.st_mode)) {
+            return fail(shown + " is not a folder");
+        }
+        return fail("cannot create a file in folder " + shown + ": " + errno_text(err));
+    }
+    // mkstemp makes the file 0600; an output file gets the usual permissions (0666 & ~umask).
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    (void)::fchmod(fd, 0666 & ~mask);
+    const auto discard = [&](int err) {
+        ::close(fd);
+        ::unlink(temp.c_str());
+        return fail(errno_text(err));
+    };
+    const char* data = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        const ::ssize_t n = ::write(fd, data, left);
+        if (n < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            return discard(errno);
+        }
+        data += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    // No fsync: the promise is about this process failing half-way (nothing partial is ever
+    // visible under `path`), not about power loss, and a sequence writes dozens of files a second.
+    if (::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(temp.c_str());
+        return fail(errno_text(err));
+    }
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(temp.c_str());
+        return fail(errno_text(err));
+    }
+    return Ok{};
+}
+
+MemoryBudget memory_budget() {
+    double physical = 8.0 * 1024 * 1024 * 1024; // when the machine cannot tell
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0) {
+        physical = static_cast<double>(pages) * static_cast<double>(page);
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "half of this machine's %.1f GiB memory",
+                  physical / (1U << 30));
+    MemoryBudget budget{physical / 2, text};
+    // What the process already maps counts against RLIMIT_AS (libraries, stacks, the heap).
+    double mapped = 0.0;
+    if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+        unsigned long long pages_mapped = 0;
+        if (std::fscanf(statm, "%llu", &pages_mapped) == 1 && page > 0) {
+            mapped = static_cast<double>(pages_mapped) * static_cast<double>(page);
+        }
+        std::fclose(statm);
+    }
+    const struct {
+        int resource;
+        const char* name;
+    } limits[] = {{RLIMIT_AS, "the address-space limit (ulimit -v)"},
+                  {RLIMIT_DATA, "the data-segment limit (ulimit -d)"}};
+    for (const auto& l : limits) {
+        struct rlimit r {};
+        if (::getrlimit(l.resource, &r) != 0 || r.rlim_cur == RLIM_INFINITY) {
+            continue;
+        }
+        const double left = std::max(0.0, static_cast<double>(r.rlim_cur) - mapped);
+        if (left < budget.bytes) {
+            std::snprintf(text, sizeof text, "the %.1f GiB that %s leaves this process",
+                          left / (1U << 30), l.name);
+            budget = {left, text};
+        }
+    }
+    return budget;
+}
+
+#else
+
+Status write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+    static std::atomic<unsigned> counter{0};
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        return file_error(path, "cannot write: it exists and is not a regular file");
+    }
+    std::filesystem::path temp =
+        (path.has_parent_path() ? path.parent_path() : std::filesystem::path(".")) /
+        (".orrery-" + std::to_string(counter++));
+    {
+        std::ofstream out(temp, std::ios::binary);
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        out.close();
+        if (!out) {
+            std::filesystem::remove(temp, ec);
+            return file_error(path, "cannot write: " + errno_text(errno));
+        }
+    }
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(temp, ignored);
+        return file_error(path, "cannot write: " + ec.message());
+    }
+    return Ok{};
+}
+
+MemoryBudget memory_budget() {
+    return {4.0 * 1024 * 1024 * 1024, "4 GiB (this system does not say how much memory it has)"};
 }
 
 #endif

@@ -337,7 +337,7 @@ Status write_model(const MeshData& mesh, const std::filesystem::path& path) {
                      "refusing to write a model file of " + byte_size_text(bytes.size()) +
                          ": readers accept at most " + byte_size_text(max_model_file_bytes)};
     }
-    return text::write_file_atomic(path, bytes);
+    return write_file_atomically(path, bytes);
 }
 
 } // namespace orrery::geometry

@@ -16,10 +16,6 @@
 
 namespace orrery::geometry::text {
 
-/// Writes `bytes` to `path` atomically: a temporary file in the same folder, flushed and closed,
-/// then renamed over `path`. On any failure the temporary is removed and `path` is untouched.
-[[nodiscard]] Status write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
-
 /// A token for error messages: quoted(), or "end of line" when it is empty.
 std::string quote(std::string_view token);
 

@@ -53,6 +53,18 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
             "render::RenderTarget::create(): expected 1 to 8 colour attachments, got {}",
             desc.colors.size()));
     }
+    // Errors left from before are not this target's: cleared, so that GL_OUT_OF_MEMORY below is.
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    // A target too large for the memory the driver may allocate: GL_OUT_OF_MEMORY from the storage
+    // calls, which would otherwise surface as an incomplete framebuffer.
+    const auto out_of_memory = [&](const char* what, double bytes_per_pixel) {
+        return Error{"", 0,
+                     fmt::format("{}: out of memory for its {}x{} {} ({:.0f} MiB)", desc.label,
+                                 desc.width, desc.height, what,
+                                 static_cast<double>(desc.width) * desc.height * bytes_per_pixel /
+                                     (1U << 20))};
+    };
     RenderTarget target;
     target.width_ = desc.width;
     target.height_ = desc.height;
@@ -64,6 +76,12 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
             GlTexture::create(fmt::format("{} colour {}", desc.label, i), GL_TEXTURE_2D);
         glTextureStorage2D(texture.id(), 1, internal_format(desc.colors[i]), desc.width,
                            desc.height);
+        if (glGetError() == GL_OUT_OF_MEMORY) {
+            const ColorFormat f = desc.colors[i];
+            return out_of_memory("colour buffer", f == ColorFormat::Rgba32F   ? 16.0
+                                                  : f == ColorFormat::Rgba16F ? 8.0
+                                                                              : 4.0);
+        }
         const GLint filter = desc.linear_filter ? GL_LINEAR : GL_NEAREST;
         glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, filter);
         glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, filter);
@@ -80,6 +98,9 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
         target.depth_ = GlRenderbuffer::create(desc.label + " depth");
         glNamedRenderbufferStorage(target.depth_.id(), GL_DEPTH_COMPONENT24, desc.width,
                                    desc.height);
+        if (glGetError() == GL_OUT_OF_MEMORY) {
+            return out_of_memory("depth buffer", 4.0);
+        }
         glNamedFramebufferRenderbuffer(target.framebuffer_.id(), GL_DEPTH_ATTACHMENT,
                                        GL_RENDERBUFFER, target.depth_.id());
     }

@@ -5,6 +5,7 @@
 
 #include <GL/osmesa.h>
 
+#include <new>
 #include <string>
 
 #include <fmt/format.h>
@@ -82,7 +83,16 @@ Result<HeadlessContext> HeadlessContext::create(int width, int height) {
     }
     impl->width = width;
     impl->height = height;
-    impl->buffer.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+    const std::size_t buffer_bytes =
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
+    try {
+        impl->buffer.resize(buffer_bytes);
+    } catch (const std::bad_alloc&) {
+        return Error{"", 0,
+                     fmt::format("out of memory for a {}x{} picture (its colour buffer alone is "
+                                 "{} MiB)",
+                                 width, height, buffer_bytes >> 20)};
+    }
     if (OSMesaMakeCurrent(impl->context, impl->buffer.data(), GL_UNSIGNED_BYTE, width, height) ==
         GL_FALSE) {
         return Error{"", 0,

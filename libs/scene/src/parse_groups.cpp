@@ -4,7 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <system_error>
+#include <variant>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <tinyxml2.h>
@@ -15,6 +18,50 @@ namespace orrery::scene::detail {
 
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
+
+void Parser::check_world_extent() {
+    // A bound, in double, on how far each group's world matrix can move a point of its models and
+    // how much it can scale them, over every time: each translation adds its length times the
+    // scale so far, each scale multiplies by its largest factor, rotations keep lengths, and a
+    // Catmull-Rom loop stays within 1.25 times its farthest point (the absolute basis weights sum
+    // to at most 1.25). Beyond max_world_coordinate the float matrices (and the view matrix times
+    // them) overflow to inf and NaN: refused here, at the group, instead of drawing nothing.
+    struct Extent {
+        double scale = 1.0;
+        double reach = 0.0;
+    };
+    std::vector<Extent> extent(scene_.nodes.size());
+    const double limit = max_world_coordinate;
+    for (std::size_t i = 0; i < scene_.nodes.size(); ++i) {
+        const Node& node = scene_.nodes[i];
+        Extent e = node.parent == no_parent ? Extent{} : extent[node.parent];
+        const auto length = [](glm::vec3 v) { return glm::length(glm::dvec3(v)); };
+        for (const TransformOp& op : scene_.ops_of(node)) {
+            if (const auto* t = std::get_if<Translate>(&op)) {
+                e.reach += e.scale * length(t->offset);
+            } else if (const auto* s = std::get_if<Scale>(&op)) {
+                const glm::dvec3 f = glm::abs(glm::dvec3(s->factors));
+                e.scale *= std::max({f.x, f.y, f.z});
+            } else if (const auto* c = std::get_if<CurveTranslate>(&op)) {
+                double farthest = 0.0;
+                for (const glm::vec3 p : c->points) {
+                    farthest = std::max(farthest, length(p));
+                }
+                e.reach += e.scale * 1.25 * farthest;
+            }
+        }
+        extent[i] = e;
+        if (e.scale > limit || e.reach > limit) {
+            fail(node.line,
+                 fmt::format("this <group>'s transforms, with those of the groups around it, "
+                             "scale its models by up to {:.3g} and move them up to {:.3g} from the "
+                             "origin, beyond ±{:g}: world coordinates that large overflow the "
+                             "single-precision matrices",
+                             e.scale, e.reach, limit));
+            return; // its inner groups would only repeat it
+        }
+    }
+}
 
 void Parser::parse_groups(const XMLElement* top) {
     // An explicit stack instead of recursion: depth is bounded only by what tinyxml2 accepted.

@@ -188,6 +188,7 @@ void Parser::parse_world(const XMLElement* world) {
             } else {
                 group = c;
                 parse_groups(c);
+                check_world_extent();
             }
         } else {
             unknown_element(c, world, {"window", "camera", "lights", "group"});

@@ -76,6 +76,8 @@ public:
     void parse_lights(const tinyxml2::XMLElement* e);
     void parse_light(const tinyxml2::XMLElement* e);
     void parse_groups(const tinyxml2::XMLElement* top);
+    /// After parse_groups(): no group's world matrix may overflow single precision at any time.
+    void check_world_extent();
     void parse_transform(const tinyxml2::XMLElement* e);
     void parse_translate(const tinyxml2::XMLElement* e);
     void parse_rotate(const tinyxml2::XMLElement* e);

@@ -3,18 +3,19 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include <cerrno>
-#include <climits>
-#include <cstdio>
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <limits>
+#include <new>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <unistd.h>
+
+#include <orrery/geometry/input_text.hpp>
 
 #include "atomic_file.hpp"
 
@@ -30,15 +31,46 @@ void append_bytes(void* context, void* data, int size) {
 
 std::string stb_reason() {
     const char* reason = stbi_failure_reason();
-    return reason != nullptr ? reason : "unknown error";
+    const std::string text = reason != nullptr ? reason : "unknown error";
+    return text == "outofmem" ? "out of memory" : text;
+}
+
+// The size in a PNG's IHDR chunk, when `bytes` start with the PNG signature and an IHDR chunk.
+// stb_image refuses a PNG of more than 2^30 bytes of pixels ("too large") in its header pass, and
+// stbi_info() then tries every other format and reports the last one's "unknown image type"; the
+// size read here names the real reason.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> png_size(std::span<const std::byte> bytes) {
+    static constexpr unsigned char signature[] = {0x89, 'P', 'N', 'G',  0x0d, 0x0a, 0x1a, 0x0a,
+                                                  0,    0,   0,   0x0d, 'I',  'H',  'D',  'R'};
+    if (bytes.size() < sizeof signature + 8 ||
+        std::memcmp(bytes.data(), signature, sizeof signature) != 0) {
+        return std::nullopt;
+    }
+    const auto be32 = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        for (std::size_t k = 0; k < 4; ++k) {
+            v = (v << 8) | std::to_integer<std::uint32_t>(bytes[at + k]);
+        }
+        return v;
+    };
+    return std::pair{be32(16), be32(20)};
+}
+
+Error too_large(const std::string& file, std::uint64_t width, std::uint64_t height) {
+    return Error{file, 0,
+                 fmt::format("image is {}x{}; at most {} pixels a side are supported", width,
+                             height, max_image_side)};
 }
 
 } // namespace
 
 Result<render::Image> decode_image(std::span<const std::byte> bytes, std::string_view name) {
     const std::string file(name);
-    if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-        return Error{file, 0, "image file is larger than 2 GiB"};
+    if (bytes.size() > max_image_file_bytes) {
+        return Error{file, 0,
+                     fmt::format("the image file is {}, more than the {} an image may have",
+                                 geometry::byte_size_text(bytes.size()),
+                                 geometry::byte_size_text(max_image_file_bytes))};
     }
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     const int length = static_cast<int>(bytes.size());
@@ -46,43 +78,51 @@ Result<render::Image> decode_image(std::span<const std::byte> bytes, std::string
     int height = 0;
     int channels = 0;
     // The header first: a size too large to decode is named as such, before any allocation.
+    if (const auto png = png_size(bytes);
+        png && (png->first > static_cast<std::uint32_t>(max_image_side) ||
+                png->second > static_cast<std::uint32_t>(max_image_side))) {
+        return too_large(file, png->first, png->second);
+    }
     if (stbi_info_from_memory(data, length, &width, &height, &channels) == 0) {
         return Error{file, 0, fmt::format("not a readable image: {}", stb_reason())};
     }
     if (width < 1 || height < 1 || width > max_image_side || height > max_image_side) {
-        return Error{file, 0,
-                     fmt::format("image is {}x{}; at most {} pixels a side are supported", width,
-                                 height, max_image_side)};
+        return too_large(file, static_cast<std::uint64_t>(std::max(width, 0)),
+                         static_cast<std::uint64_t>(std::max(height, 0)));
     }
+    const auto memory_error = [&] {
+        return Error{file, 0,
+                     fmt::format("out of memory decoding the {}x{} image (it needs {})", width,
+                                 height,
+                                 geometry::byte_size_text(static_cast<std::uint64_t>(width) *
+                                                          static_cast<std::uint64_t>(height) * 8))};
+    };
     stbi_uc* pixels = stbi_load_from_memory(data, length, &width, &height, &channels, 4);
     if (pixels == nullptr) {
+        const char* reason = stbi_failure_reason();
+        if (reason != nullptr && std::string_view(reason) == "outofmem") {
+            return memory_error();
+        }
         return Error{file, 0, fmt::format("cannot decode image: {}", stb_reason())};
     }
-    render::Image image(width, height);
-    std::memcpy(image.rgba.data(), pixels, image.rgba.size());
-    stbi_image_free(pixels);
-    return image;
+    try {
+        render::Image image(width, height);
+        std::memcpy(image.rgba.data(), pixels, image.rgba.size());
+        stbi_image_free(pixels);
+        return image;
+    } catch (const std::bad_alloc&) {
+        stbi_image_free(pixels);
+        return memory_error();
+    }
 }
 
 Result<render::Image> read_image(const std::filesystem::path& path) {
-    const std::string name = path.string();
-    struct stat info {};
-    if (::stat(path.c_str(), &info) != 0) {
-        return Error{name, 0, fmt::format("cannot read image: {}", std::strerror(errno))};
+    // Regular files only, bounded, read without blocking: the rules of every reader.
+    std::string bytes;
+    if (Status read = geometry::read_text_file(path, bytes, max_image_file_bytes); !read) {
+        return Error{path.string(), 0, "cannot read image: " + read.error().message};
     }
-    if (!S_ISREG(info.st_mode)) {
-        return Error{name, 0, "cannot read image: not a regular file"};
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return Error{name, 0, fmt::format("cannot read image: {}", std::strerror(errno))};
-    }
-    std::vector<std::byte> bytes(static_cast<std::size_t>(info.st_size));
-    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (in.gcount() != static_cast<std::streamsize>(bytes.size())) {
-        return Error{name, 0, "cannot read image: the file changed size while being read"};
-    }
-    return decode_image(bytes, name);
+    return decode_image(std::as_bytes(std::span(bytes)), path.string());
 }
 
 Status write_png(const render::Image& image, const std::filesystem::path& path) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <new>
 #include <thread>
 
 #include <fmt/format.h>
@@ -28,11 +29,19 @@ Decoded decode_textures(const scene::Scene& s) {
     std::atomic<std::size_t> next{0};
     const auto work = [&] {
         for (std::size_t i = next++; i < count; i = next++) {
-            Result<render::Image> image = read_image(s.textures[i].path);
-            if (image) {
-                out.images[i] = std::move(image).value();
-            } else {
-                out.errors[i] = image.error();
+            // An exception must not leave a worker thread (std::terminate): out of memory is
+            // this texture's error.
+            try {
+                Result<render::Image> image = read_image(s.textures[i].path);
+                if (image) {
+                    out.images[i] = std::move(image).value();
+                } else {
+                    out.errors[i] = image.error();
+                }
+            } catch (const std::bad_alloc&) {
+                out.images[i] = render::Image();
+                out.errors[i] = Error{s.textures[i].path.string(), 0,
+                                      "out of memory reading and decoding the image"};
             }
         }
     };

@@ -1,8 +1,15 @@
 #include <orrery/stage/sequence.hpp>
 
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <set>
 
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <orrery/geometry/input_text.hpp>
 
 #include <orrery/stage/image_file.hpp>
 
@@ -81,14 +88,35 @@ Status FramePattern::check_folders(long long first, long long count) const {
         const std::filesystem::path file = path(i);
         const std::filesystem::path folder =
             file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+        // A target that is not a regular file (a FIFO, a device) is never replaced: said now.
+        struct stat target {};
+        if (::lstat(file.c_str(), &target) == 0 && !S_ISREG(target.st_mode)) {
+            return Error{file.string(), 0, "cannot write: it exists and is not a regular file"};
+        }
         if (!checked.insert(folder).second) {
             continue;
         }
         std::error_code ec;
         if (!std::filesystem::is_directory(folder, ec)) {
             return Error{file.string(), 0,
-                         fmt::format("output folder '{}' does not exist", folder.string())};
+                         fmt::format("output folder {} does not exist",
+                                     geometry::quoted(folder.string(), geometry::shown_path_chars,
+                                                      geometry::Clip::Middle))};
         }
+        // A folder that takes no new files (read-only, or such as /proc) fails now too, not after
+        // the first frame has been rendered: the same step the writer takes, with its reason.
+        std::string probe = (folder / ".orrery-XXXXXX").string();
+        const int fd = ::mkstemp(probe.data());
+        if (fd < 0) {
+            const int err = errno;
+            return Error{file.string(), 0,
+                         fmt::format("cannot write: cannot create a file in folder {}: {}",
+                                     geometry::quoted(folder.string(), geometry::shown_path_chars,
+                                                      geometry::Clip::Middle),
+                                     std::strerror(err))};
+        }
+        ::close(fd);
+        ::unlink(probe.c_str());
     }
     return Ok{};
 }

@@ -1,5 +1,6 @@
 # The engine program end to end (the real binary, its exit status, stdout and stderr):
-#   engine_tests              --check, --inspect, the command line (label cpu)
+#   engine_tests              --check, --inspect, the command line, the hostile-input table of
+#                             issue 12 (label cpu)
 #   engine_gl_tests           --headless with the post-processing flags; conformance with the
 #                             course's screenshots (label gl; skip without the course's data)
 #   engine_window_tests       the window program around libs/viewer (label window)
@@ -15,7 +16,7 @@ foreach(_needed IN ITEMS orrery_conformance_data orrery_window_scene)
 endforeach()
 
 orrery_add_test(engine_tests
-    SOURCES test_cli.cpp
+    SOURCES test_cli.cpp test_hostile.cpp
     LIBS orrery::geometry
     LABELS cpu)
 target_compile_definitions(engine_tests PRIVATE ${_engine_defs})
@@ -32,7 +33,7 @@ endif()
 
 if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(engine_gl_tests
-        SOURCES test_postfx_flags.cpp test_conformance.cpp
+        SOURCES test_postfx_flags.cpp test_conformance.cpp test_hostile_gl.cpp
         LIBS orrery::render
         LABELS gl)
     target_compile_definitions(engine_gl_tests PRIVATE ${_engine_defs}

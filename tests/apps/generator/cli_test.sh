@@ -114,7 +114,7 @@ bad "" "sphere SLICES must be >= 3" sphere 1 2 4 keep.glb
 [ "$(cat keep.glb)" = keep ] || fail "a failed run changed an existing .glb"
 rm -f keep.glb
 mkdir -p adir
-bad "" "adir: is a directory" sphere 1 4 4 adir
+bad "" "adir: cannot write: it exists and is not a regular file" sphere 1 4 4 adir
 rm -rf adir broken.patch
 
 # Hostile input (issue 12).
@@ -155,6 +155,21 @@ if (ulimit -v 400000 && "$gen" --help >/dev/null 2>&1); then
 else
     echo "SKIP: the generator does not start under ulimit -v (a sanitizer build)"
 fi
+# Output safety: a FIFO or a device is never replaced; a name of NAME_MAX (255) characters is
+# written (the temporary file's name is short, not the name with a suffix); a folder that takes no
+# files is named with the reason of creating a file there.
+mkfifo out.fifo.3d
+bad "" "out.fifo.3d: cannot write: it exists and is not a regular file" sphere 1 4 4 out.fifo.3d
+[ -p out.fifo.3d ] || fail "the FIFO output was replaced"
+rm -f out.fifo.3d
+bad "" "/dev/null: cannot write: it exists and is not a regular file" sphere 1 4 4 /dev/null
+[ -c /dev/null ] || fail "/dev/null was replaced"
+longest=$(printf 'n%.0s' $(seq 252)).3d
+good "$longest" "orrery-3d 1" sphere 1 4 3 "$longest"
+[ "$(ls -A | grep -c '^\.orrery-')" -eq 0 ] || fail "a temporary file was left behind"
+rm -f "$longest"
+bad "" "/proc/x.3d: cannot write: cannot create a file in folder '/proc': " sphere 1 4 4 /proc/x.3d
+bad "" "no_such_dir/x.3d: cannot write: the folder 'no_such_dir' does not exist" sphere 1 4 4 no_such_dir/x.3d
 # An existing file survives a failed run untouched.
 echo keep >keep.3d
 bad "" "sphere SLICES must be >= 3" sphere 1 2 4 keep.3d

@@ -5,7 +5,10 @@
 //  - parse_number(): the one number rule;
 //  - printable() / quoted(): input text shown in a message, clipped and with every byte that is not
 //    printable UTF-8 escaped, so no message echoes a 10 MB token or copies raw bytes to a terminal;
-//  - read_text_file(): a whole input file, regular files only (a FIFO would block), size bounded.
+//  - read_text_file(): a whole input file, regular files only (a FIFO would block), size bounded;
+//  - write_file_atomically(): an output file that appears whole or not at all, never replacing
+//    anything but a regular file;
+//  - memory_budget(): what the process may still allocate (physical memory, ulimit -v / -d).
 // The limits and their messages are listed in docs/LIMITS.md.
 
 #include <cstddef>
@@ -69,5 +72,29 @@ printable(std::string_view text, std::size_t max_chars = shown_token_chars, Clip
 /// blocking and checked after opening, so it cannot be swapped for a FIFO in between.
 [[nodiscard]] Status read_text_file(const std::filesystem::path& path, std::string& out,
                                     std::uint64_t max_bytes);
+
+/// Writes `bytes` to `path` so that it appears whole or not at all: to a temporary file with a
+/// short name (`.orrery-XXXXXX`, so any valid `path` of up to NAME_MAX characters stays valid) in
+/// the folder of `path`, then renamed over `path`. Refuses to replace anything but a regular file
+/// (a FIFO, a device, a folder: `cannot write: it exists and is not a regular file`). On failure
+/// nothing is left behind and the Error names `path` (line 0) and the step that failed with its
+/// own reason: a missing folder, a folder no file can be created in (`cannot create a file in
+/// folder 'F': REASON`), a full disk while writing. The file gets the usual permissions
+/// (0666 & ~umask).
+[[nodiscard]] Status write_file_atomically(const std::filesystem::path& path,
+                                           std::string_view bytes);
+
+/// How much memory this process may still allocate, and which bound that is.
+struct MemoryBudget {
+    double bytes = 0.0; ///< the smallest bound below
+    std::string why;    ///< e.g. `half of this machine's 15.5 GiB memory`, `the 1.9 GiB that the
+                        ///< address-space limit (ulimit -v) leaves this process`
+};
+
+/// Half the machine's physical memory (the rest is for everything else running), or less when the
+/// address-space limit (`ulimit -v`, RLIMIT_AS, less what the process already maps) or the data
+/// limit (`ulimit -d`) leaves less. Programs compare their estimates with it before allocating, so
+/// a request too large fails at once with a message naming the bound.
+[[nodiscard]] MemoryBudget memory_budget();
 
 } // namespace orrery::geometry

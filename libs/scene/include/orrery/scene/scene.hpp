@@ -147,6 +147,10 @@ inline constexpr std::size_t max_reported_errors = 10;
 /// Camera position, lookAt and up components must lie within ±this: beyond, the single-precision
 /// view matrix (squares of differences of coordinates) overflows.
 inline constexpr float max_camera_coordinate = 1e18F;
+/// A group's transforms, with those around it, may scale its models by at most this factor and
+/// move them at most this far from the origin (bounded over all times): beyond, the
+/// single-precision world matrices, and the view matrix times them, overflow.
+inline constexpr float max_world_coordinate = 1e18F;
 
 /// Every problem a scene file has, in document order, and the scene when there is none.
 struct LoadReport {

@@ -3,6 +3,7 @@
 // decoded images only) and pictures are written here, atomically.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string_view>
@@ -14,6 +15,8 @@ namespace orrery::stage {
 
 /// Largest width or height an image file may have to be decoded (render::max_texture_size).
 inline constexpr int max_image_side = 16384;
+/// Largest image file read (a 16384 x 16384 RGBA PNG stored without compression is 1 GiB).
+inline constexpr std::uint64_t max_image_file_bytes = std::uint64_t{1} << 30;
 
 /// Decodes an image held in memory (PNG, JPEG, BMP, TGA, GIF, PSD, HDR, PIC, PNM: what stb_image
 /// reads) into RGBA8, rows top to bottom. `name` is the file the bytes came from, for messages.
@@ -23,7 +26,8 @@ inline constexpr int max_image_side = 16384;
                                                  std::string_view name);
 
 /// Reads and decodes an image file, as decode_image(). A missing file, a folder or another
-/// non-regular file is an Error naming the file.
+/// non-regular file (a FIFO is never opened for a blocking read), or a file larger than
+/// max_image_file_bytes, is an Error naming the file.
 [[nodiscard]] Result<render::Image> read_image(const std::filesystem::path& path);
 
 /// Writes `image` as a PNG. The file appears whole or not at all: it is written to a temporary

@@ -29,8 +29,10 @@ public:
     /// The file of frame `index` (>= 0).
     [[nodiscard]] std::filesystem::path path(long long index) const;
     [[nodiscard]] bool sequence() const noexcept { return sequence_; }
-    /// Every folder that frames first..first+count-1 go to exists: else an Error naming the
-    /// first missing one. Checked before anything is rendered.
+    /// Every folder that frames first..first+count-1 go to exists and takes new files (one is
+    /// created and removed in each), and no frame file (the first of each folder) exists as
+    /// anything but a regular file: else an Error naming the first frame file at fault, and why.
+    /// Checked before anything is rendered.
     [[nodiscard]] Status check_folders(long long first, long long count) const;
 
 private:
