@@ -1,7 +1,7 @@
 // The XML scene parser on arbitrary text in memory (scene::parse_scene), against a temporary
 // folder holding the files the seeds name, so valid scenes get past the file checks. An accepted
-// scene must evaluate to finite camera matrices with unit axes and directions; a rejected one
-// must give clean, bounded errors.
+// scene must evaluate to finite camera and world matrices with unit axes and directions; a
+// rejected one must give clean, bounded errors.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -91,6 +91,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const scene::Frame frame = scene::evaluate(s, t);
         require(orrery::fuzz::finite(frame.camera.view), "camera view not finite");
         require(orrery::fuzz::finite(frame.camera.projection), "camera projection not finite");
+        // scene::max_world_coordinate bounds every group's matrix at every time.
+        for (const glm::mat4& world : frame.node_world) {
+            require(orrery::fuzz::finite(world), "a group's world matrix is not finite");
+        }
     }
     return 0;
 }

@@ -1,5 +1,8 @@
 #include <orrery/scene/models.hpp>
 
+#include <new>
+#include <vector>
+
 #include <orrery/geometry/model_file.hpp>
 
 #include "text.hpp"
@@ -11,7 +14,15 @@ ModelLoad load_models(const Scene& scene) {
     out.meshes.resize(scene.models.size());
     for (std::size_t i = 0; i < scene.models.size(); ++i) {
         const FileEntry& entry = scene.models[i];
-        Result<geometry::MeshData> mesh = geometry::read_model(entry.path);
+        // Out of memory while one model is read (the file is bounded, its mesh is not) is that
+        // model's error, naming it, and the models read so far are dropped with it.
+        Result<geometry::MeshData> mesh = Error{entry.path.string(), 0, ""};
+        try {
+            mesh = geometry::read_model(entry.path);
+        } catch (const std::bad_alloc&) {
+            out.meshes = std::vector<geometry::MeshData>(scene.models.size());
+            mesh = Error{entry.path.string(), 0, "out of memory reading the model (see ulimit -v)"};
+        }
         if (mesh) {
             out.meshes[i] = std::move(mesh).value();
         } else {

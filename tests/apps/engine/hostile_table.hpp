@@ -64,7 +64,8 @@ inline std::vector<std::string> lines_of(const std::string& text) {
 
 /// Runs `row` in `dir` and checks everything it promises.
 inline void run_row(const std::string& engine, const Row& row, const fs::path& dir) {
-    CAPTURE(row.name);
+    const std::string name = row.name;
+    CAPTURE(name);
     std::vector<std::string> argv;
     if (row.shell_prefix.empty()) {
         argv.push_back(engine);

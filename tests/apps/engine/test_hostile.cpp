@@ -55,8 +55,9 @@ std::string encoded(bool jpeg) {
 }
 
 // The scratch folder every row runs in, with the files the rows name.
-fs::path make_inputs() {
-    const fs::path dir = test::scratch_dir("hostile");
+// `name`: a folder of the test case's own (ctest runs the cases in parallel processes).
+fs::path make_inputs(const std::string& name) {
+    const fs::path dir = test::scratch_dir(name);
     REQUIRE(orrery::geometry::write_model(orrery::geometry::box(1.0F, 1), dir / "box.3d").ok());
     test::write_text(dir / "good.xml", test::scene_text(model("box.3d")));
 
@@ -92,9 +93,11 @@ fs::path make_inputs() {
                      scene_with_camera("<position x=\"3e38\" y=\"3e38\" z=\"0\"/>"
                                        "<lookAt x=\"-3e38\" y=\"-3e38\" z=\"0\"/>",
                                        model("box.3d")));
+    // Each translation alone is fine; together they pass the bound (and at 3e38 each, the float
+    // matrix overflows to inf: a NaN view of the model).
     test::write_text(dir / "far_translate.xml",
-                     test::scene_text("<transform><translate x=\"3e38\" y=\"0\" z=\"0\"/>"
-                                      "</transform><group><transform><translate x=\"3e38\" "
+                     test::scene_text("<transform><translate x=\"6e17\" y=\"0\" z=\"0\"/>"
+                                      "</transform><group><transform><translate x=\"6e17\" "
                                       "y=\"0\" z=\"0\"/></transform>" +
                                       model("box.3d") + "</group>\n"));
     test::write_text(dir / "huge_scale.xml",
@@ -121,10 +124,11 @@ fs::path make_inputs() {
     test::write_text(dir / "plus_minus.obj", "v +-1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     test::write_text(dir / "plus_minus_3d.xml", test::scene_text(model("plus_minus.3d")));
     test::write_text(dir / "plus_minus_obj.xml", test::scene_text(model("plus_minus.obj")));
-    test::write_text(dir / "tiny.xml",
-                     test::scene_text("<transform><translate x=\"1e-50\" y=\"0\" z=\"0\"/>"
-                                      "</transform>" +
-                                      model("tiny.3d") + model("tiny.obj")));
+    test::write_text(
+        dir / "tiny.xml",
+        test::scene_text("<transform><translate x=\"1e-50\" y=\"0\" z=\"0\"/>"
+                         "</transform>"
+                         "<models><model file=\"tiny.3d\"/><model file=\"tiny.obj\"/></models>\n"));
     test::write_text(dir / "tiny.3d", "orrery-3d 1\nvertices 3\ntriangles 1\n"
                                       "layout position normal uv\n"
                                       "1e-50 0 0 0 0 1 0 0\n1 0 0 0 0 1 1 0\n"
@@ -174,192 +178,237 @@ fs::path make_inputs() {
     return dir;
 }
 
-} // namespace
-
-TEST_CASE("engine: hostile input, each class of issue 12 (exit status, message, nothing left)") {
-    const fs::path dir = make_inputs();
-    const std::vector<Row> rows = {
-        // 1. Crashes.
-        {"a 5 GiB model with a valid header",
-         {"@/huge.xml", "--check"},
-         2,
-         {"huge.xml:8: error: cannot load model 'huge.3d': ",
-          "the file is 5 GiB, more than the 4 GiB limit"}},
-        {"an absurd field width in the output pattern",
-         {"@/good.xml", "--headless", "-o", "@/o_%04294967296d.png", "--frames", "2"},
-         2,
-         {"engine: error: -o: a sequence of frames needs exactly one %d or %0Nd (N <= 12)",
-          "the width is too large"}},
-        {"--fps nan with one frame (passed the range check, then failed a precondition)",
-         {"@/good.xml", "--headless", "-o", "@/nan.png", "--fps", "nan"},
-         2,
-         {"engine: error: --fps: must be a number in [1e-06, 1000000], got 'nan'"},
-         1,
-         {},
-         {"nan.png"}},
-        // 2. Hangs and quadratic time.
-        {"one element with 200 000 distinct attributes",
-         {"@/attributes.xml", "--check"},
-         2,
-         {"attributes.xml:8: error: <model> has more than 32 attributes, the limit for one "
-          "element"}},
-        {"a FIFO as the scene", {"@/fifo.xml", "--check"}, 2, {"fifo.xml: error: ", "regular"}},
-        {"a FIFO as a model",
-         {"@/fifo_model.xml", "--check"},
-         2,
-         {"fifo_model.xml:8: error: model file 'fifo.3d' is not a regular file"}},
-        {"a FIFO as a texture",
-         {"@/fifo_texture.xml", "--check"},
-         2,
-         {"fifo_texture.xml:8: error: texture 'fifo.png': ", "not a regular file"}},
-        // 3. Output safety.
-        {"a FIFO as the output picture",
-         {"@/good.xml", "--headless", "-o", "@/out.png"},
-         2,
-         {"out.png: error: cannot write: it exists and is not a regular file"}},
-        {"a device as the output picture",
-         {"@/good.xml", "--headless", "-o", "/dev/null"},
-         2,
-         {"/dev/null: error: cannot write: it exists and is not a regular file"}},
-        {"a sequence whose second frame has no folder: refused before the first is rendered",
-         {"@/good.xml", "--headless", "-o", "@/take_%d/frame.png", "--frames", "3"},
-         2,
-         {"take_1/frame.png: error: output folder '@/take_1' does not exist"},
-         1,
-         {},
-         {"take_0/frame.png"}},
-        {"an output folder that takes no files: refused before rendering, with the folder's reason",
-         {"@/good.xml", "--headless", "-o", "/proc/x.png"},
-         2,
-         {"/proc/x.png: error: cannot write: cannot create a file in folder '/proc': "}},
-        // 4. Bad input accepted.
-        {"an empty OBJ",
-         {"@/empty_obj.xml", "--check"},
-         2,
-         {"empty_obj.xml:8: error: cannot load model 'empty.obj': ",
-          "empty.obj:1: empty OBJ file: no vertices and no faces"}},
-        {"an OBJ with vertices and no faces",
-         {"@/no_faces.xml", "--check"},
-         2,
-         {"no_faces.obj:3: no faces: 3 vertices but no 'f' statement"}},
-        {"--fps nan for a sequence",
-         {"@/good.xml", "--headless", "-o", "@/f_%d.png", "--frames", "2", "--fps", "nan"},
-         2,
-         {"engine: error: --fps: must be a number in [1e-06, 1000000], got 'nan'"}},
-        {"--time with a hexadecimal number (not the number rule)",
-         {"@/good.xml", "--inspect", "--time", "0x10"},
-         2,
-         {"engine: error: --time: must be a number in", "got '0x10'"}},
-        {"--frames 2.5",
-         {"@/good.xml", "--headless", "-o", "@/f_%d.png", "--frames", "2.5"},
-         2,
-         {"engine: error: --frames: must be a whole number in [1, 1000000], got '2.5'"}},
-        {"a camera at ±3e38",
-         {"@/camera_3e38.xml", "--inspect"},
-         2,
-         {"camera_3e38.xml:3: error: the camera's <position> (3e+38, 3e+38, 0) is beyond ±1e18"},
-         2},
-        {"translations that add up beyond the float range (a NaN world matrix)",
-         {"@/far_translate.xml", "--inspect"},
-         2,
-         {"far_translate.xml:8: error: this <group>'s transforms, with those of the groups around "
-          "it, scale its models by up to 1 and move them up to 6e+38 from the origin, beyond "
-          "±1e+18"}},
-        {"a scale times a translation beyond the float range",
-         {"@/huge_scale.xml", "--inspect"},
-         2,
-         {"huge_scale.xml:8: error: ", "scale its models by up to 1e+20"}},
-        {"a rotation axis of 3e38 is normalised, not overflowed",
-         {"@/axis_3e38.xml", "--inspect"},
-         0,
-         {},
-         0,
-         // 10 degrees about (1, 1, 1) / sqrt(3): cos 10° + (1 - cos 10°) / 3 = 0.9898718.
-         {"\"world\": [0.9898718, 0.105319925, -0.09519174, 0,"}},
-        {"a light direction of 3e38 is normalised, not [0, 0, 0]",
-         {"@/light_3e38.xml", "--inspect"},
-         0,
-         {},
-         0,
-         {"\"direction\": [0.57735026, 0.57735026, 0.57735026]"}},
-        {"&#0; inside a file name",
-         {"@/nul_reference.xml", "--check"},
-         2,
-         {"nul_reference.xml:8: error: character reference '&#0;' names a character XML does "
-          "not allow"}},
-        {"+-1 in XML",
-         {"@/plus_minus.xml", "--check"},
-         2,
-         {"plus_minus.xml:8: error: attribute 'x' of <translate> must be a number, got '+-1'"}},
-        {"+-1 in a .3d model",
-         {"@/plus_minus_3d.xml", "--check"},
-         2,
-         {"plus_minus.3d:5: ", "got '+-1'"}},
-        {"+-1 in an OBJ model",
-         {"@/plus_minus_obj.xml", "--check"},
-         2,
-         {"plus_minus.obj:1: 'v': expected a number, got '+-1'"}},
-        {"1e-50 rounds to zero in XML, .3d and OBJ alike (one rule)", {"@/tiny.xml", "--check"}, 0},
-        // 5. --check says yes only when --headless will.
-        {"a truncated PNG texture",
-         {"@/cut_png.xml", "--check"},
-         2,
-         {"cut_png.xml:8: error: texture 'cut.png': ", "cannot decode image"}},
-        {"a truncated JPEG texture",
-         {"@/cut_jpg.xml", "--check"},
-         2,
-         {"cut_jpg.xml:8: error: texture 'cut.jpg': "}},
-        {"more point lights than the renderer draws",
-         {"@/lights.xml", "--check"},
-         2,
-         {"lights.xml:7: error: more than 16 point lights: the renderer draws at most 16 of each "
-          "kind"}},
-        // 6. Messages.
-        {"an overflowing camera is not called 'up parallel to the view'",
-         {"@/up_overflow.xml", "--check"},
-         2,
-         {"up_overflow.xml:3: error: the camera's <position> (0, 3e+38, 0) is beyond ±1e18"},
-         2},
-        {"a 10 MB token is clipped",
-         {"@/token.xml", "--check"},
-         2,
-         {"token.xml:1: error: attribute 'width' of <window> must be a whole number of pixels in "
-          "[1, 16384], got '777777777777777777777777...'"},
-         3},
-        {"100 000 unknown elements print ten lines and a count",
-         {"@/unknown.xml", "--check"},
-         2,
-         {"unknown.xml:1: error: unknown element <foo> inside <world>",
-          "unknown.xml: error: ... and 99 992 more errors"},
-         11},
-        {"an unknown option: one line with the engine's prefix",
-         {"@/good.xml", "--frobnicate"},
-         2,
-         {"engine: error: The following argument was not expected: --frobnicate (see engine "
-          "--help)"}},
-        {"an argument with invalid UTF-8 and an escape sequence is escaped",
-         {"@/good.xml", "--inspect", "--time", "\xff\x1b[1m"},
-         2,
-         {"engine: error: --time: must be a number in", "got '\\xFF\\x1B[1m'"}},
-        {"a PNG too large to decode is named as such",
-         {"@/wide_png.xml", "--check"},
-         2,
-         {"wide_png.xml:8: error: texture 'wide.png': ",
-          "image is 100000x100000; at most 16384 pixels a side are supported"}},
-        {"invalid UTF-8 from a model is escaped",
-         {"@/bad_utf8.xml", "--check"},
-         2,
-         {"bad_utf8.obj:1: 'v': expected a number, got '\\xFF\\xFE\\x1B[1m'"}},
-    };
+void run_rows(const std::string& folder, const std::vector<Row>& rows) {
+    const fs::path dir = make_inputs(folder);
     for (const Row& row : rows) {
         orrery::hostile::run_row(engine, row, dir);
     }
 }
 
-TEST_CASE("engine: hostile input under an address-space limit (class 7, memory)") {
+} // namespace
+
+TEST_CASE("engine: hostile input, class 1: crashes") {
+    run_rows("hostile-1",
+             {
+                 {"a 5 GiB model with a valid header",
+                  {"@/huge.xml", "--check"},
+                  2,
+                  {"huge.xml:8: error: cannot load model 'huge.3d': ",
+                   "the file is 5 GiB, more than the 4 GiB limit"}},
+                 {"an absurd field width in the output pattern",
+                  {"@/good.xml", "--headless", "-o", "@/o_%04294967296d.png", "--frames", "2"},
+                  2,
+                  {"engine: error: -o: a sequence of frames needs exactly one %d or %0Nd (N <= 12)",
+                   "the width is too large"}},
+                 {"--fps nan with one frame (passed the range check, then failed a precondition)",
+                  {"@/good.xml", "--headless", "-o", "@/nan.png", "--fps", "nan"},
+                  2,
+                  {"engine: error: --fps: must be a number in [1e-06, 1000000], got 'nan'"},
+                  1,
+                  {},
+                  {"nan.png"}},
+             });
+}
+
+TEST_CASE("engine: hostile input, class 2: hangs and quadratic time") {
+    run_rows(
+        "hostile-2",
+        {
+            {"one element with 200 000 distinct attributes",
+             {"@/attributes.xml", "--check"},
+             2,
+             {"attributes.xml:8: error: <model> has more than 32 attributes, the limit for one "
+              "element"}},
+            {"a FIFO as the scene", {"@/fifo.xml", "--check"}, 2, {"fifo.xml: error: ", "regular"}},
+            {"a FIFO as a model",
+             {"@/fifo_model.xml", "--check"},
+             2,
+             {"fifo_model.xml:8: error: model file 'fifo.3d' is not a regular file"}},
+            {"a FIFO as a texture",
+             {"@/fifo_texture.xml", "--check"},
+             2,
+             {"fifo_texture.xml:8: error: texture file 'fifo.png' is not a regular file"}},
+        });
+}
+
+TEST_CASE("engine: hostile input, class 3: output safety") {
+    run_rows(
+        "hostile-3",
+        {
+            {"a FIFO as the output picture",
+             {"@/good.xml", "--headless", "-o", "@/out.png"},
+             2,
+             {"out.png: error: cannot write: it exists and is not a regular file"}},
+            {"a device as the output picture",
+             {"@/good.xml", "--headless", "-o", "/dev/null"},
+             2,
+             {"/dev/null: error: cannot write: it exists and is not a regular file"}},
+            {"a sequence whose second frame has no folder: refused before the first is rendered",
+             {"@/good.xml", "--headless", "-o", "@/take_%d/frame.png", "--frames", "3"},
+             2,
+             {"take_1/frame.png: error: output folder '@/take_1' does not exist"},
+             1,
+             {},
+             {"take_0/frame.png"}},
+            {"an output folder that takes no files: refused before rendering, with the folder's "
+             "reason",
+             {"@/good.xml", "--headless", "-o", "/proc/x.png"},
+             2,
+             {"/proc/x.png: error: cannot write: cannot create a file in folder '/proc': "}},
+        });
+}
+
+TEST_CASE("engine: hostile input, class 4: bad input accepted") {
+    run_rows(
+        "hostile-4",
+        {
+            {"an empty OBJ",
+             {"@/empty_obj.xml", "--check"},
+             2,
+             {"empty_obj.xml:8: error: cannot load model 'empty.obj': ",
+              "empty.obj:1: empty OBJ file: no vertices and no faces"}},
+            {"an OBJ with vertices and no faces",
+             {"@/no_faces.xml", "--check"},
+             2,
+             {"no_faces.obj:3: no faces: 3 vertices but no 'f' statement"}},
+            {"--fps nan for a sequence",
+             {"@/good.xml", "--headless", "-o", "@/f_%d.png", "--frames", "2", "--fps", "nan"},
+             2,
+             {"engine: error: --fps: must be a number in [1e-06, 1000000], got 'nan'"}},
+            {"--time with a hexadecimal number (not the number rule)",
+             {"@/good.xml", "--inspect", "--time", "0x10"},
+             2,
+             {"engine: error: --time: must be a number in", "got '0x10'"}},
+            {"--frames 2.5",
+             {"@/good.xml", "--headless", "-o", "@/f_%d.png", "--frames", "2.5"},
+             2,
+             {"engine: error: --frames: must be a whole number in [1, 1000000], got '2.5'"}},
+            {"a camera at ±3e38",
+             {"@/camera_3e38.xml", "--inspect"},
+             2,
+             {"camera_3e38.xml:3: error: the camera's <position> (3e+38, 3e+38, 0) is beyond "
+              "±1e18"},
+             2},
+            {"translations that add up beyond the float range (a NaN world matrix)",
+             {"@/far_translate.xml", "--inspect"},
+             2,
+             {"far_translate.xml:8: error: this <group>'s transforms, with those of the groups "
+              "around "
+              "it, scale its models by up to 1 and move them up to 1.2e+18 from the origin, beyond "
+              "±1e+18"}},
+            {"a scale times a translation beyond the float range",
+             {"@/huge_scale.xml", "--inspect"},
+             2,
+             {"huge_scale.xml:7: error: ",
+              "scale its models by up to 1e+20 and move them up to 1e+40"}},
+            {"a rotation axis of 3e38 is normalised, not overflowed",
+             {"@/axis_3e38.xml", "--inspect"},
+             0,
+             {},
+             0,
+             // 10 degrees about (1, 1, 1) / sqrt(3): cos 10° + (1 - cos 10°) / 3 = 0.9898718.
+             {"\"world\": [0.9898718, 0.105319925, -0.09519174, 0,"}},
+            {"a light direction of 3e38 is normalised, not [0, 0, 0]",
+             {"@/light_3e38.xml", "--inspect"},
+             0,
+             {},
+             0,
+             {"\"direction\": [0.57735026, 0.57735026, 0.57735026]"}},
+            {"&#0; inside a file name",
+             {"@/nul_reference.xml", "--check"},
+             2,
+             {"nul_reference.xml:8: error: character reference '&#0;' names a character XML does "
+              "not allow"}},
+            {"+-1 in XML",
+             {"@/plus_minus.xml", "--check"},
+             2,
+             {"plus_minus.xml:8: error: attribute 'x' of <translate> must be a number, got '+-1'"}},
+            {"+-1 in a .3d model",
+             {"@/plus_minus_3d.xml", "--check"},
+             2,
+             {"plus_minus.3d:5: ", "got '+-1'"}},
+            {"+-1 in an OBJ model",
+             {"@/plus_minus_obj.xml", "--check"},
+             2,
+             {"plus_minus.obj:1: 'v': expected a number, got '+-1'"}},
+            {"1e-50 rounds to zero in XML, .3d and OBJ alike (one rule)",
+             {"@/tiny.xml", "--check"},
+             0},
+        });
+}
+
+TEST_CASE("engine: hostile input, class 5: --check means it will render") {
+    run_rows("hostile-5",
+             {
+                 {"a truncated PNG texture",
+                  {"@/cut_png.xml", "--check"},
+                  2,
+                  {"cut_png.xml:8: error: texture 'cut.png': ", "cannot decode image"}},
+                 {"a truncated JPEG texture",
+                  {"@/cut_jpg.xml", "--check"},
+                  2,
+                  {"cut_jpg.xml:8: error: texture 'cut.jpg': "}},
+                 {"more point lights than the renderer draws",
+                  {"@/lights.xml", "--check"},
+                  2,
+                  {"lights.xml:7: error: more than 16 point lights: the renderer draws at most 16 "
+                   "of each "
+                   "kind"}},
+             });
+}
+
+TEST_CASE("engine: hostile input, class 6: messages") {
+    run_rows(
+        "hostile-6",
+        {
+            {"an overflowing camera is not called 'up parallel to the view'",
+             {"@/up_overflow.xml", "--check"},
+             2,
+             {"up_overflow.xml:3: error: the camera's <position> (0, 3e+38, 0) is beyond ±1e18"},
+             2},
+            {"a 10 MB token is clipped",
+             {"@/token.xml", "--check"},
+             2,
+             {"token.xml:1: error: attribute 'width' of <window> must be a whole number of pixels "
+              "in "
+              "[1, 16384], got '777777777777777777777777...'"},
+             3},
+            {"100 000 unknown elements print ten lines and a count",
+             {"@/unknown.xml", "--check"},
+             2,
+             {"unknown.xml:1: error: unknown element <foo> inside <world>",
+              "unknown.xml: error: ... and 99 992 more errors"},
+             11},
+            {"an unknown option: one line with the engine's prefix",
+             {"@/good.xml", "--frobnicate"},
+             2,
+             {"engine: error: The following argument was not expected: --frobnicate (see engine "
+              "--help)"}},
+            {"an argument with invalid UTF-8 and an escape sequence is escaped",
+             {"@/good.xml", "--inspect", "--time", "\xff\x1b[1m"},
+             2,
+             {"engine: error: --time: must be a number in", "got '\\xFF\\x1B[1m'"}},
+            {"a PNG too large to decode is named as such",
+             {"@/wide_png.xml", "--check"},
+             2,
+             {"wide_png.xml:8: error: texture 'wide.png': ",
+              "image is 100000x100000; at most 16384 pixels a side are supported"}},
+            {"invalid UTF-8 from a model is escaped",
+             {"@/bad_utf8.xml", "--check"},
+             2,
+             {"bad_utf8.obj:1: 'v': expected a number, got '\\xFF\\xFE\\x1B[1m'"}},
+        });
+}
+
+TEST_CASE("engine: hostile input, class 7: memory (under an address-space limit)") {
     const fs::path dir = test::scratch_dir("hostile-memory");
     test::write_text(dir / "good.xml", test::scene_text(""));
-    constexpr long limit_kib = 4'000'000;
+    // A model within the 4 GiB file limit that the process cannot hold (sparse: no disk used).
+    test::write_text(dir / "big.obj", "v 0 0 0\n");
+    fs::resize_file(dir / "big.obj", std::uintmax_t{3} << 30);
+    test::write_text(dir / "big.xml",
+                     test::scene_text("<models><model file=\"big.obj\"/></models>\n"));
+    constexpr long limit_kib = 2'000'000;
     if (!orrery::hostile::starts_under_ulimit(engine, limit_kib)) {
         MESSAGE("skipped: the engine does not start under ulimit -v (a sanitizer build)");
         return;
@@ -370,11 +419,20 @@ TEST_CASE("engine: hostile input under an address-space limit (class 7, memory)"
          {"@/good.xml", "--headless", "-o", "@/big.png", "--size", "16384x16384"},
          2,
          {"engine: error: --size 16384x16384: rendering a picture that large needs about 10.0 GiB "
-          "of memory, more than the",
+          "of memory, more than the ",
           "that the address-space limit (ulimit -v) leaves this process"},
          1,
          {},
          {"big.png"},
+         ulimit},
+        {"a 3 GiB model the process cannot hold",
+         {"@/big.xml", "--check"},
+         2,
+         {"big.xml:8: error: cannot load model 'big.obj': ",
+          "big.obj: the file is 3 GiB: out of memory reading it (see ulimit -v)"},
+         1,
+         {},
+         {},
          ulimit},
     };
     for (const Row& row : rows) {
