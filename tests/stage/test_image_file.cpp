@@ -2,6 +2,8 @@
 // textures, made by Photoshop and web tools), the refusals, and the atomic PNG writer.
 #include <orrery/stage/image_file.hpp>
 
+#include <orrery/geometry/input_text.hpp>
+
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -179,6 +181,8 @@ TEST_CASE("regressions: every image under tests/data/regressions/image/ is refus
         CHECK(image.error().file == entry.path().string());
         CHECK_FALSE(image.error().message.empty());
         CHECK(image.error().message.size() < 300);
+        // Printable: stb_image puts input bytes into some of its reasons.
+        CHECK(orrery::geometry::printable(image.error().message, 1000) == image.error().message);
         ++count;
     }
     CHECK(count >= 3);

@@ -32,7 +32,9 @@ void append_bytes(void* context, void* data, int size) {
 std::string stb_reason() {
     const char* reason = stbi_failure_reason();
     const std::string text = reason != nullptr ? reason : "unknown error";
-    return text == "outofmem" ? "out of memory" : text;
+    // stb_image copies input into some reasons (an unknown PNG chunk's four type bytes): escaped
+    // like any input quoted in a message.
+    return text == "outofmem" ? "out of memory" : geometry::printable(text, 80);
 }
 
 // The size in a PNG's IHDR chunk, when `bytes` start with the PNG signature and an IHDR chunk.
