@@ -6,7 +6,10 @@
 #include <sstream>
 #include <utility>
 
+#include <fmt/format.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 #include <tinyxml2.h>
 
 #include "text.hpp"
@@ -89,6 +92,15 @@ void Parser::parse_light(const XMLElement* e) {
     if (positioned) {
         if (const auto p = vec3(e, "posx", "posy", "posz")) {
             light.position = *p;
+            // As the camera's coordinates: beyond, the view-space position and the squared
+            // distances of the lighting overflow single precision.
+            if (glm::any(glm::greaterThan(glm::abs(*p), glm::vec3(max_world_coordinate)))) {
+                fail(e, fmt::format("the light's position ({}, {}, {}) is beyond ±{:g}: light "
+                                    "coordinates that large overflow the single-precision "
+                                    "lighting",
+                                    p->x, p->y, p->z, max_world_coordinate));
+                valid = false;
+            }
         } else {
             valid = false;
         }

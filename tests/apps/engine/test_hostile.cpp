@@ -112,6 +112,10 @@ fs::path make_inputs(const std::string& name) {
                      test::scene_text(model("box.3d"),
                                       "<lights><light type=\"directional\" dirx=\"3e38\" "
                                       "diry=\"3e38\" dirz=\"3e38\"/></lights>\n"));
+    test::write_text(dir / "light_far.xml",
+                     test::scene_text(model("box.3d"), "<lights><light type=\"point\" "
+                                                       "posx=\"3e38\" posy=\"0\" posz=\"0\"/>"
+                                                       "</lights>\n"));
     test::write_text(dir / "nul_reference.xml", test::scene_text(model("bo&#0;x.3d")));
     test::write_text(dir / "plus_minus.xml",
                      test::scene_text("<transform><translate x=\"+-1\" y=\"0\" z=\"0\"/>"
@@ -314,6 +318,10 @@ TEST_CASE("engine: hostile input, class 4: bad input accepted") {
              {},
              0,
              {"\"direction\": [0.57735026, 0.57735026, 0.57735026]"}},
+            {"a point light at 3e38 (its view-space position and distances overflow)",
+             {"@/light_far.xml", "--check"},
+             2,
+             {"light_far.xml:7: error: the light's position (3e+38, 0, 0) is beyond ±1e+18"}},
             {"&#0; inside a file name",
              {"@/nul_reference.xml", "--check"},
              2,
