@@ -6,6 +6,7 @@
 
 #include <GL/osmesa.h>
 
+#include <new>
 #include <vector>
 
 #include <fmt/format.h>
@@ -73,7 +74,17 @@ Result<std::unique_ptr<ContextBackend>> create_osmesa_context(int width, int hei
                      "OSMesa could not create an OpenGL 3.3 or newer core context "
                      "(is libosmesa6 installed and is LIBGL_ALWAYS_SOFTWARE unset?)"};
     }
-    auto backend = std::make_unique<OSMesaBackend>(context, width, height);
+    std::unique_ptr<OSMesaBackend> backend;
+    try {
+        backend = std::make_unique<OSMesaBackend>(context, width, height);
+    } catch (const std::bad_alloc&) {
+        OSMesaDestroyContext(context); // the backend that would own it was never made
+        return Error{"", 0,
+                     fmt::format("out of memory for a {}x{} picture (its colour buffer alone is "
+                                 "{} MiB)",
+                                 width, height,
+                                 (static_cast<std::size_t>(width) * height * 4) >> 20)};
+    }
     if (!backend->bind()) {
         return Error{"", 0,
                      fmt::format("OSMesaMakeCurrent failed for a {}x{} buffer", width, height)};
