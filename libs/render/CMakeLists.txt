@@ -10,17 +10,20 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 orrery_add_library(render SOURCES
     src/buffer.cpp
     src/color.cpp
+    src/culling.cpp
     src/debug_output.cpp
     src/framebuffer.cpp
     src/gl_object.cpp
     src/headless_context.cpp
     src/image.cpp
     src/mesh.cpp
+    src/pass_timer.cpp
     src/renderer.cpp
     src/shader.cpp
     src/srgb_resolve.cpp
     src/test_pattern.cpp
-    src/texture_array.cpp)
+    src/texture_array.cpp
+    src/texture_set.cpp)
 target_link_libraries(orrery_render
     PUBLIC orrery::geometry glm::glm orrery::glad
     PRIVATE PkgConfig::OSMESA PkgConfig::STB fmt::fmt)

@@ -5,6 +5,7 @@
 #include <orrery/testing/image_compare.hpp>
 
 #include <orrery/geometry/primitives.hpp>
+#include <orrery/render/culling.hpp>
 
 using namespace orrery;
 using namespace orrery::render;
@@ -273,4 +274,62 @@ TEST_CASE("every light slot up to the limit contributes") {
     }
     const auto pixels = gl.render_hdr(frame);
     CHECK(gl.hdr_at(pixels, 8, 8).r == doctest::Approx(0.25f).epsilon(1e-3));
+}
+
+TEST_CASE("bounding spheres hold every vertex and follow the world matrix") {
+    const geometry::MeshData box = geometry::box(2.0f, 1);
+    const BoundingSphere sphere = bounding_sphere(box);
+    CHECK(glm::length(sphere.center) == doctest::Approx(0.0f));
+    CHECK(sphere.radius == doctest::Approx(std::sqrt(3.0f)).epsilon(1e-5));
+    const glm::mat4 world = glm::scale(glm::translate(glm::mat4(1.0f), {5, 0, 0}), {1, 3, 2});
+    const BoundingSphere moved = transform_sphere(sphere, world);
+    CHECK(moved.center.x == doctest::Approx(5.0f));
+    CHECK(moved.radius == doctest::Approx(3.0f * std::sqrt(3.0f)).epsilon(1e-5)); // longest axis
+    // A unit sphere at the origin, seen from z = 5 looking at -Z with a 60 degree cone.
+    const Camera camera = perspective_camera({0.0f, 0.0f, 5.0f});
+    const Frustum frustum(camera.projection * camera.view);
+    CHECK_FALSE(frustum.outside({{0, 0, 0}, 1.0f}));
+    CHECK(frustum.outside({{0, 0, 10}, 1.0f}));        // behind the eye
+    CHECK(frustum.outside({{0, 0, -200}, 1.0f}));      // beyond far = 100
+    CHECK(frustum.outside({{20, 0, 0}, 1.0f}));        // far to the right
+    CHECK_FALSE(frustum.outside({{20, 0, 0}, 18.0f})); // its edge reaches into the view
+}
+
+TEST_CASE("frustum culling leaves out objects outside the view and changes no pixel") {
+    GlFixture gl(96);
+    const MeshId sphere = gl.renderer.add_mesh(geometry::sphere(1.0f, 16, 12), "sphere");
+    const MeshId box = gl.renderer.add_mesh(geometry::box(2.0f, 2), "box");
+    FrameInput frame = busy_frame(sphere, box);
+    // The camera is at (3, 4, 5) looking at the origin: these four are behind it, beyond the
+    // far plane (100), far to one side and far below. Clipping hides them anyway, so the
+    // picture must be the same whether they are culled or not.
+    const glm::vec3 outside[] = {{9, 12, 15}, {-80, -100, -120}, {60, 0, -60}, {0, -90, 0}};
+    for (const glm::vec3& at : outside) {
+        frame.draws.push_back({box, glm::translate(glm::mat4(1.0f), at), {}});
+    }
+    // A large sphere centred outside the view whose edge reaches into it: kept.
+    frame.draws.push_back(
+        {sphere, glm::scale(glm::translate(glm::mat4(1.0f), {-7, 0, 0}), glm::vec3(6.0f)), {}});
+    ViewOptions view;
+    view.instancing = false; // one draw per object, so draw calls count the objects drawn
+    view.culling = true;
+    const Image culled = gl.render_image(frame, view);
+    const RenderStats on = gl.renderer.stats();
+    CHECK(on.objects == 14);
+    CHECK(on.objects_culled == 4);
+    CHECK(on.mesh_draw_calls == 10);
+    CHECK(on.triangles_culled == 4u * 2u * 6u * 4u); // box(2, 2): 6 faces of 2x2 quads
+    view.culling = false;
+    const Image all = gl.render_image(frame, view);
+    const RenderStats off = gl.renderer.stats();
+    CHECK(off.objects_culled == 0);
+    CHECK(off.triangles_culled == 0);
+    CHECK(off.mesh_draw_calls == 14);
+    CHECK(off.triangles == on.triangles + on.triangles_culled);
+    CHECK(culled == all);
+    // Instanced, culling changes nothing either (runs are made of the drawn objects only).
+    view.instancing = true;
+    view.culling = true;
+    CHECK(gl.render_image(frame, view) == all);
+    CHECK(gl.renderer.stats().objects_culled == 4);
 }

@@ -13,6 +13,7 @@ static_assert(FramebufferTraits::label_kind == GL_FRAMEBUFFER);
 static_assert(RenderbufferTraits::label_kind == GL_RENDERBUFFER);
 static_assert(ShaderTraits::label_kind == GL_SHADER);
 static_assert(ProgramTraits::label_kind == GL_PROGRAM);
+static_assert(QueryTraits::label_kind == GL_QUERY);
 static_assert(sizeof(GLuint) == sizeof(unsigned));
 
 void detail::label_gl_object(unsigned kind, unsigned id, std::string_view label) noexcept {
@@ -83,6 +84,15 @@ unsigned ProgramTraits::create() {
 }
 void ProgramTraits::destroy(unsigned id) noexcept {
     glDeleteProgram(id);
+}
+
+unsigned QueryTraits::create(unsigned target) {
+    GLuint id = 0;
+    glCreateQueries(target, 1, &id);
+    return id;
+}
+void QueryTraits::destroy(unsigned id) noexcept {
+    glDeleteQueries(1, &id);
 }
 
 } // namespace orrery::render

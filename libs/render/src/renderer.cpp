@@ -14,11 +14,13 @@
 #include <fmt/format.h>
 
 #include <orrery/render/buffer.hpp>
+#include <orrery/render/culling.hpp>
 #include <orrery/render/mesh.hpp>
 #include <orrery/render/shader.hpp>
 #include <orrery/render/texture_array.hpp>
 
 #include "embedded_shaders.hpp"
+#include "texture_set.hpp"
 
 namespace orrery::render {
 
@@ -29,13 +31,46 @@ const ShaderLibrary& render_shaders() {
 namespace {
 
 // Texture units and buffer binding points fixed by the shaders' layout(binding = N).
-constexpr unsigned unit_transforms = 0;
 constexpr unsigned unit_materials = 1;
 constexpr unsigned unit_textures = 2;
 constexpr unsigned binding_lights = 0;
 
-constexpr std::size_t transform_texels = 7; // world matrix (4) + view-space normal matrix (3)
 constexpr std::size_t material_texels = 4;
+
+// Per-instance vertex attributes (mesh.vert, normals.vert), one Instance per drawn object in
+// slot order, read through vertex-buffer binding 1 with divisor 1: a draw of objects
+// [begin, end) is one glDrawElementsInstancedBaseInstance(count = end - begin, base = begin).
+// (Fetching the matrices with texelFetch from a buffer texture made llvmpipe's instanced draws
+// 2.7x slower than one draw per object; attributes are fetched by its vertex loader.)
+constexpr unsigned instance_binding = 1;
+constexpr unsigned attribute_world = 3;         // mat4: 3, 4, 5, 6
+constexpr unsigned attribute_normal_matrix = 7; // mat3: 7, 8, 9
+constexpr unsigned attribute_object = 10;       // int: the slot, indexes u_Materials
+struct Instance {
+    glm::vec4 world[4];
+    glm::vec3 normal_matrix[3];
+    std::int32_t object;
+};
+static_assert(sizeof(Instance) == 104);
+
+void add_instance_attributes(unsigned vao) {
+    for (unsigned c = 0; c < 4; ++c) {
+        glEnableVertexArrayAttrib(vao, attribute_world + c);
+        glVertexArrayAttribFormat(vao, attribute_world + c, 4, GL_FLOAT, GL_FALSE,
+                                  static_cast<GLuint>(offsetof(Instance, world) + c * 16));
+        glVertexArrayAttribBinding(vao, attribute_world + c, instance_binding);
+    }
+    for (unsigned c = 0; c < 3; ++c) {
+        glEnableVertexArrayAttrib(vao, attribute_normal_matrix + c);
+        glVertexArrayAttribFormat(vao, attribute_normal_matrix + c, 3, GL_FLOAT, GL_FALSE,
+                                  static_cast<GLuint>(offsetof(Instance, normal_matrix) + c * 12));
+        glVertexArrayAttribBinding(vao, attribute_normal_matrix + c, instance_binding);
+    }
+    glEnableVertexArrayAttrib(vao, attribute_object);
+    glVertexArrayAttribIFormat(vao, attribute_object, 1, GL_INT, offsetof(Instance, object));
+    glVertexArrayAttribBinding(vao, attribute_object, instance_binding);
+    glVertexArrayBindingDivisor(vao, instance_binding, 1);
+}
 
 // std140 mirror of the `Lights` block in mesh.frag: every member is a vec4 (16 bytes), arrays of
 // vec4-only structs have no extra padding.
@@ -73,52 +108,74 @@ std::string define_max_lights() {
 
 } // namespace
 
+// The shader programs, compiled at their first use: a frame that shows no wireframe, explode,
+// normals or lines compiles only the lit mesh program.
+enum class ProgramKind { Lit, LitExplode, Unlit, UnlitExplode, Normals, Lines, Count };
+
 struct Renderer::Impl {
     RendererOptions options;
     std::vector<GpuMesh> meshes;
+    std::vector<BoundingSphere> bounds; // per mesh, model space
 
-    std::vector<Image> textures; // resized to options.texture_size, kept to rebuild the array
-    TextureArray texture_array;
-    bool textures_dirty = true;
+    detail::TextureSet textures;
 
-    Program lit, lit_explode, unlit, unlit_explode, normals, lines;
-    TextureBuffer transforms, materials;
+    Program programs[static_cast<int>(ProgramKind::Count)];
+    TextureBuffer materials;
+    Buffer instances;
     Buffer lights;
     Buffer line_vertices;
     GlVertexArray line_vao;
 
     // Reused every frame so steady-state rendering does not allocate.
-    std::vector<std::uint32_t> order;
-    std::vector<glm::vec4> transform_data, material_data;
+    std::vector<std::uint32_t> order;     // drawn objects (culled ones left out), by run
+    std::vector<std::uint64_t> run_keys;  // per draw: mesh << 32 | texture group
+    std::vector<Instance> instance_data;  // per slot of `order`
+    std::vector<glm::vec4> material_data; // per slot of `order`
     std::vector<LineVertex> line_data;
     LightBlock light_block{};
     RenderStats stats;
+    PassTimer* timer = nullptr;
 
+    [[nodiscard]] Result<const Program*> program(ProgramKind kind);
     [[nodiscard]] Status validate(const FrameInput& frame) const;
-    void pack_objects(const FrameInput& frame);
+    void pack_objects(const FrameInput& frame, const ViewOptions& view);
     void pack_lights(const FrameInput& frame);
     void begin_target(const FrameInput& frame, const RenderTarget& target) const;
     template <class DrawRun>
     void for_each_run(const FrameInput& frame, DrawRun&& draw_run) const;
-    void draw_meshes(const FrameInput& frame, const ViewOptions& view);
-    void draw_normals(const FrameInput& frame, const ViewOptions& view);
-    void draw_lines(const FrameInput& frame, const ViewOptions& view);
-
-    void rebuild_texture_array() {
-        const int size = options.texture_size;
-        const int layers = std::max<int>(1, static_cast<int>(textures.size()));
-        texture_array = TextureArray::create(size, size, layers, "scene textures");
-        if (textures.empty()) {
-            Image white(1, 1);
-            white.set(0, 0, {255, 255, 255, 255});
-            texture_array.upload(0, white);
-        }
-        for (std::size_t i = 0; i < textures.size(); ++i) {
-            texture_array.upload(static_cast<int>(i), textures[i]);
-        }
-        textures_dirty = false;
-    }
+    [[nodiscard]] Status draw_meshes(const FrameInput& frame, const ViewOptions& view);
+    [[nodiscard]] Status draw_normals(const FrameInput& frame, const ViewOptions& view);
+    [[nodiscard]] Status draw_lines(const FrameInput& frame, const ViewOptions& view);
 };
+
+Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
+    Program& slot = programs[static_cast<int>(kind)];
+    if (slot) {
+        return &slot;
+    }
+    struct Variant {
+        std::vector<std::string_view> files;
+        std::vector<std::string> defines;
+        std::string_view label;
+    };
+    const std::string max_lights = define_max_lights();
+    const Variant variants[] = {
+        {{"mesh.vert", "mesh.frag"}, {max_lights}, "mesh (lit)"},
+        {{"mesh.vert", "mesh.geom", "mesh.frag"}, {max_lights}, "mesh (lit, explode)"},
+        {{"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
+        {{"mesh.vert", "mesh.geom", "mesh.frag"}, {"UNLIT"}, "mesh (unlit, explode)"},
+        {{"normals.vert", "normals.geom", "color.frag"}, {}, "normals"},
+        {{"lines.vert", "lines.frag"}, {}, "lines"},
+    };
+    const Variant& variant = variants[static_cast<int>(kind)];
+    Result<Program> compiled =
+        Program::compile(render_shaders(), variant.files, variant.defines, variant.label);
+    if (!compiled) {
+        return compiled.error();
+    }
+    slot = std::move(compiled).value();
+    return &slot;
+}
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::Renderer(Renderer&&) noexcept = default;
@@ -126,44 +183,20 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 Renderer::~Renderer() = default;
 
 Result<Renderer> Renderer::create(const RendererOptions& options) {
-    if (options.texture_size < 1 || (options.texture_size & (options.texture_size - 1)) != 0) {
+    if (options.texture_size < 1 || options.texture_size > max_texture_size) {
         throw PreconditionError(
-            fmt::format("render::Renderer::create(): expected a power-of-two texture_size, got {}",
-                        options.texture_size));
+            fmt::format("render::Renderer::create(): expected texture_size in [1, {}], got {}",
+                        max_texture_size, options.texture_size));
     }
     auto impl = std::make_unique<Impl>();
     impl->options = options;
-    const ShaderLibrary& library = render_shaders();
-    const std::string max_lights = define_max_lights();
-    struct Variant {
-        Program* program;
-        std::vector<std::string_view> files;
-        std::vector<std::string> defines;
-        std::string_view label;
-    };
-    const Variant variants[] = {
-        {&impl->lit, {"mesh.vert", "mesh.frag"}, {max_lights}, "mesh (lit)"},
-        {&impl->lit_explode,
-         {"mesh.vert", "mesh.geom", "mesh.frag"},
-         {max_lights},
-         "mesh (lit, explode)"},
-        {&impl->unlit, {"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
-        {&impl->unlit_explode,
-         {"mesh.vert", "mesh.geom", "mesh.frag"},
-         {"UNLIT"},
-         "mesh (unlit, explode)"},
-        {&impl->normals, {"normals.vert", "normals.geom", "color.frag"}, {}, "normals"},
-        {&impl->lines, {"lines.vert", "lines.frag"}, {}, "lines"},
-    };
-    for (const Variant& variant : variants) {
-        Result<Program> program =
-            Program::compile(library, variant.files, variant.defines, variant.label);
-        if (!program) {
-            return program.error();
-        }
-        *variant.program = std::move(program).value();
+    impl->textures = detail::TextureSet(options.texture_size);
+    // The lit program now (every scene draws with it; a broken build fails here, not at the
+    // first frame); the others at their first use.
+    if (Result<const Program*> lit = impl->program(ProgramKind::Lit); !lit) {
+        return lit.error();
     }
-    impl->transforms = TextureBuffer::create("object transforms");
+    impl->instances = Buffer::create("object instances");
     impl->materials = TextureBuffer::create("object materials");
     impl->lights = Buffer::create("lights");
     impl->lights.set_data(std::as_bytes(std::span(&impl->light_block, 1)), true);
@@ -181,6 +214,8 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
 
 MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label) {
     impl_->meshes.push_back(upload_mesh(mesh, label));
+    impl_->bounds.push_back(bounding_sphere(mesh));
+    add_instance_attributes(impl_->meshes.back().vertex_array());
     return static_cast<MeshId>(impl_->meshes.size() - 1);
 }
 
@@ -195,22 +230,23 @@ int Renderer::add_texture(const Image& image, std::string_view /*label*/) {
                                             "1 to {} pixels a side, got {}x{}",
                                             max_texture_size, image.width, image.height));
     }
-    if (impl_->textures.size() >= static_cast<std::size_t>(max_texture_layers)) {
+    if (impl_->textures.size() >= max_texture_layers) {
         throw PreconditionError(fmt::format(
             "render::Renderer::add_texture(): expected at most {} textures", max_texture_layers));
     }
-    const int size = impl_->options.texture_size;
-    impl_->textures.push_back(resize_srgb(image, size, size));
-    impl_->textures_dirty = true;
-    return static_cast<int>(impl_->textures.size() - 1);
+    return impl_->textures.add(image);
 }
 
 int Renderer::texture_count() const noexcept {
-    return static_cast<int>(impl_->textures.size());
+    return impl_->textures.size();
 }
 
 const RenderStats& Renderer::stats() const noexcept {
     return impl_->stats;
+}
+
+void Renderer::set_pass_timer(PassTimer* timer) noexcept {
+    impl_->timer = timer;
 }
 
 // The steps of one frame, in the order render() runs them.
@@ -237,8 +273,7 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
                          fmt::format("draw {} names mesh {} but {} are loaded", i, draw.mesh,
                                      meshes.size())};
         }
-        if (draw.material.texture_layer < -1 ||
-            draw.material.texture_layer >= static_cast<int>(textures.size())) {
+        if (draw.material.texture_layer < -1 || draw.material.texture_layer >= textures.size()) {
             return Error{"", 0,
                          fmt::format("draw {} names texture layer {} but {} are loaded", i,
                                      draw.material.texture_layer, textures.size())};
@@ -256,37 +291,60 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
     return Ok{};
 }
 
-void Renderer::Impl::pack_objects(const FrameInput& frame) {
+void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& view) {
     const glm::mat4& view_matrix = frame.camera.view;
-    // Objects sorted by mesh (stable: equal meshes keep submission order), so each mesh is one
-    // contiguous run of per-object texels: one instanced draw per run.
     const std::size_t count = frame.draws.size();
-    order.resize(count);
-    std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return frame.draws[a].mesh < frame.draws[b].mesh;
-    });
-    transform_data.resize(count * transform_texels);
-    material_data.resize(count * material_texels);
-    for (std::size_t slot = 0; slot < count; ++slot) {
+    // Culling: a draw whose bounding sphere (grown by the explode offset, which moves triangles
+    // that far) lies wholly outside the frustum is left out.
+    const Frustum frustum(frame.camera.projection * view_matrix);
+    const float grow = std::abs(view.explode);
+    order.clear();
+    run_keys.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const DrawItem& draw = frame.draws[i];
+        if (view.culling) {
+            BoundingSphere sphere = transform_sphere(bounds[draw.mesh], draw.world);
+            sphere.radius += grow;
+            if (frustum.outside(sphere)) {
+                ++stats.objects_culled;
+                stats.triangles_culled += meshes[draw.mesh].index_count() / 3;
+                continue;
+            }
+        }
+        const int layer = draw.material.texture_layer;
+        const int group = layer >= 0 ? textures.slot(layer).group : 0;
+        run_keys[i] =
+            (static_cast<std::uint64_t>(draw.mesh) << 32) | static_cast<std::uint32_t>(group);
+        order.push_back(static_cast<std::uint32_t>(i));
+    }
+    // Sorted by mesh, then by texture array (stable: equal keys keep submission order), so each
+    // run is one contiguous range of slots: one instanced draw per run.
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return run_keys[a] < run_keys[b]; });
+    const std::size_t drawn = order.size();
+    instance_data.resize(drawn);
+    material_data.resize(drawn * material_texels);
+    for (std::size_t slot = 0; slot < drawn; ++slot) {
         const DrawItem& draw = frame.draws[order[slot]];
-        glm::vec4* t = &transform_data[slot * transform_texels];
+        Instance& instance = instance_data[slot];
         for (int c = 0; c < 4; ++c) {
-            t[c] = draw.world[c];
+            instance.world[c] = draw.world[c];
         }
         const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(view_matrix * draw.world));
         for (int c = 0; c < 3; ++c) {
-            t[4 + c] = glm::vec4(normal_matrix[c], 0.0f);
+            instance.normal_matrix[c] = normal_matrix[c];
         }
+        instance.object = static_cast<std::int32_t>(slot);
         const Material& m = draw.material;
+        const int layer = m.texture_layer >= 0 ? textures.slot(m.texture_layer).layer : -1;
         glm::vec4* mt = &material_data[slot * material_texels];
         mt[0] = rgb(m.diffuse, m.shininess);
-        mt[1] = rgb(m.ambient, static_cast<float>(m.texture_layer));
+        mt[1] = rgb(m.ambient, static_cast<float>(layer));
         mt[2] = rgb(m.specular);
         mt[3] = rgb(m.emissive);
     }
-    if (count > 0) {
-        transforms.update(transform_data);
+    if (drawn > 0) {
+        instances.write(std::as_bytes(std::span(instance_data)));
         materials.update(material_data);
     }
 }
@@ -346,51 +404,59 @@ void Renderer::Impl::begin_target(const FrameInput& frame, const RenderTarget& t
 
 template <class DrawRun>
 void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) const {
-    const std::size_t count = frame.draws.size();
+    const std::size_t count = order.size();
     std::size_t begin = 0;
     while (begin < count) {
-        const MeshId mesh = frame.draws[order[begin]].mesh;
+        const std::uint64_t key = run_keys[order[begin]];
         std::size_t end = begin + 1;
-        while (end < count && frame.draws[order[end]].mesh == mesh) {
+        while (end < count && run_keys[order[end]] == key) {
             ++end;
         }
-        draw_run(meshes[mesh], begin, end);
+        const MeshId mesh = frame.draws[order[begin]].mesh;
+        const GpuMesh& gpu = meshes[mesh];
+        glVertexArrayVertexBuffer(gpu.vertex_array(), instance_binding, instances.id(), 0,
+                                  sizeof(Instance));
+        draw_run(gpu, static_cast<int>(key & 0xFFFFFFFFu), begin, end);
         begin = end;
     }
 }
 
-void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
+Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
-    const Program& program =
-        view.wireframe ? (explode ? unlit_explode : unlit) : (explode ? lit_explode : lit);
-    program.use();
-    program.set("u_View", frame.camera.view);
-    program.set("u_Projection", frame.camera.projection);
+    const ProgramKind kind = view.wireframe
+                                 ? (explode ? ProgramKind::UnlitExplode : ProgramKind::Unlit)
+                                 : (explode ? ProgramKind::LitExplode : ProgramKind::Lit);
+    const Result<const Program*> compiled = program(kind);
+    if (!compiled) {
+        return compiled.error();
+    }
+    const Program& p = **compiled;
+    p.use();
+    p.set("u_View", frame.camera.view);
+    p.set("u_Projection", frame.camera.projection);
     if (explode) {
-        program.set("u_Explode", view.explode);
+        p.set("u_Explode", view.explode);
     }
     if (view.wireframe) {
-        program.set("u_UnlitColor", view.wireframe_color);
+        p.set("u_UnlitColor", view.wireframe_color);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
-    transforms.bind(unit_transforms);
     materials.bind(unit_materials);
-    texture_array.bind(unit_textures);
     lights.bind_uniform(binding_lights);
-    const int base_location = program.uniform_location("u_ObjectBase");
-    for_each_run(frame, [&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
+    for_each_run(frame, [&](const GpuMesh& mesh, int group, std::size_t begin, std::size_t end) {
+        textures.array(group).bind(unit_textures);
         glBindVertexArray(mesh.vertex_array());
         const auto indices = static_cast<GLsizei>(mesh.index_count());
         stats.triangles += (end - begin) * mesh.index_count() / 3;
         if (view.instancing) {
-            glProgramUniform1i(program.id(), base_location, static_cast<GLint>(begin));
-            glDrawElementsInstanced(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr,
-                                    static_cast<GLsizei>(end - begin));
+            glDrawElementsInstancedBaseInstance(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr,
+                                                static_cast<GLsizei>(end - begin),
+                                                static_cast<GLuint>(begin));
             ++stats.mesh_draw_calls;
         } else {
             for (std::size_t i = begin; i < end; ++i) {
-                glProgramUniform1i(program.id(), base_location, static_cast<GLint>(i));
-                glDrawElements(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr);
+                glDrawElementsInstancedBaseInstance(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr,
+                                                    1, static_cast<GLuint>(i));
                 ++stats.mesh_draw_calls;
             }
         }
@@ -398,28 +464,33 @@ void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& vie
     if (view.wireframe) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
+    return Ok{};
 }
 
-void Renderer::Impl::draw_normals(const FrameInput& frame, const ViewOptions& view) {
-    if (!view.normals || frame.draws.empty()) {
-        return;
+Status Renderer::Impl::draw_normals(const FrameInput& frame, const ViewOptions& view) {
+    if (!view.normals || order.empty()) {
+        return Ok{};
     }
-    const Program& np = normals;
+    const Result<const Program*> compiled = program(ProgramKind::Normals);
+    if (!compiled) {
+        return compiled.error();
+    }
+    const Program& np = **compiled;
     np.use();
     np.set("u_View", frame.camera.view);
     np.set("u_Projection", frame.camera.projection);
     np.set("u_Length", view.normal_length);
     np.set("u_Color", view.normal_color);
-    const int normals_base = np.uniform_location("u_ObjectBase");
-    for_each_run(frame, [&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
+    for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end) {
         glBindVertexArray(mesh.vertex_array());
-        glProgramUniform1i(np.id(), normals_base, static_cast<GLint>(begin));
-        glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertex_count()),
-                              static_cast<GLsizei>(end - begin));
+        glDrawArraysInstancedBaseInstance(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertex_count()),
+                                          static_cast<GLsizei>(end - begin),
+                                          static_cast<GLuint>(begin));
     });
+    return Ok{};
 }
 
-void Renderer::Impl::draw_lines(const FrameInput& frame, const ViewOptions& view) {
+Status Renderer::Impl::draw_lines(const FrameInput& frame, const ViewOptions& view) {
     // Axes and paths: one vertex buffer, unlit, depth-tested.
     line_data.clear();
     if (view.axes) {
@@ -441,8 +512,13 @@ void Renderer::Impl::draw_lines(const FrameInput& frame, const ViewOptions& view
         }
     }
     if (line_data.empty()) {
-        return;
+        return Ok{};
     }
+    const Result<const Program*> compiled = program(ProgramKind::Lines);
+    if (!compiled) {
+        return compiled.error();
+    }
+    const Program& lines = **compiled;
     line_vertices.write(std::as_bytes(std::span(line_data)));
     glVertexArrayVertexBuffer(line_vao.id(), 0, line_vertices.id(), 0, sizeof(LineVertex));
     glBindVertexArray(line_vao.id());
@@ -461,6 +537,7 @@ void Renderer::Impl::draw_lines(const FrameInput& frame, const ViewOptions& view
             first += n;
         }
     }
+    return Ok{};
 }
 
 Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
@@ -469,18 +546,29 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     if (Status valid = r.validate(frame); !valid) {
         return valid;
     }
-    if (r.textures_dirty) {
-        r.rebuild_texture_array();
-    }
-    r.pack_objects(frame);
-    r.pack_lights(frame);
+    r.textures.build();
     r.stats = RenderStats{.objects = frame.draws.size()};
+    r.pack_objects(frame, view);
+    r.pack_lights(frame);
     r.begin_target(frame, target);
-    r.draw_meshes(frame, view);
-    r.draw_normals(frame, view);
-    r.draw_lines(frame, view);
+    // The query starts after every upload and the target's binding: llvmpipe loses a
+    // time-elapsed query's start when the GL flushes its work in between (a texture upload, a
+    // new framebuffer), and would report the time since boot.
+    if (r.timer != nullptr) {
+        r.timer->begin(Pass::Scene);
+    }
+    Status drawn = r.draw_meshes(frame, view);
+    if (drawn) {
+        drawn = r.draw_normals(frame, view);
+    }
+    if (drawn) {
+        drawn = r.draw_lines(frame, view);
+    }
+    if (r.timer != nullptr) {
+        r.timer->end(Pass::Scene);
+    }
     glBindVertexArray(0);
-    return Ok{};
+    return drawn;
 }
 
 } // namespace orrery::render

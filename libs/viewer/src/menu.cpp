@@ -146,6 +146,8 @@ void views_section(MenuState& state, const MenuContext& context) {
     ImGui::Checkbox("textures", &state.switches.textures);
     ImGui::SameLine();
     ImGui::Checkbox("instancing", &state.view.instancing);
+    ImGui::SameLine();
+    ImGui::Checkbox("culling", &state.view.culling);
     const auto& lights = context.scene.scene.lights;
     state.switches.lights_enabled.resize(lights.size(), true);
     for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -229,6 +231,17 @@ void draw_menu(MenuState& state, CameraRig& rig, const MenuContext& context) {
                 static_cast<double>(context.fps));
     ImGui::Text("%zu draw calls, %zu objects, %zu triangles", context.stats.mesh_draw_calls,
                 context.stats.objects, context.stats.triangles);
+    ImGui::Text("culled: %zu objects, %zu triangles", context.stats.objects_culled,
+                context.stats.triangles_culled);
+    // GPU milliseconds per pass (timer queries); a pass this frame did not run is left out.
+    std::string passes = "GPU ms:";
+    for (std::size_t p = 0; p < render::pass_count; ++p) {
+        if (context.passes.ms[p] >= 0.0) {
+            passes += fmt::format(" {} {:.2f}", render::to_string(static_cast<render::Pass>(p)),
+                                  context.passes.ms[p]);
+        }
+    }
+    ImGui::TextUnformatted(passes.c_str());
     ImGui::TextDisabled("%s", context.gl_info.c_str());
     if (context.reload_error) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1.0f));

@@ -227,7 +227,8 @@ Result<Viewer> Viewer::open(const std::filesystem::path& scene_path, const Viewe
     impl->gl_info = impl->window.renderer_string();
 
     const glm::ivec2 size = glm::max(impl->window.framebuffer_size(), glm::ivec2(1));
-    auto created = stage::Stage::create(impl->loaded.value(), size.x, size.y);
+    auto created =
+        stage::Stage::create(impl->loaded.value(), size.x, size.y, {.pass_timing = true});
     if (!created) {
         return created.error();
     }
@@ -255,7 +256,8 @@ void Viewer::Impl::reload() {
     // scene and its stage stay as they are. Camera and time stay as they are too.
     std::unique_ptr<stage::Stage> next;
     const bool replaced = loaded.reload([&](const stage::LoadedScene& candidate) -> Status {
-        auto created = stage::Stage::create(candidate, stage->width(), stage->height());
+        auto created =
+            stage::Stage::create(candidate, stage->width(), stage->height(), {.pass_timing = true});
         if (!created) {
             return created.error();
         }
@@ -347,6 +349,7 @@ Result<bool> Viewer::step(render::Image* capture) {
     const MenuContext context{.scene = v.stage->scene(),
                               .frame = v.stage->frame(),
                               .stats = v.stage->stats(),
+                              .passes = v.stage->pass_timer().latest(),
                               .frame_ms = v.smoothed_ms,
                               .fps = v.smoothed_ms > 0.0f ? 1000.0f / v.smoothed_ms : 0.0f,
                               .reload_error = v.loaded.error(),
@@ -354,7 +357,9 @@ Result<bool> Viewer::step(render::Image* capture) {
     draw_menu(menu, v.rig, context);
     ImGui::Render();
     render::bind_default_framebuffer(size.x, size.y);
+    v.stage->pass_timer().begin(render::Pass::Menu);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    v.stage->pass_timer().end(render::Pass::Menu);
 
     ++v.frames_done;
     const bool last_frame = v.options.frames > 0 && v.frames_done >= v.options.frames;

@@ -66,7 +66,7 @@ private:
 };
 
 // The label kinds are the GL enums GL_BUFFER, GL_VERTEX_ARRAY, GL_TEXTURE, GL_FRAMEBUFFER,
-// GL_RENDERBUFFER, GL_SHADER, GL_PROGRAM (checked against glad in gl_object.cpp).
+// GL_RENDERBUFFER, GL_SHADER, GL_PROGRAM, GL_QUERY (checked against glad in gl_object.cpp).
 struct BufferTraits {
     static unsigned create();
     static void destroy(unsigned id) noexcept;
@@ -104,6 +104,12 @@ struct ProgramTraits {
     static void destroy(unsigned id) noexcept;
     static constexpr unsigned label_kind = 0x82E2;
 };
+struct QueryTraits {
+    /// `target` e.g. GL_TIME_ELAPSED (glCreateQueries).
+    static unsigned create(unsigned target);
+    static void destroy(unsigned id) noexcept;
+    static constexpr unsigned label_kind = 0x82E3;
+};
 
 using GlBuffer = GlObject<BufferTraits>;
 using GlVertexArray = GlObject<VertexArrayTraits>;
@@ -112,5 +118,6 @@ using GlFramebuffer = GlObject<FramebufferTraits>;
 using GlRenderbuffer = GlObject<RenderbufferTraits>;
 using GlShader = GlObject<ShaderTraits>;
 using GlProgram = GlObject<ProgramTraits>;
+using GlQuery = GlObject<QueryTraits>;
 
 } // namespace orrery::render

@@ -21,6 +21,7 @@
 #include <orrery/geometry/result.hpp>
 #include <orrery/render/framebuffer.hpp>
 #include <orrery/render/image.hpp>
+#include <orrery/render/pass_timer.hpp>
 
 namespace orrery::render {
 
@@ -29,7 +30,7 @@ inline constexpr int max_lights_per_kind = 16;
 /// Most textures one renderer holds: GL 4.5's guaranteed minimum of GL_MAX_ARRAY_TEXTURE_LAYERS.
 inline constexpr int max_texture_layers = 2048;
 /// Largest width or height of an image add_texture() takes: GL 4.5's guaranteed minimum of
-/// GL_MAX_TEXTURE_SIZE (the image is resized to RendererOptions::texture_size anyway).
+/// GL_MAX_TEXTURE_SIZE (the image is scaled down to RendererOptions::texture_size anyway).
 inline constexpr int max_texture_size = 16384;
 
 struct Camera {
@@ -128,27 +129,36 @@ struct ViewOptions {
     glm::vec3 wireframe_color{1.0f};
     glm::vec3 normal_color{1.0f, 1.0f, 0.0f};
     bool instancing = true; ///< draws sharing a mesh go out as one instanced draw
+    /// Leave out draws whose bounding sphere is wholly outside the view frustum (conservative:
+    /// the picture is the same either way; RenderStats counts what was left out).
+    bool culling = true;
     /// Runs the geometry (explode) stage even when explode == 0 (for testing that it is neutral).
     bool force_geometry_stage = false;
 };
 
 struct RendererOptions {
-    /// Every texture is resized to this square size in the texture array (a power of two).
+    /// Largest width or height a texture keeps, in [1, max_texture_size]: a larger image is
+    /// scaled down to fit (aspect ratio kept); a smaller one keeps its own size. Textures of one
+    /// size share one texture array.
     int texture_size = 1024;
 };
 
 /// What the last render() did.
 struct RenderStats {
-    std::size_t mesh_draw_calls = 0; ///< draw calls for the meshes (normals view excluded)
-    std::size_t objects = 0;
-    std::size_t triangles = 0;
+    std::size_t mesh_draw_calls = 0;  ///< draw calls for the meshes (normals view excluded)
+    std::size_t objects = 0;          ///< draws submitted (FrameInput::draws)
+    std::size_t triangles = 0;        ///< triangles drawn
+    std::size_t objects_culled = 0;   ///< draws left out by frustum culling
+    std::size_t triangles_culled = 0; ///< their triangles
 };
 
 /// Owns the GPU resources of a scene (meshes, textures, shaders, per-object buffers).
 /// Requires a current GL 4.5 core context for its whole life.
 class Renderer {
 public:
-    /// Compiles the shaders. Fails with a file:line message when one does not compile.
+    /// Compiles the lit mesh shader (the others, for wireframe, explode, normals and lines, at
+    /// the first render() that needs them). Fails with a file:line message when one does not
+    /// compile; render() fails so for a program compiled later.
     [[nodiscard]] static Result<Renderer> create(const RendererOptions& options = {});
     Renderer(Renderer&&) noexcept;
     Renderer& operator=(Renderer&&) noexcept;
@@ -158,9 +168,11 @@ public:
     MeshId add_mesh(const geometry::MeshData& mesh, std::string_view label = "mesh");
     [[nodiscard]] std::size_t mesh_count() const noexcept;
 
-    /// Adds a decoded image as the next texture layer (0, 1, 2, ... in call order); it is resized
-    /// to RendererOptions::texture_size. Precondition: width and height in [1,
-    /// max_texture_size], fewer than max_texture_layers textures so far.
+    /// Adds a decoded image as the next texture (0, 1, 2, ... in call order): Material's
+    /// texture_layer. It keeps its size up to RendererOptions::texture_size a side; the arrays
+    /// and mipmaps are made at the next render() (all added images at once, in parallel).
+    /// Precondition: width and height in [1, max_texture_size], fewer than max_texture_layers
+    /// textures so far.
     int add_texture(const Image& image, std::string_view label = "texture");
     [[nodiscard]] int texture_count() const noexcept;
 
@@ -171,6 +183,10 @@ public:
                                 const RenderTarget& target);
 
     [[nodiscard]] const RenderStats& stats() const noexcept;
+
+    /// Times the draws of each render() as Pass::Scene with `timer` (nullptr, the default: no
+    /// timing). The timer must outlive the renderer or be unset first.
+    void set_pass_timer(PassTimer* timer) noexcept;
 
 private:
     struct Impl;

@@ -1,7 +1,11 @@
 #pragma once
-// All of a scene's textures in one GL_TEXTURE_2D_ARRAY of GL_SRGB8_ALPHA8 layers (sampled as
-// linear colour, mipmapped, trilinear, repeat wrapping), so one sampler serves every material.
+// Textures of one size in one GL_TEXTURE_2D_ARRAY of GL_SRGB8_ALPHA8 layers (sampled as linear
+// colour, mipmapped, trilinear, repeat wrapping), so one sampler serves every material drawn with
+// it. The mip chain is made on the CPU (mip_chain_srgb(): a few milliseconds for a 512 x 256
+// image, where llvmpipe's glGenerateTextureMipmap regenerates every layer of the array at each
+// call).
 
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -15,6 +19,15 @@ namespace orrery::render {
 /// linear). Returns a copy when the size already matches. Precondition: sizes >= 1.
 [[nodiscard]] Image resize_srgb(const Image& image, int width, int height);
 
+/// The number of mip levels of a full chain for width x height: bit_width(max(width, height)).
+[[nodiscard]] int mip_level_count(int width, int height) noexcept;
+
+/// The full mip chain of `level0`: element i is level i, max(1, w >> i) x max(1, h >> i); each
+/// pixel averages the 2 x 2 pixels above it (at an odd edge the last row or column counts for
+/// the missing one) in linear light (sRGB decoded, averaged, encoded; alpha averaged as is).
+/// Rows top to bottom, as `level0`. Precondition: a non-empty image.
+[[nodiscard]] std::vector<Image> mip_chain_srgb(Image level0);
+
 class TextureArray {
 public:
     TextureArray() = default;
@@ -24,9 +37,14 @@ public:
                                              std::string_view label = "texture array");
 
     /// Uploads `image` (resized to the array's size when it differs) into `layer` and rebuilds
-    /// the mipmaps. Image rows are top to bottom; the upload flips them so UV (0,0) is the
-    /// image's bottom-left corner, as in the course's model files.
+    /// the mipmaps of the whole array with glGenerateTextureMipmap (slow under llvmpipe: use
+    /// upload_chain() for many layers). Image rows are top to bottom; the upload flips them so
+    /// UV (0,0) is the image's bottom-left corner, as in the course's model files.
     void upload(int layer, const Image& image);
+
+    /// Uploads a mip chain made by mip_chain_srgb() into `layer`, flipped as upload() does.
+    /// Precondition: chain[i] is the size of the array's level i, for every level.
+    void upload_chain(int layer, std::span<const Image> chain);
 
     /// Binds the array to texture unit `unit`.
     void bind(unsigned unit) const;

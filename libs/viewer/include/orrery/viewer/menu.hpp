@@ -11,6 +11,7 @@
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
+#include <orrery/render/pass_timer.hpp>
 #include <orrery/render/renderer.hpp>
 #include <orrery/scene/frame.hpp>
 #include <orrery/stage/camera.hpp>
@@ -58,6 +59,8 @@ struct MenuContext {
     const stage::LoadedScene& scene;
     const scene::Frame& frame;
     const render::RenderStats& stats;
+    /// GPU time per pass of a recent frame (the stage's timer lags a few frames).
+    const render::PassTimes& passes;
     float frame_ms = 0.0f; ///< smoothed CPU time between frames
     float fps = 0.0f;
     const std::optional<Error>& reload_error;

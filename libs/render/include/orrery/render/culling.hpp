@@ -1,0 +1,44 @@
+#pragma once
+// View-frustum culling: a bounding sphere per mesh, moved and scaled by each draw's world
+// matrix, tested against the six planes of the camera's clip volume. Conservative: a sphere that
+// touches the frustum is kept, so culling never changes the picture.
+
+#include <array>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <orrery/geometry/mesh.hpp>
+
+namespace orrery::render {
+
+/// A sphere in some space (model or world units).
+struct BoundingSphere {
+    glm::vec3 center{0.0f};
+    float radius = 0.0f; ///< >= 0
+};
+
+/// A sphere around every position of `mesh`: centred on the box of the positions, the radius
+/// the largest distance from that centre. An empty mesh gives radius 0 at the origin.
+[[nodiscard]] BoundingSphere bounding_sphere(const geometry::MeshData& mesh) noexcept;
+
+/// `sphere` through `world`: the centre transformed, the radius scaled by the longest of the
+/// matrix's three axis columns (so it holds for any scale and shear of an affine matrix).
+[[nodiscard]] BoundingSphere transform_sphere(const BoundingSphere& sphere,
+                                              const glm::mat4& world) noexcept;
+
+/// The six planes of a clip volume (-w <= x, y, z <= w), world space when made from
+/// projection * view.
+class Frustum {
+public:
+    /// Gribb and Hartmann's planes of `clip_from_world` (projection * view), normalised.
+    explicit Frustum(const glm::mat4& clip_from_world) noexcept;
+    /// True when the sphere is wholly outside one of the planes (it cannot be seen).
+    [[nodiscard]] bool outside(const BoundingSphere& sphere) const noexcept;
+
+private:
+    std::array<glm::vec4, 6> planes_{}; // xyz: inward unit normal, w: offset
+};
+
+} // namespace orrery::render

@@ -1,0 +1,63 @@
+#pragma once
+// GPU time of each pass of a frame, from GL timer queries (GL_TIME_ELAPSED, core since GL 3.3).
+// The frame's owner brackets each pass with begin()/end() (passes do not nest); results are read
+// a few frames later without stalling (latest()), or right away after a readback (wait_frame()).
+// Under llvmpipe a query measures the time the rasteriser threads spent between the two marks.
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include <orrery/render/gl_object.hpp>
+
+namespace orrery::render {
+
+/// The passes of a frame, in drawing order.
+enum class Pass { Scene, Bright, Bloom, Composite, Menu };
+inline constexpr std::size_t pass_count = 5;
+
+/// "scene", "bright", "bloom", "composite", "menu".
+[[nodiscard]] std::string_view to_string(Pass pass) noexcept;
+
+/// Milliseconds of GPU time per pass (indexed by Pass); a pass the frame did not run is < 0.
+struct PassTimes {
+    std::array<double, pass_count> ms{-1.0, -1.0, -1.0, -1.0, -1.0};
+    [[nodiscard]] double operator[](Pass pass) const noexcept {
+        return ms[static_cast<std::size_t>(pass)];
+    }
+};
+
+class PassTimer {
+public:
+    /// A timer that records nothing (begin() and end() do nothing; latest() stays empty).
+    PassTimer() = default;
+    /// `frames` sets of queries in flight (>= 1). Needs a current GL context.
+    [[nodiscard]] static PassTimer create(int frames = 3);
+
+    [[nodiscard]] bool enabled() const noexcept { return !frames_.empty(); }
+    /// Starts a frame: reuses the oldest set of queries, reading its results first (waiting for
+    /// them only if the GL has not finished that frame yet).
+    void begin_frame();
+    void begin(Pass pass);
+    void end(Pass pass);
+    /// The times of the newest frame whose results have been read.
+    [[nodiscard]] const PassTimes& latest() const noexcept { return latest_; }
+    /// Waits for the frame begun last and returns its times (use after a readback, when the GL
+    /// has finished anyway).
+    [[nodiscard]] const PassTimes& wait_frame();
+
+private:
+    struct Frame {
+        std::array<GlQuery, pass_count> queries;
+        std::array<bool, pass_count> used{};
+        bool pending = false;
+    };
+    void collect(Frame& frame);
+    std::vector<Frame> frames_;
+    std::size_t current_ = 0;
+    bool started_ = false;
+    PassTimes latest_;
+};
+
+} // namespace orrery::render

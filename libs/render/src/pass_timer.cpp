@@ -1,0 +1,98 @@
+#include <orrery/render/pass_timer.hpp>
+
+#include <glad/gl.h>
+
+#include <fmt/format.h>
+
+#include <orrery/geometry/result.hpp>
+
+namespace orrery::render {
+
+std::string_view to_string(Pass pass) noexcept {
+    switch (pass) {
+    case Pass::Scene:
+        return "scene";
+    case Pass::Bright:
+        return "bright";
+    case Pass::Bloom:
+        return "bloom";
+    case Pass::Composite:
+        return "composite";
+    case Pass::Menu:
+        return "menu";
+    }
+    return "scene";
+}
+
+PassTimer PassTimer::create(int frames) {
+    if (frames < 1) {
+        throw PreconditionError(
+            fmt::format("render::PassTimer::create(): expected frames >= 1, got {}", frames));
+    }
+    PassTimer timer;
+    timer.frames_.resize(static_cast<std::size_t>(frames));
+    for (Frame& frame : timer.frames_) {
+        for (std::size_t p = 0; p < pass_count; ++p) {
+            frame.queries[p] = GlQuery::create(
+                fmt::format("pass timer: {}", to_string(static_cast<Pass>(p))), GL_TIME_ELAPSED);
+        }
+    }
+    return timer;
+}
+
+void PassTimer::collect(Frame& frame) {
+    if (!frame.pending) {
+        return;
+    }
+    PassTimes times;
+    for (std::size_t p = 0; p < pass_count; ++p) {
+        if (frame.used[p]) {
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(frame.queries[p].id(), GL_QUERY_RESULT, &ns);
+            times.ms[p] = static_cast<double>(ns) * 1e-6;
+        }
+    }
+    frame.pending = false;
+    latest_ = times;
+}
+
+void PassTimer::begin_frame() {
+    if (!enabled()) {
+        return;
+    }
+    if (started_) {
+        current_ = (current_ + 1) % frames_.size();
+    }
+    started_ = true;
+    // The oldest frame: long finished unless the GL runs frames_.size() frames behind.
+    Frame& frame = frames_[current_];
+    collect(frame);
+    frame.used.fill(false);
+}
+
+void PassTimer::begin(Pass pass) {
+    if (!enabled() || !started_) {
+        return;
+    }
+    const auto p = static_cast<std::size_t>(pass);
+    Frame& frame = frames_[current_];
+    frame.used[p] = true;
+    frame.pending = true;
+    glBeginQuery(GL_TIME_ELAPSED, frame.queries[p].id());
+}
+
+void PassTimer::end(Pass pass) {
+    if (!enabled() || !started_ || !frames_[current_].used[static_cast<std::size_t>(pass)]) {
+        return;
+    }
+    glEndQuery(GL_TIME_ELAPSED);
+}
+
+const PassTimes& PassTimer::wait_frame() {
+    if (enabled() && started_) {
+        collect(frames_[current_]);
+    }
+    return latest_;
+}
+
+} // namespace orrery::render

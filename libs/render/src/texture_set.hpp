@@ -1,0 +1,51 @@
+#pragma once
+// The renderer's textures: the images as given, grouped by the size they keep (an image keeps its
+// own size up to RendererOptions::texture_size a side), one TextureArray per size. Resizing and
+// the CPU mip chains run in parallel, once, when the arrays are (re)built.
+
+#include <vector>
+
+#include <orrery/render/image.hpp>
+#include <orrery/render/texture_array.hpp>
+
+namespace orrery::render::detail {
+
+/// Where a texture lives: which group's array, which layer of it.
+struct TextureSlot {
+    int group = 0;
+    int layer = 0;
+};
+
+class TextureSet {
+public:
+    explicit TextureSet(int max_side = 1024) : max_side_(max_side) {}
+
+    /// Adds a copy of `image` (kept until the set is rebuilt); returns its index 0, 1, 2, ...
+    int add(const Image& image);
+    [[nodiscard]] int size() const noexcept { return static_cast<int>(sources_.size()); }
+
+    /// Makes the arrays when images were added since the last call (else does nothing).
+    void build();
+
+    [[nodiscard]] const TextureSlot& slot(int texture) const {
+        return slots_[static_cast<std::size_t>(texture)];
+    }
+    /// Group count (>= 1 after build(): an empty set has one 1x1 white layer).
+    [[nodiscard]] int group_count() const noexcept { return static_cast<int>(arrays_.size()); }
+    [[nodiscard]] const TextureArray& array(int group) const {
+        return arrays_[static_cast<std::size_t>(group)];
+    }
+
+    /// The size `image` keeps: its own, scaled down (aspect kept, each side >= 1) so that neither
+    /// side exceeds max_side.
+    [[nodiscard]] static std::pair<int, int> kept_size(int width, int height, int max_side);
+
+private:
+    int max_side_;
+    bool dirty_ = true;
+    std::vector<Image> sources_;
+    std::vector<TextureSlot> slots_;
+    std::vector<TextureArray> arrays_;
+};
+
+} // namespace orrery::render::detail
