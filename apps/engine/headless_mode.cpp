@@ -9,10 +9,12 @@
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include <orrery/render/headless_context.hpp>
+#include <orrery/stage/frame_stats.hpp>
 #include <orrery/stage/loaded_scene.hpp>
 #include <orrery/stage/offscreen.hpp>
 #include <orrery/stage/sequence.hpp>
@@ -82,6 +84,13 @@ void add_headless_options(CLI::App& app, Options& options) {
                  "Headless: draw a short line along every vertex normal");
     app.add_option("--explode", options.explode,
                    "Headless: move every triangle K world units along its face normal (0 = off)");
+    app.add_option("--stats", options.stats,
+                   "Headless: write per-frame statistics as JSON to FILE: GPU milliseconds per "
+                   "pass (scene, bright, bloom, composite; GL timer queries), draw calls, objects "
+                   "and triangles drawn and culled");
+    app.add_flag("--no-culling", options.no_culling,
+                 "Headless: draw every object, also those outside the view frustum (the picture "
+                 "is the same; for measuring)");
 }
 
 int run_headless(const Options& options) {
@@ -120,13 +129,23 @@ int run_headless(const Options& options) {
         print_error(folders.error());
         return exit_bad_input;
     }
+    if (!options.stats.empty()) {
+        const Result<stage::FramePattern> stats_path =
+            stage::FramePattern::parse(options.stats.string(), false);
+        Status folder = stats_path ? stats_path->check_folders(0, 1) : Status(stats_path.error());
+        if (!folder) {
+            print_error(folder.error());
+            return exit_bad_input;
+        }
+    }
 
     auto context = render::HeadlessContext::create(width, height);
     if (!context) {
         print_error(context.error());
         return exit_bad_input;
     }
-    auto renderer = stage::OffscreenRenderer::create(*loaded, width, height);
+    auto renderer = stage::OffscreenRenderer::create(*loaded, width, height,
+                                                     {.pass_timing = !options.stats.empty()});
     if (!renderer) {
         print_error(renderer.error());
         return exit_bad_input;
@@ -138,8 +157,14 @@ int run_headless(const Options& options) {
     view.paths = options.curves;
     view.normals = options.normals;
     view.explode = static_cast<float>(options.explode);
+    view.culling = !options.no_culling;
 
     stage::PngSequence sink(*pattern);
+    std::vector<stage::FrameStats> stats;
+    const auto record = [&](long long index, double time) {
+        stage::Stage& st = renderer->stage();
+        stats.push_back({index, time, st.pass_timer().wait_frame(), st.stats()});
+    };
     const stage::Sequence sequence{
         .frame = {.view = view,
                   .post = options.no_postfx ? std::nullopt : std::optional(options.postfx)},
@@ -147,13 +172,22 @@ int run_headless(const Options& options) {
         .fps = options.fps,
         .first = 0,
         .count = frames,
-        .progress = frames > 1 ? progress : std::function<void(long long, long long)>{}};
+        .progress = frames > 1 ? progress : std::function<void(long long, long long)>{},
+        .after_frame = options.stats.empty() ? std::function<void(long long, double)>{} : record};
     if (Status done = stage::render_sequence(*renderer, sequence, sink); !done) {
         if (frames > 1) {
             std::cerr << '\n';
         }
         print_error(done.error());
         return exit_bad_input;
+    }
+    if (!options.stats.empty()) {
+        if (Status written = stage::write_frame_stats(options.stats, options.scene.string(), width,
+                                                      height, stats);
+            !written) {
+            print_error(written.error());
+            return exit_bad_input;
+        }
     }
     return 0;
 }

@@ -42,6 +42,8 @@ struct Options {
     bool curves = false;              ///< --curves
     bool normals = false;             ///< --normals
     double explode = 0.0;             ///< --explode K
+    std::filesystem::path stats;      ///< --headless --stats FILE.json: per-frame statistics
+    bool no_culling = false;          ///< --no-culling: draw objects outside the view too
     bool pause = false;               ///< window --pause
     bool no_vsync = false;            ///< window --no-vsync
     bool no_menu = false;             ///< window --no-menu

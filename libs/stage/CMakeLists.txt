@@ -2,15 +2,19 @@
 # decoded textures (the only place image files are read), builds the renderer's input from each
 # evaluated frame (one colour rule, one camera conversion), presents the one HDR target through
 # postfx or the plain resolve, draws offscreen and renders sequences; the interactive cameras.
-# Depends on scene, render, postfx, stb (image files) and fmt. docs/ARCHITECTURE.md draws the road.
+# Depends on scene, render, postfx, stb (image decoding), libspng (PNG encoding) and fmt.
+# docs/ARCHITECTURE.md draws the road.
 find_package(fmt CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng) # PNG encoding (faster than stb_image_write)
 
 orrery_add_library(stage SOURCES
     src/atomic_file.cpp
     src/camera.cpp
     src/frame_builder.cpp
+    src/frame_stats.cpp
     src/image_file.cpp
     src/loaded_scene.cpp
     src/offscreen.cpp
@@ -19,4 +23,4 @@ orrery_add_library(stage SOURCES
     src/stage.cpp)
 target_link_libraries(orrery_stage
     PUBLIC orrery::scene orrery::render orrery::postfx glm::glm
-    PRIVATE PkgConfig::STB fmt::fmt)
+    PRIVATE PkgConfig::STB PkgConfig::SPNG fmt::fmt Threads::Threads)

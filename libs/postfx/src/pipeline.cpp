@@ -84,6 +84,7 @@ struct Pipeline::Impl {
     int width = 0;
     int height = 0;
     Settings settings;
+    render::PassTimer* timer = nullptr;
 
     Program copy;
     Program copy_mrt;
@@ -107,7 +108,8 @@ struct Pipeline::Impl {
 
     // Drops the bloom targets when the scene size changes (they are remade at first use).
     void ensure_size(int scene_width, int scene_height);
-    Status ensure_pingpong();
+    // The full-size targets: ping (bright pass) always, pong for the ping-pong blur only.
+    Status ensure_pingpong(bool with_pong = true);
     Status ensure_chain(int levels);
     // Runs the bloom stage reading `scene`; returns the bloom texture (0 when off) and the
     // number of chain levels (0 for ping-pong).
@@ -118,6 +120,16 @@ struct Pipeline::Impl {
     void bright_pass(const Settings& s, const RenderTarget& scene);
     // ping -> chain[0] (13 taps, Karis when enabled).
     void first_downsample(const Settings& s);
+    void time_begin(render::Pass pass) const {
+        if (timer != nullptr) {
+            timer->begin(pass);
+        }
+    }
+    void time_end(render::Pass pass) const {
+        if (timer != nullptr) {
+            timer->end(pass);
+        }
+    }
 };
 
 Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -176,6 +188,10 @@ void Pipeline::set_settings(const Settings& settings) {
     impl_->settings = settings;
 }
 
+void Pipeline::set_pass_timer(render::PassTimer* timer) noexcept {
+    impl_->timer = timer;
+}
+
 const Settings& Pipeline::settings() const noexcept {
     return impl_->settings;
 }
@@ -184,9 +200,9 @@ int chain_levels(int width, int height, int requested) noexcept {
     return chain_level_count(width, height, requested);
 }
 
-Status Pipeline::Impl::ensure_pingpong() {
+Status Pipeline::Impl::ensure_pingpong(bool with_pong) {
     for (auto [slot, label] : {std::pair{&ping, "postfx ping"}, std::pair{&pong, "postfx pong"}}) {
-        if (!*slot) {
+        if (!*slot && (with_pong || slot == &ping)) {
             Result<RenderTarget> target = color_target(width, height, label);
             if (!target) {
                 return target.error();
@@ -266,13 +282,17 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
         if (!ready) {
             return ready.error();
         }
+        time_begin(render::Pass::Bright);
         bright_pass(s, scene);
+        time_end(render::Pass::Bright);
+        time_begin(render::Pass::Bloom);
         const RenderTarget* source = &*ping;
         const RenderTarget* target = &*pong;
         for (int pass = 0; pass < s.blur_passes; ++pass) {
             blur_pass(s, *source, *target, pass % 2 == 0);
             std::swap(source, target);
         }
+        time_end(render::Pass::Bloom);
         return std::pair{source, 0};
     }
     // Chain.
@@ -280,12 +300,15 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
     if (levels == 0) {
         return none; // a 1-pixel-wide image has no half-size level
     }
-    for (Status ready : {ensure_pingpong(), ensure_chain(levels)}) {
+    for (Status ready : {ensure_pingpong(false), ensure_chain(levels)}) {
         if (!ready) {
             return ready.error();
         }
     }
+    time_begin(render::Pass::Bright);
     bright_pass(s, scene);
+    time_end(render::Pass::Bright);
+    time_begin(render::Pass::Bloom);
     first_downsample(s);
     down.use();
     for (int i = 1; i < levels; ++i) {
@@ -311,6 +334,7 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
         draw_fullscreen(vao.id());
     }
     glDisable(GL_BLEND);
+    time_end(render::Pass::Bloom);
     return std::pair<const RenderTarget*, int>{&chain[0], levels};
 }
 
@@ -342,6 +366,7 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
     const Program& program = bloom_target == nullptr ? p.composite_none
                              : levels > 0            ? p.composite_half
                                                      : p.composite_full;
+    p.time_begin(render::Pass::Composite);
     glBindFramebuffer(GL_FRAMEBUFFER, destination);
     glViewport(0, 0, p.width, p.height);
     glBindTextureUnit(0, scene.color_texture());
@@ -357,6 +382,7 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
     program.set("u_Exposure", s.exposure);
     program.set("u_InvGamma", s.gamma == 0.0f ? 0.0f : 1.0f / s.gamma);
     draw_fullscreen(p.vao.id());
+    p.time_end(render::Pass::Composite);
     glBindVertexArray(0);
     return Ok{};
 }

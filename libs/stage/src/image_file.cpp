@@ -1,11 +1,12 @@
 #include <orrery/stage/image_file.hpp>
 
+#include <spng.h>
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include <cerrno>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -21,12 +22,6 @@
 namespace orrery::stage {
 
 namespace {
-
-void append_bytes(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<unsigned char>*>(context);
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    out->insert(out->end(), bytes, bytes + size);
-}
 
 std::string stb_reason() {
     const char* reason = stbi_failure_reason();
@@ -85,17 +80,59 @@ Result<render::Image> read_image(const std::filesystem::path& path) {
     return decode_image(bytes, name);
 }
 
+Result<std::vector<std::byte>> encode_png(const render::Image& image, int level) {
+    if (image.width <= 0 || image.height <= 0) {
+        return Error{"", 0, "cannot write an empty image"};
+    }
+    if (level < 0 || level > 9) {
+        throw PreconditionError(
+            fmt::format("stage::encode_png(): expected a level in [0, 9], got {}", level));
+    }
+    struct Context {
+        spng_ctx* ctx = spng_ctx_new(SPNG_CTX_ENCODER);
+        ~Context() { spng_ctx_free(ctx); }
+    } context;
+    if (context.ctx == nullptr) {
+        return Error{"", 0, "PNG encoding failed: out of memory"};
+    }
+    spng_ctx* ctx = context.ctx;
+    spng_ihdr ihdr{};
+    ihdr.width = static_cast<std::uint32_t>(image.width);
+    ihdr.height = static_cast<std::uint32_t>(image.height);
+    ihdr.bit_depth = 8;
+    ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+    int status = spng_set_option(ctx, SPNG_ENCODE_TO_BUFFER, 1);
+    if (status == 0) {
+        status = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, level);
+    }
+    if (status == 0) {
+        status = spng_set_ihdr(ctx, &ihdr);
+    }
+    if (status == 0) {
+        status = spng_encode_image(ctx, image.rgba.data(), image.rgba.size(), SPNG_FMT_PNG,
+                                   SPNG_ENCODE_FINALIZE);
+    }
+    if (status != 0) {
+        return Error{"", 0, fmt::format("PNG encoding failed: {}", spng_strerror(status))};
+    }
+    std::size_t size = 0;
+    void* png = spng_get_png_buffer(ctx, &size, &status);
+    if (png == nullptr) {
+        return Error{"", 0, fmt::format("PNG encoding failed: {}", spng_strerror(status))};
+    }
+    std::vector<std::byte> out(size);
+    std::memcpy(out.data(), png, size);
+    std::free(png);
+    return out;
+}
+
 Status write_png(const render::Image& image, const std::filesystem::path& path) {
     const std::string name = path.string();
-    if (image.width <= 0 || image.height <= 0) {
-        return Error{name, 0, "cannot write an empty image"};
+    Result<std::vector<std::byte>> encoded = encode_png(image);
+    if (!encoded) {
+        return Error{name, 0, encoded.error().message};
     }
-    std::vector<unsigned char> encoded;
-    if (stbi_write_png_to_func(append_bytes, &encoded, image.width, image.height, 4,
-                               image.rgba.data(), image.width * 4) == 0) {
-        return Error{name, 0, "PNG encoding failed"};
-    }
-    return write_file_atomically(path, std::as_bytes(std::span(encoded)));
+    return write_file_atomically(path, *encoded);
 }
 
 } // namespace orrery::stage

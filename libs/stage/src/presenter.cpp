@@ -44,12 +44,23 @@ Status Presenter::resize(int width, int height) {
 }
 
 Status Presenter::present(const std::optional<postfx::Settings>& post, unsigned destination) {
-    render::ResolvePass* pass = &srgb_;
     if (post) {
         pipeline_.set_settings(*post);
-        pass = &pipeline_;
+        return pipeline_.resolve(hdr_, destination, hdr_.width(), hdr_.height());
     }
-    return pass->resolve(hdr_, destination, hdr_.width(), hdr_.height());
+    if (timer_ != nullptr) {
+        timer_->begin(render::Pass::Composite);
+    }
+    Status resolved = srgb_.resolve(hdr_, destination, hdr_.width(), hdr_.height());
+    if (timer_ != nullptr) {
+        timer_->end(render::Pass::Composite);
+    }
+    return resolved;
+}
+
+void Presenter::set_pass_timer(render::PassTimer* timer) noexcept {
+    timer_ = timer;
+    pipeline_.set_pass_timer(timer);
 }
 
 } // namespace orrery::stage

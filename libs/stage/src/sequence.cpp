@@ -1,6 +1,11 @@
 #include <orrery/stage/sequence.hpp>
 
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
 #include <set>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -93,8 +98,85 @@ Status FramePattern::check_folders(long long first, long long count) const {
     return Ok{};
 }
 
+struct PngSequence::Queue {
+    struct Item {
+        long long index;
+        render::Image image;
+    };
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<Item> items;
+    std::size_t capacity = 2;
+    bool closed = false;
+    std::optional<Error> error;
+    std::jthread worker;
+
+    void run(const FramePattern& pattern) {
+        std::unique_lock lock(mutex);
+        for (;;) {
+            changed.wait(lock, [&] { return closed || !items.empty(); });
+            if (items.empty()) {
+                return;
+            }
+            Item item = std::move(items.front());
+            items.pop_front();
+            const bool skip = error.has_value();
+            lock.unlock();
+            changed.notify_all();
+            Status written = skip ? Status(Ok{}) : write_png(item.image, pattern.path(item.index));
+            lock.lock();
+            if (!written && !error) {
+                error = written.error();
+            }
+            changed.notify_all();
+        }
+    }
+
+    Status close() {
+        {
+            std::lock_guard lock(mutex);
+            closed = true;
+        }
+        changed.notify_all();
+        if (worker.joinable()) {
+            worker.join();
+        }
+        return error ? Status(*error) : Status(Ok{});
+    }
+};
+
+PngSequence::PngSequence(FramePattern pattern, int queue_frames)
+    : pattern_(std::move(pattern)), queue_(std::make_unique<Queue>()) {
+    if (queue_frames < 1) {
+        throw PreconditionError(fmt::format(
+            "stage::PngSequence::PngSequence(): expected queue_frames >= 1, got {}", queue_frames));
+    }
+    queue_->capacity = static_cast<std::size_t>(queue_frames);
+    queue_->worker = std::jthread([this] { queue_->run(pattern_); });
+}
+
+PngSequence::~PngSequence() {
+    (void)queue_->close();
+}
+
 Status PngSequence::write(long long index, const render::Image& image) {
-    return write_png(image, pattern_.path(index));
+    Queue& q = *queue_;
+    std::unique_lock lock(q.mutex);
+    if (q.closed) {
+        throw PreconditionError("stage::PngSequence::write(): called after finish()");
+    }
+    q.changed.wait(lock, [&] { return q.error.has_value() || q.items.size() < q.capacity; });
+    if (q.error) {
+        return *q.error;
+    }
+    q.items.push_back({index, image});
+    lock.unlock();
+    q.changed.notify_all();
+    return Ok{};
+}
+
+Status PngSequence::finish() {
+    return queue_->close();
 }
 
 Status render_sequence(OffscreenRenderer& renderer, const Sequence& sequence, FrameSink& sink) {
@@ -114,6 +196,9 @@ Status render_sequence(OffscreenRenderer& renderer, const Sequence& sequence, Fr
         }
         if (Status written = sink.write(index, renderer.read()); !written) {
             return written;
+        }
+        if (sequence.after_frame) {
+            sequence.after_frame(index, request.time);
         }
         if (sequence.progress) {
             sequence.progress(k + 1, sequence.count);

@@ -16,6 +16,7 @@ struct Stage::Impl {
     // Reused every frame.
     scene::Frame frame;
     render::FrameInput input;
+    render::PassTimer timer;
 };
 
 Stage::Stage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -41,14 +42,21 @@ Result<Stage> Stage::create(const LoadedScene& scene, int width, int height,
     if (!presenter) {
         return presenter.error();
     }
-    return Stage(
+    auto impl =
         std::unique_ptr<Impl>(new Impl{&scene,
                                        std::move(*renderer),
                                        std::move(layers),
                                        std::move(*presenter),
                                        scene::EvaluationPlan(scene.scene, {.curves = false}),
                                        {},
-                                       {}}));
+                                       {},
+                                       {}});
+    if (options.pass_timing) {
+        impl->timer = render::PassTimer::create();
+        impl->presenter.set_pass_timer(&impl->timer); // the Impl stays where it is
+        impl->renderer.set_pass_timer(&impl->timer);
+    }
+    return Stage(std::move(impl));
 }
 
 Status Stage::resize(int width, int height) {
@@ -74,6 +82,7 @@ Status Stage::draw(const FrameRequest& request, unsigned destination) {
         s.frame.camera = scene::camera_frame(*request.camera, aspect);
     }
     build_frame_input(s.frame, s.texture_layers, request.switches, s.input);
+    s.timer.begin_frame(); // the renderer times Pass::Scene, the presenter the rest
     if (Status drawn = s.renderer.render(s.input, view, s.presenter.hdr_target()); !drawn) {
         // Loading checked the renderer's limits, so this is rare; name the scene at least.
         return Error{scene.source.string(), 0, drawn.error().describe()};
@@ -91,6 +100,10 @@ const scene::Frame& Stage::frame() const noexcept {
 
 const render::RenderStats& Stage::stats() const noexcept {
     return impl_->renderer.stats();
+}
+
+render::PassTimer& Stage::pass_timer() noexcept {
+    return impl_->timer;
 }
 
 const LoadedScene& Stage::scene() const noexcept {

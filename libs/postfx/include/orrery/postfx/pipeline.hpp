@@ -20,6 +20,7 @@
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
 #include <orrery/render/framebuffer.hpp>
+#include <orrery/render/pass_timer.hpp>
 #include <orrery/render/resolve_pass.hpp>
 
 namespace orrery::postfx {
@@ -43,6 +44,11 @@ public:
     /// ok (throws PreconditionError with its message).
     void set_settings(const Settings& settings);
     [[nodiscard]] const Settings& settings() const noexcept;
+
+    /// Times the bright pass, the bloom and the composite of each resolve() with `timer`
+    /// (Pass::Bright, Bloom, Composite); nullptr (the default) times nothing. The timer must
+    /// outlive the pipeline or be unset first.
+    void set_pass_timer(render::PassTimer* timer) noexcept;
 
     /// Bloom + composite from `scene` (colour attachment 0, RGBA16F) into framebuffer
     /// `destination` (0 = default) with settings(). Leaves blending, depth test and culling

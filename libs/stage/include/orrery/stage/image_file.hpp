@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/render/image.hpp>
@@ -26,9 +27,19 @@ inline constexpr int max_image_side = 16384;
 /// non-regular file is an Error naming the file.
 [[nodiscard]] Result<render::Image> read_image(const std::filesystem::path& path);
 
-/// Writes `image` as a PNG. The file appears whole or not at all: it is written to a temporary
-/// file in the same folder and renamed over `path`. Fails (naming `path`) on an empty image, an
-/// unwritable folder or a full disk.
+/// PNG compression level of encode_png() and write_png(): zlib's level 2 (with libspng's
+/// adaptive filter) encodes a rendered 720p frame several times faster than the default 6 for
+/// files a few percent larger (docs/PERFORMANCE.md, BM_EncodePng).
+inline constexpr int default_png_level = 2;
+
+/// `image` as the bytes of an 8-bit RGBA PNG file (libspng), zlib `level` in [0, 9]. Fails on an
+/// empty image (the Error names no file).
+[[nodiscard]] Result<std::vector<std::byte>> encode_png(const render::Image& image,
+                                                        int level = default_png_level);
+
+/// Writes `image` as a PNG (encode_png()). The file appears whole or not at all: it is written to a
+/// temporary file in the same folder and renamed over `path`. Fails (naming `path`) on an empty
+/// image, an unwritable folder or a full disk.
 [[nodiscard]] Status write_png(const render::Image& image, const std::filesystem::path& path);
 
 } // namespace orrery::stage

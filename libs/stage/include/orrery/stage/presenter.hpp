@@ -9,6 +9,7 @@
 #include <orrery/postfx/pipeline.hpp>
 #include <orrery/postfx/settings.hpp>
 #include <orrery/render/framebuffer.hpp>
+#include <orrery/render/pass_timer.hpp>
 #include <orrery/render/srgb_resolve.hpp>
 
 namespace orrery::stage {
@@ -30,11 +31,16 @@ public:
     /// sRGB resolve when `post` is empty. Precondition: postfx::validate(*post) is ok.
     [[nodiscard]] Status present(const std::optional<postfx::Settings>& post, unsigned destination);
 
+    /// Times the passes of present() with `timer` (nullptr: none): postfx's bright, bloom and
+    /// composite, or the plain resolve as the composite. `timer` must outlive the presenter.
+    void set_pass_timer(render::PassTimer* timer) noexcept;
+
 private:
     Presenter(render::SrgbResolve srgb, postfx::Pipeline pipeline);
     render::RenderTarget hdr_;
     render::SrgbResolve srgb_;
     postfx::Pipeline pipeline_;
+    render::PassTimer* timer_ = nullptr;
 };
 
 } // namespace orrery::stage

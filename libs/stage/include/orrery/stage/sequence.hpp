@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -49,14 +50,25 @@ public:
     [[nodiscard]] virtual Status finish() { return Ok{}; }
 };
 
-/// Each frame as its own PNG file, written atomically (write_png()).
+/// Each frame as its own PNG file, written atomically (write_png()). The encoding and writing run
+/// on a worker thread while the next frame renders: write() copies the frame into a queue of at
+/// most `queue_frames` frames (waiting while it is full) and returns. A failed write is returned
+/// by the next write() or by finish(), which waits for every queued frame; after a failure no
+/// further frame is written.
 class PngSequence final : public FrameSink {
 public:
-    explicit PngSequence(FramePattern pattern) : pattern_(std::move(pattern)) {}
+    explicit PngSequence(FramePattern pattern, int queue_frames = 2);
+    PngSequence(const PngSequence&) = delete;
+    PngSequence& operator=(const PngSequence&) = delete;
+    /// Waits for the frames still queued (as finish(), dropping its result).
+    ~PngSequence() override;
     [[nodiscard]] Status write(long long index, const render::Image& image) override;
+    [[nodiscard]] Status finish() override;
 
 private:
+    struct Queue;
     FramePattern pattern_;
+    std::unique_ptr<Queue> queue_;
 };
 
 struct Sequence {
@@ -68,6 +80,9 @@ struct Sequence {
     long long count = 1;     ///< how many, in [1, max_sequence_frames]
     /// Called after each frame with (frames done, count).
     std::function<void(long long, long long)> progress;
+    /// Called after each frame has been drawn, read back and handed to the sink, with the frame's
+    /// index and time (the renderer's stats and pass timer describe that frame then).
+    std::function<void(long long, double)> after_frame;
 };
 
 /// Renders frames first..first+count-1 into `sink`, then finishes it. Stops at the first error.

@@ -15,6 +15,7 @@
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
 #include <orrery/render/framebuffer.hpp>
+#include <orrery/render/pass_timer.hpp>
 #include <orrery/render/renderer.hpp>
 #include <orrery/scene/frame.hpp>
 #include <orrery/scene/scene.hpp>
@@ -37,6 +38,9 @@ struct FrameRequest {
 
 struct StageOptions {
     render::RendererOptions renderer;
+    /// Time each pass of every draw() with GL timer queries (pass_timer()): for the window's
+    /// menu and `engine --headless --stats`.
+    bool pass_timing = false;
 };
 
 class Stage {
@@ -67,6 +71,10 @@ public:
     [[nodiscard]] const scene::Frame& frame() const noexcept;
     /// What the last draw() drew.
     [[nodiscard]] const render::RenderStats& stats() const noexcept;
+    /// The pass timer (disabled unless StageOptions::pass_timing): draw() begins a frame and
+    /// times Pass::Scene and the presenter's passes; a caller drawing more into the same frame
+    /// (the window's menu) times it with begin(Pass::Menu) / end(Pass::Menu).
+    [[nodiscard]] render::PassTimer& pass_timer() noexcept;
     [[nodiscard]] const LoadedScene& scene() const noexcept;
     /// The renderer layer of each Scene::textures entry.
     [[nodiscard]] const std::vector<int>& texture_layers() const noexcept;
