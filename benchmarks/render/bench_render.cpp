@@ -11,6 +11,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -126,6 +129,47 @@ void BM_FramePerObject(benchmark::State& state) {
     render_frames(state, static_cast<int>(state.range(0)), false);
 }
 
+// Instanced against one draw per object, paired: each iteration renders the same n-object frame
+// both ways back to back (glFinish after each), so machine load and the order of cases (the first
+// case of a process measured slower here) hit both alike. Counters: the mean ms of each way and
+// instanced_over_per_object (< 1: instancing pays). Culling is off, so both draw everything.
+void BM_InstancingRatio(benchmark::State& state) {
+    Gl& g = gl();
+    const int objects = static_cast<int>(state.range(0));
+    const FrameInput frame = grid_frame(g.sphere, objects);
+    ViewOptions instanced;
+    instanced.culling = false;
+    ViewOptions per_object = instanced;
+    per_object.instancing = false;
+    for (const ViewOptions* view : {&instanced, &per_object}) { // warm-up
+        if (!g.renderer.render(frame, *view, g.hdr).ok()) {
+            state.SkipWithError("render failed");
+            return;
+        }
+    }
+    glFinish();
+    using clock = std::chrono::steady_clock;
+    double instanced_s = 0.0;
+    double per_object_s = 0.0;
+    for (auto _ : state) {
+        const auto t0 = clock::now();
+        benchmark::DoNotOptimize(g.renderer.render(frame, instanced, g.hdr).ok());
+        glFinish();
+        const auto t1 = clock::now();
+        benchmark::DoNotOptimize(g.renderer.render(frame, per_object, g.hdr).ok());
+        glFinish();
+        const auto t2 = clock::now();
+        instanced_s += std::chrono::duration<double>(t1 - t0).count();
+        per_object_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+    const auto n = static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+    state.counters["instanced_ms"] = 1e3 * instanced_s / n;
+    state.counters["per_object_ms"] = 1e3 * per_object_s / n;
+    state.counters["instanced_over_per_object"] =
+        per_object_s > 0.0 ? instanced_s / per_object_s : 0.0;
+    state.SetLabel(threads_label());
+}
+
 // Mesh upload: an N x N sphere (N = 16, 64, 256: 287, 4 223, 66 047 vertices) per iteration; the
 // MeshData is built once, the GPU mesh is destroyed at the end of each iteration (the name is
 // reused).
@@ -155,6 +199,13 @@ BENCHMARK(BM_FrameInstanced)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_FramePerObject)
+    ->Arg(1)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_InstancingRatio)
     ->Arg(1)
     ->Arg(100)
     ->Arg(1000)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace orrery::render {
 
@@ -139,6 +140,25 @@ std::vector<glm::vec4> RenderTarget::read_float(std::size_t index) const {
 }
 
 Image RenderTarget::read_rgba8(std::size_t index) const {
+    if (color_format(index) == ColorFormat::Rgba8) {
+        // The stored bytes as they are, flipped in place: no float copy (at 720p that was 29 MB
+        // of fresh pages and 3.7 M lround() calls per frame of a sequence).
+        Image image(width_, height_);
+        glFinish();
+        glGetTextureImage(color_texture(index), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                          static_cast<GLsizei>(image.rgba.size()), image.rgba.data());
+        const auto row = static_cast<std::size_t>(width_) * 4;
+        std::vector<std::uint8_t> swap(row);
+        for (std::size_t top = 0, bottom = static_cast<std::size_t>(height_) - 1; top < bottom;
+             ++top, --bottom) {
+            std::uint8_t* a = image.rgba.data() + top * row;
+            std::uint8_t* b = image.rgba.data() + bottom * row;
+            std::memcpy(swap.data(), a, row);
+            std::memcpy(a, b, row);
+            std::memcpy(b, swap.data(), row);
+        }
+        return image;
+    }
     const std::vector<glm::vec4> pixels = read_float(index);
     Image image(width_, height_);
     for (std::size_t i = 0; i < pixels.size(); ++i) {
