@@ -106,6 +106,11 @@ Result<std::vector<std::byte>> encode_png(const render::Image& image, int level)
         status = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, level);
     }
     if (status == 0) {
+        // No row filters: on rendered frames (mostly flat space) and on the demo's textures the
+        // unfiltered rows compress smaller *and* 3-4x faster than libspng's adaptive choice.
+        status = spng_set_option(ctx, SPNG_FILTER_CHOICE, SPNG_DISABLE_FILTERING);
+    }
+    if (status == 0) {
         status = spng_set_ihdr(ctx, &ihdr);
     }
     if (status == 0) {

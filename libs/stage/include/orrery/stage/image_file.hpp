@@ -27,12 +27,14 @@ inline constexpr int max_image_side = 16384;
 /// non-regular file is an Error naming the file.
 [[nodiscard]] Result<render::Image> read_image(const std::filesystem::path& path);
 
-/// PNG compression level of encode_png() and write_png(): zlib's level 2 (with libspng's
-/// adaptive filter) encodes a rendered 720p frame several times faster than the default 6 for
-/// files a few percent larger (docs/PERFORMANCE.md, BM_EncodePng).
+/// PNG compression level of encode_png() and write_png(). Chosen by BM_encode_png
+/// (docs/PERFORMANCE.md): unfiltered rows at zlib level 2 encode a demo frame at 720p about 4x
+/// faster than libspng's defaults (adaptive filters, level 6) and 2x faster than level 6
+/// unfiltered, for files about a fifth larger than the defaults'.
 inline constexpr int default_png_level = 2;
 
-/// `image` as the bytes of an 8-bit RGBA PNG file (libspng), zlib `level` in [0, 9]. Fails on an
+/// `image` as the bytes of an 8-bit RGBA PNG file (libspng, no row filters), zlib `level` in
+/// [0, 9]. Fails on an
 /// empty image (the Error names no file).
 [[nodiscard]] Result<std::vector<std::byte>> encode_png(const render::Image& image,
                                                         int level = default_png_level);
