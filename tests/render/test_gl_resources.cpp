@@ -219,6 +219,45 @@ TEST_CASE("resize_srgb averages in linear light") {
     CHECK(std::abs(int(small.at(0, 0).r) - 188) <= 2);
 }
 
+TEST_CASE("mip_chain_srgb halves each level in linear light down to 1x1") {
+    // 6x4 (the asteroid-sized case): 3x2, 1x1 (odd widths repeat their last column).
+    Image image(6, 4);
+    for (int y = 0; y < 4; ++y) {
+        for (int x = 0; x < 6; ++x) {
+            const std::uint8_t v = x % 2 == 0 ? 0 : 255; // black | white columns
+            image.set(x, y, {v, v, v, static_cast<std::uint8_t>(y < 2 ? 255 : 0)});
+        }
+    }
+    const std::vector<Image> chain = mip_chain_srgb(image);
+    REQUIRE(chain.size() == 3);
+    CHECK(mip_level_count(6, 4) == 3);
+    CHECK(chain[0] == image);
+    CHECK(chain[1].width == 3);
+    CHECK(chain[1].height == 2);
+    CHECK(chain[2].width == 1);
+    CHECK(chain[2].height == 1);
+    // Half the linear light of white: sRGB 187.5 -> 188 (the exact curve, tables of 16 bits).
+    CHECK(chain[1].at(0, 0).r == 188);
+    CHECK(chain[1].at(2, 1).g == 188);
+    // Alpha is averaged as it is: rows 0-1 opaque, rows 2-3 clear.
+    CHECK(chain[1].at(1, 0).a == 255);
+    CHECK(chain[1].at(1, 1).a == 0);
+    // Level 2 from 3x2: columns 0-1 (both 188) and rows 0-1: alpha (255 + 0) / 2 rounded up.
+    CHECK(chain[2].at(0, 0).r == 188);
+    CHECK(chain[2].at(0, 0).a == 128);
+    // A flat colour stays exactly itself at every level.
+    Image flat(5, 3);
+    for (int y = 0; y < 3; ++y) {
+        for (int x = 0; x < 5; ++x) {
+            flat.set(x, y, {10, 120, 250, 77});
+        }
+    }
+    for (const Image& level : mip_chain_srgb(flat)) {
+        CHECK(level.at(level.width - 1, level.height - 1) == Image::Pixel{10, 120, 250, 77});
+    }
+    CHECK_THROWS_AS((void)mip_chain_srgb(Image(0, 0)), PreconditionError);
+}
+
 TEST_CASE("upload_mesh rejects a broken mesh with the broken invariant") {
     auto ctx = context();
     geometry::MeshData mesh;

@@ -333,3 +333,41 @@ TEST_CASE("frustum culling leaves out objects outside the view and changes no pi
     CHECK(gl.render_image(frame, view) == all);
     CHECK(gl.renderer.stats().objects_culled == 4);
 }
+
+TEST_CASE("textures of different sizes keep their sizes and all sample correctly") {
+    // Two flat textures of different sizes in one frame (two arrays), each on a full-screen quad
+    // half: the colours come out exactly, whatever the array each lives in.
+    GlFixture gl(32, RendererOptions{16});
+    const MeshId plane = gl.renderer.add_mesh(xz_plane(), "plane");
+    Image red(64, 8); // scaled down to 16x2 (16 a side at most)
+    Image blue(3, 5); // kept
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            red.set(x, y, {255, 0, 0, 255});
+        }
+    }
+    for (int y = 0; y < 5; ++y) {
+        for (int x = 0; x < 3; ++x) {
+            blue.set(x, y, {0, 0, 255, 255});
+        }
+    }
+    const int red_layer = gl.renderer.add_texture(red, "red");
+    const int blue_layer = gl.renderer.add_texture(blue, "blue");
+    CHECK(gl.renderer.texture_count() == 2);
+    FrameInput frame;
+    frame.camera = top_down_camera();
+    Material m;
+    m.diffuse = glm::vec3(0.0f);
+    m.ambient = glm::vec3(0.0f);
+    m.emissive = glm::vec3(1.0f);
+    m.texture_layer = red_layer;
+    // Left half red (x < 0), right half blue: each plane scaled to a half.
+    frame.draws.push_back(
+        {plane, glm::scale(glm::translate(glm::mat4(1.0f), {-0.5f, 0, 0}), {0.5f, 1, 1}), m});
+    m.texture_layer = blue_layer;
+    frame.draws.push_back(
+        {plane, glm::scale(glm::translate(glm::mat4(1.0f), {0.5f, 0, 0}), {0.5f, 1, 1}), m});
+    const auto pixels = gl.render_hdr(frame);
+    CHECK(gl.hdr_at(pixels, 4, 16) == glm::vec4(1, 0, 0, 1));
+    CHECK(gl.hdr_at(pixels, 27, 16) == glm::vec4(0, 0, 1, 1));
+}

@@ -295,9 +295,11 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
     const glm::mat4& view_matrix = frame.camera.view;
     const std::size_t count = frame.draws.size();
     // Culling: a draw whose bounding sphere (grown by the explode offset, which moves triangles
-    // that far) lies wholly outside the frustum is left out.
+    // that far, and by the normals view's line length) lies wholly outside the frustum is left
+    // out.
     const Frustum frustum(frame.camera.projection * view_matrix);
-    const float grow = std::abs(view.explode);
+    const float grow =
+        std::abs(view.explode) + (view.normals ? std::abs(view.normal_length) : 0.0f);
     order.clear();
     run_keys.resize(count);
     for (std::size_t i = 0; i < count; ++i) {

@@ -1,0 +1,114 @@
+// engine --headless --stats FILE.json: one record per frame with GPU milliseconds for the passes
+// the frame ran, draw calls and the objects and triangles drawn and culled; --no-culling draws
+// everything and changes no pixel; a --stats file in a missing folder exits with 2 before
+// anything is written. Uses a staged official scene; skips, saying why, without it.
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <orrery/render/image.hpp>
+#include <orrery/testing/png.hpp>
+#include <orrery/testing/run.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string engine = ORRERY_PROGRAM_ENGINE;
+const fs::path staged = ORRERY_STAGED_CONFORMANCE_DIR;
+const fs::path out_dir = ORRERY_TEST_OUTPUT_DIR;
+
+bool available() {
+    if (engine.empty()) {
+        MESSAGE("skipped: the engine is not part of this build");
+        return false;
+    }
+    if (staged.empty() || !fs::exists(staged / "phase4" / "test_4_1.xml")) {
+        MESSAGE("skipped: no staged conformance scenes (ORRERY_CONFORMANCE_DIR absent)");
+        return false;
+    }
+    return true;
+}
+
+orrery::testing::RunResult run(const std::string& flags) {
+    return orrery::testing::run_program({"/bin/sh", "-c",
+                                         "exec '" + engine + "' '" +
+                                             (staged / "phase4" / "test_4_1.xml").string() +
+                                             "' --headless --size 96x96 " + flags});
+}
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+        ++n;
+    }
+    return n;
+}
+
+} // namespace
+
+TEST_CASE("engine --headless --stats: a record per frame with pass times, draws and culling") {
+    if (!available()) {
+        return;
+    }
+    const fs::path stats = out_dir / "stats.json";
+    fs::remove(stats);
+    const std::string frames = "-o '" + (out_dir / "stats_%02d.png").string() + "' --frames 3";
+    const auto r = run(frames + " --stats '" + stats.string() + "'");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const std::string json = read_text(stats);
+    INFO(json);
+    CHECK(json.rfind(R"({"format": "orrery-stats", "version": 1,)", 0) == 0);
+    CHECK(count(json, "\"index\": ") == 3);
+    CHECK(json.find("\"index\": 2, \"time\": 0.08,") != std::string::npos); // 25 fps default
+    // postfx by default: every pass but the menu (no menu headless).
+    for (const char* pass : {"\"scene\": ", "\"bright\": ", "\"bloom\": ", "\"composite\": "}) {
+        CAPTURE(std::string(pass));
+        CHECK(count(json, pass) == 3);
+    }
+    CHECK(count(json, "\"menu\"") == 0);
+    CHECK(count(json, "\"drawCalls\": ") == 3);
+    CHECK(count(json, "\"trianglesCulled\": ") == 3);
+    CHECK(json.find("\"drawCalls\": 0,") == std::string::npos); // the scene draws something
+
+    // The plain resolve has no bright or bloom pass.
+    REQUIRE(run(frames + " --no-postfx --stats '" + stats.string() + "'").status == 0);
+    const std::string plain = read_text(stats);
+    CHECK(count(plain, "\"bright\"") == 0);
+    CHECK(count(plain, "\"composite\": ") == 3);
+}
+
+TEST_CASE("engine --headless --no-culling: the same picture; --stats in a missing folder: exit 2") {
+    if (!available()) {
+        return;
+    }
+    const fs::path culled = out_dir / "culled.png";
+    const fs::path all = out_dir / "all.png";
+    REQUIRE(run("-o '" + culled.string() + "'").status == 0);
+    REQUIRE(run("--no-culling -o '" + all.string() + "'").status == 0);
+    const auto a = orrery::testing::read_png(culled);
+    const auto b = orrery::testing::read_png(all);
+    REQUIRE(a.has_value());
+    REQUIRE(b.has_value());
+    CHECK(*a == *b);
+
+    const fs::path never = out_dir / "never.png";
+    fs::remove(never);
+    const auto r = run("-o '" + never.string() + "' --stats '" +
+                       (out_dir / "no_such_folder" / "s.json").string() + "'");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("no_such_folder") != std::string::npos);
+    CHECK_FALSE(fs::exists(never));
+}
