@@ -74,7 +74,8 @@ TEST_CASE("engine --headless --stats: a record per frame with pass times, draws 
     CHECK(count(json, "\"index\": ") == 3);
     CHECK(json.find("\"index\": 2, \"time\": 0.08,") != std::string::npos); // 25 fps default
     // postfx by default: every pass but the menu (no menu headless).
-    for (const char* pass : {"\"scene\": ", "\"bright\": ", "\"bloom\": ", "\"composite\": "}) {
+    for (const char* pass :
+         {"{\"scene\": ", ", \"bright\": ", ", \"bloom\": ", ", \"composite\": "}) {
         CAPTURE(std::string(pass));
         CHECK(count(json, pass) == 3);
     }
@@ -90,7 +91,8 @@ TEST_CASE("engine --headless --stats: a record per frame with pass times, draws 
     CHECK(count(plain, "\"composite\": ") == 3);
 }
 
-TEST_CASE("engine --headless --no-culling: the same picture; --stats in a missing folder: exit 2") {
+TEST_CASE(
+    "engine --headless --no-culling gives the same picture, --stats in a missing folder exits 2") {
     if (!available()) {
         return;
     }
