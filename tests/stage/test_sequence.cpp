@@ -1,9 +1,14 @@
-// stage::FramePattern: the output names of a sequence, and the folders checked before rendering.
+// stage::FramePattern: the output names of a sequence, and the folders checked before rendering;
+// PngSequence (the background writer) and encode_png().
 #include <orrery/stage/sequence.hpp>
+
+#include <orrery/stage/image_file.hpp>
 
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "scene_files.hpp"
 
@@ -72,4 +77,80 @@ TEST_CASE("every frame's folder is checked before anything is rendered") {
     const auto flat = FramePattern::parse((dir / "nowhere/f_%03d.png").string(), true);
     REQUIRE(flat.ok());
     CHECK_FALSE(flat->check_folders(0, 1000000).ok());
+}
+
+namespace {
+
+orrery::render::Image gradient(int w, int h, int seed) {
+    orrery::render::Image image(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            image.set(x, y,
+                      {static_cast<std::uint8_t>(x * 7 + seed), static_cast<std::uint8_t>(y * 5),
+                       static_cast<std::uint8_t>(seed), 255});
+        }
+    }
+    return image;
+}
+
+} // namespace
+
+TEST_CASE("PngSequence writes every frame, in the background, as it was when handed over") {
+    const auto dir = orrery::stage::testing::scratch_dir("png_sequence");
+    const auto pattern = FramePattern::parse((dir / "f_%02d.png").string(), true);
+    REQUIRE(pattern.ok());
+    std::vector<orrery::render::Image> frames;
+    {
+        PngSequence sink(*pattern, 1); // a queue of one: write() waits for the worker
+        for (int i = 0; i < 6; ++i) {
+            frames.push_back(gradient(17, 9, i * 30));
+            orrery::render::Image handed = frames.back();
+            REQUIRE(sink.write(i, handed).ok());
+            handed.set(0, 0, {1, 2, 3, 4}); // the sink copied it: changing it now changes nothing
+        }
+        REQUIRE(sink.finish().ok());
+    }
+    for (int i = 0; i < 6; ++i) {
+        const auto path = pattern->path(i);
+        CAPTURE(path.string());
+        const auto read = read_image(path);
+        REQUIRE(read.ok());
+        CHECK(*read == frames[static_cast<std::size_t>(i)]);
+    }
+}
+
+TEST_CASE(
+    "PngSequence reports a failed write by the next write() or by finish(), naming the file") {
+    const auto dir = orrery::stage::testing::scratch_dir("png_sequence_fail");
+    // The folder is missing (render_sequence's callers check folders first; a folder removed
+    // while rendering is what this stands for).
+    const auto pattern = FramePattern::parse((dir / "gone" / "f_%d.png").string(), true);
+    REQUIRE(pattern.ok());
+    PngSequence sink(*pattern, 2);
+    const orrery::render::Image image = gradient(4, 4, 0);
+    orrery::Status status = sink.write(0, image);
+    for (int i = 1; i < 50 && status.ok(); ++i) {
+        status = sink.write(i, image); // fails once the worker has tried frame 0
+    }
+    const orrery::Status finished = sink.finish();
+    REQUIRE_FALSE(finished.ok());
+    CHECK(finished.error().file == (dir / "gone" / "f_0.png").string());
+    if (!status.ok()) {
+        CHECK(status.error().file == (dir / "gone" / "f_0.png").string());
+    }
+    CHECK_FALSE(std::filesystem::exists(dir / "gone"));
+}
+
+TEST_CASE("encode_png writes what decode_image reads back, at every level") {
+    const orrery::render::Image image = gradient(33, 7, 99);
+    for (int level = 0; level <= 9; ++level) {
+        CAPTURE(level);
+        const auto png = encode_png(image, level);
+        REQUIRE(png.ok());
+        const auto back = decode_image(*png, "memory");
+        REQUIRE(back.ok());
+        CHECK(*back == image);
+    }
+    CHECK_FALSE(encode_png(orrery::render::Image(0, 0)).ok());
+    CHECK_THROWS_AS((void)encode_png(image, 10), orrery::PreconditionError);
 }
