@@ -26,7 +26,7 @@ namespace {
 
 // Compiles render's full-screen triangle with one of our fragment shaders.
 Result<Program> fullscreen_program(std::string_view fragment,
-                                   std::initializer_list<std::string> defines) {
+                                   const std::vector<std::string>& defines) {
     const render::ShaderSource* vertex = render::render_shaders().find("fullscreen.vert");
     const render::ShaderSource* frag = detail::postfx_shader_library().find(fragment);
     if (vertex == nullptr || frag == nullptr) {
@@ -37,7 +37,7 @@ Result<Program> fullscreen_program(std::string_view fragment,
     const std::array<render::ShaderSource, 2> stages{
         render::ShaderSource{"render/fullscreen.vert", vertex->text},
         render::ShaderSource{frag_name, frag->text}};
-    const std::vector<std::string> define_list(defines);
+    const std::vector<std::string>& define_list = defines;
     std::string label = std::string(fragment);
     for (const std::string& define : define_list) {
         label += " " + define;
@@ -120,6 +120,10 @@ struct Pipeline::Impl {
     void bright_pass(const Settings& s, const RenderTarget& scene);
     // ping -> chain[0] (13 taps, Karis when enabled).
     void first_downsample(const Settings& s);
+    // Compiles the programs not compiled yet (each at most once).
+    Status require(std::initializer_list<Program Impl::*> needed);
+    // Those resolve() uses with `s`.
+    Status require_for(const Settings& s);
     void time_begin(render::Pass pass) const {
         if (timer != nullptr) {
             timer->begin(pass);
@@ -137,33 +141,72 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 Pipeline::~Pipeline() = default;
 
+namespace {
+
+// Every program's source, by the member it is compiled into.
+struct ProgramSpec {
+    Program Pipeline::Impl::*program;
+    std::string_view file;
+    std::vector<std::string> defines;
+};
+
+const std::vector<ProgramSpec>& program_specs() {
+    using I = Pipeline::Impl;
+    static const std::vector<ProgramSpec> specs = {
+        {&I::copy, "copy.frag", {}},
+        {&I::copy_mrt, "copy.frag", {"BRIGHT_OUTPUT"}},
+        {&I::bright, "bright.frag", {}},
+        {&I::blur9, "blur.frag", {}},
+        {&I::blur5, "blur.frag", {"LINEAR_TAPS"}},
+        {&I::down_karis, "downsample.frag", {"KARIS"}},
+        {&I::down_prefilter_karis, "downsample.frag", {"KARIS", "PREFILTER"}},
+        {&I::down, "downsample.frag", {}},
+        {&I::up, "upsample.frag", {}},
+        {&I::composite_none, "composite.frag", {}},
+        {&I::composite_full, "composite.frag", {"BLOOM_FULL"}},
+        {&I::composite_half, "composite.frag", {"BLOOM_HALF"}},
+    };
+    return specs;
+}
+
+} // namespace
+
+Status Pipeline::Impl::require(std::initializer_list<Program Impl::*> needed) {
+    for (Program Impl::*member : needed) {
+        Program& program = this->*member;
+        if (program) {
+            continue;
+        }
+        for (const ProgramSpec& spec : program_specs()) {
+            if (spec.program == member) {
+                Result<Program> compiled = fullscreen_program(spec.file, spec.defines);
+                if (!compiled) {
+                    return compiled.error();
+                }
+                program = std::move(compiled).value();
+            }
+        }
+    }
+    return Ok{};
+}
+
+Status Pipeline::Impl::require_for(const Settings& s) {
+    if (s.bloom == BloomMode::Off || s.strength == 0.0f) {
+        return require({&Impl::composite_none});
+    }
+    if (s.bloom == BloomMode::PingPong) {
+        return require({&Impl::bright, &Impl::blur5, &Impl::blur9, &Impl::composite_full});
+    }
+    return require({&Impl::bright, &Impl::down_karis, &Impl::down, &Impl::up, &Impl::composite_half,
+                    &Impl::composite_none});
+}
+
 Result<Pipeline> Pipeline::create() {
     auto impl = std::make_unique<Impl>();
-    struct Spec {
-        Program* program;
-        std::string_view file;
-        std::initializer_list<std::string> defines;
-    };
-    const Spec specs[] = {
-        {&impl->copy, "copy.frag", {}},
-        {&impl->copy_mrt, "copy.frag", {"BRIGHT_OUTPUT"}},
-        {&impl->bright, "bright.frag", {}},
-        {&impl->blur9, "blur.frag", {}},
-        {&impl->blur5, "blur.frag", {"LINEAR_TAPS"}},
-        {&impl->down_karis, "downsample.frag", {"KARIS"}},
-        {&impl->down_prefilter_karis, "downsample.frag", {"KARIS", "PREFILTER"}},
-        {&impl->down, "downsample.frag", {}},
-        {&impl->up, "upsample.frag", {}},
-        {&impl->composite_none, "composite.frag", {}},
-        {&impl->composite_full, "composite.frag", {"BLOOM_FULL"}},
-        {&impl->composite_half, "composite.frag", {"BLOOM_HALF"}},
-    };
-    for (const Spec& spec : specs) {
-        Result<Program> program = fullscreen_program(spec.file, spec.defines);
-        if (!program) {
-            return program.error();
-        }
-        *spec.program = std::move(program).value();
+    // The default settings' programs now (a broken build fails here); the others at the first
+    // resolve() that needs them (resolve() then returns the compile error).
+    if (Status ready = impl->require_for(Settings{}); !ready) {
+        return ready.error();
     }
     impl->vao = render::GlVertexArray::create("postfx full-screen triangle");
     return Pipeline(std::move(impl));
@@ -352,6 +395,9 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
     Impl& p = *impl_;
     const Settings& s = p.settings;
     p.ensure_size(width, height);
+    if (Status ready = p.require_for(s); !ready) {
+        return ready;
+    }
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
@@ -400,6 +446,9 @@ void run_pass(Pipeline& pipeline, Pass pass, const Settings& s, const RenderTarg
         }
     };
     check(p.ensure_pingpong());
+    using I = Pipeline::Impl;
+    check(p.require({&I::copy, &I::copy_mrt, &I::bright, &I::blur9, &I::blur5, &I::down_karis,
+                     &I::down, &I::down_prefilter_karis}));
     switch (pass) {
     case Pass::Copy:
         bind_target(*p.ping);

@@ -32,7 +32,9 @@ struct PipelineAccess;
 /// Requires a current GL 4.5 core context for its whole life. Move-only.
 class Pipeline final : public render::ResolvePass {
 public:
-    /// Compiles the shaders. Fails with a file:line message when one does not compile. The bloom
+    /// Compiles the shaders of the default Settings (the chain bloom and the composites); those
+    /// of other settings (ping-pong) are compiled by the first resolve() that needs them. Fails
+    /// (create() or that resolve()) with a file:line message when one does not compile. The bloom
     /// targets are made at the first resolve, for the size of the scene target it reads, and made
     /// again when that size changes.
     [[nodiscard]] static Result<Pipeline> create();
