@@ -4,19 +4,14 @@
 
 namespace orrery::stage {
 
-Presenter::Presenter(render::SrgbResolve srgb, postfx::Pipeline pipeline)
-    : srgb_(std::move(srgb)), pipeline_(std::move(pipeline)) {}
+Presenter::Presenter(postfx::Pipeline pipeline) : pipeline_(std::move(pipeline)) {}
 
 Result<Presenter> Presenter::create(int width, int height) {
-    auto srgb = render::SrgbResolve::create();
-    if (!srgb) {
-        return srgb.error();
-    }
     auto pipeline = postfx::Pipeline::create();
     if (!pipeline) {
         return pipeline.error();
     }
-    Presenter presenter(std::move(*srgb), std::move(*pipeline));
+    Presenter presenter(std::move(*pipeline));
     if (auto sized = presenter.resize(width, height); !sized) {
         return sized.error();
     }
@@ -48,10 +43,17 @@ Status Presenter::present(const std::optional<postfx::Settings>& post, unsigned 
         pipeline_.set_settings(*post);
         return pipeline_.resolve(hdr_, destination, hdr_.width(), hdr_.height());
     }
+    if (!srgb_) {
+        auto srgb = render::SrgbResolve::create();
+        if (!srgb) {
+            return srgb.error();
+        }
+        srgb_ = std::move(*srgb);
+    }
     if (timer_ != nullptr) {
         timer_->begin(render::Pass::Composite);
     }
-    Status resolved = srgb_.resolve(hdr_, destination, hdr_.width(), hdr_.height());
+    Status resolved = srgb_->resolve(hdr_, destination, hdr_.width(), hdr_.height());
     if (timer_ != nullptr) {
         timer_->end(render::Pass::Composite);
     }

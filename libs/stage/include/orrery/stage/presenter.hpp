@@ -16,7 +16,8 @@ namespace orrery::stage {
 
 class Presenter {
 public:
-    /// Compiles both resolve passes and creates the width x height RGBA16F target (with depth).
+    /// Compiles the postfx pipeline (the plain sRGB resolve at its first use) and creates the
+    /// width x height RGBA16F target (with depth).
     /// Needs a current GL 4.5 context. Precondition: width, height >= 1.
     [[nodiscard]] static Result<Presenter> create(int width, int height);
 
@@ -36,9 +37,9 @@ public:
     void set_pass_timer(render::PassTimer* timer) noexcept;
 
 private:
-    Presenter(render::SrgbResolve srgb, postfx::Pipeline pipeline);
+    explicit Presenter(postfx::Pipeline pipeline);
     render::RenderTarget hdr_;
-    render::SrgbResolve srgb_;
+    std::optional<render::SrgbResolve> srgb_; // made by the first present() without post
     postfx::Pipeline pipeline_;
     render::PassTimer* timer_ = nullptr;
 };
