@@ -111,7 +111,7 @@ TEST_CASE("ten ping-pong passes conserve the bright image's energy") {
     }
 }
 
-TEST_CASE("the tap offset spaces the taps; 5-fetch falls back to 9 taps when it is not 1") {
+TEST_CASE("the tap offset spaces the taps, 5-fetch falls back to 9 taps when it is not 1") {
     // 64 px: texel centres are exact in binary, so taps 2 texels apart land exactly on texels.
     PostfxFixture gl(64);
     Hdr scene(64, 64);

@@ -80,7 +80,7 @@ TEST_CASE("the chain's radius grows with its level count") {
     CHECK(chain_levels(gl.width, gl.height, 16) == 8); // 256 -> 128 ... 1
 }
 
-TEST_CASE("without the Karis average the chain conserves energy; with it, fireflies shrink") {
+TEST_CASE("without the Karis average the chain conserves energy, with it, fireflies shrink") {
     PostfxFixture gl(256);
     const Hdr scene = gl.upload(centred_block(256, {8.0f, 4.0f, 2.0f}));
     Settings s = linear_settings(BloomMode::Chain);

@@ -98,7 +98,7 @@ TEST_CASE("10 000 objects sharing a mesh are one draw call") {
     CHECK(gl.hdr_at(pixels, 31, 16).r == 0.0f);
 }
 
-TEST_CASE("explode 0 through the geometry stage leaves the picture unchanged; explode K moves it") {
+TEST_CASE("explode 0 through the geometry stage leaves the picture unchanged, explode K moves it") {
     GlFixture gl(96);
     const MeshId sphere = gl.renderer.add_mesh(geometry::sphere(1.0f, 16, 12), "sphere");
     const MeshId box = gl.renderer.add_mesh(geometry::box(2.0f, 2), "box");
@@ -115,7 +115,7 @@ TEST_CASE("explode 0 through the geometry stage leaves the picture unchanged; ex
     CHECK(diff.over_16 > 0.02); // triangles visibly moved
 }
 
-TEST_CASE("wireframe off is the default lit picture; wireframe on is white unlit edges") {
+TEST_CASE("wireframe off is the default lit picture, wireframe on is white unlit edges") {
     GlFixture gl(96);
     const MeshId box = gl.renderer.add_mesh(geometry::box(2.0f, 1), "box");
     FrameInput frame;

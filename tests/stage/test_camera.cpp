@@ -141,7 +141,7 @@ TEST_CASE("fly camera: the wheel changes the speed by 25 % a step") {
     CHECK(fly.speed() == doctest::Approx(12.5f));
 }
 
-TEST_CASE("orbit camera: turning keeps the target and the distance; zoom shortens it") {
+TEST_CASE("orbit camera: turning keeps the target and the distance, zoom shortens it") {
     OrbitCamera orbit;
     orbit.start_from(scene_camera());
     CHECK(same_view(orbit.pose(), scene_camera()));

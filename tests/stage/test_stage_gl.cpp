@@ -50,7 +50,7 @@ bool red(Image::Pixel p) {
 
 } // namespace
 
-TEST_CASE("the stage draws the scene from its own camera; the same pose given explicitly is the "
+TEST_CASE("the stage draws the scene from its own camera, the same pose given explicitly is the "
           "same picture") {
     const auto context = make_context();
     const LoadedScene scene = load(ORRERY_WINDOW_SCENE);
