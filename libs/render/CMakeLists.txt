@@ -28,6 +28,7 @@ set(ORRERY_HAVE_OSMESA ${ORRERY_HAVE_OSMESA} PARENT_SCOPE)
 orrery_add_library(render SOURCES
     src/buffer.cpp
     src/color.cpp
+    src/culling.cpp
     src/debug_output.cpp
     src/framebuffer.cpp
     src/gl_object.cpp
@@ -36,11 +37,13 @@ orrery_add_library(render SOURCES
     $<$<BOOL:${ORRERY_HAVE_OSMESA}>:src/headless_osmesa.cpp>
     src/image.cpp
     src/mesh.cpp
+    src/pass_timer.cpp
     src/renderer.cpp
     src/shader.cpp
     src/srgb_resolve.cpp
     src/test_pattern.cpp
-    src/texture_array.cpp)
+    src/texture_array.cpp
+    src/texture_set.cpp)
 target_link_libraries(orrery_render
     PUBLIC orrery::geometry glm::glm orrery::glad
     PRIVATE PkgConfig::STB fmt::fmt

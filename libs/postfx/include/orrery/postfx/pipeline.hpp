@@ -20,6 +20,7 @@
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
 #include <orrery/render/framebuffer.hpp>
+#include <orrery/render/pass_timer.hpp>
 #include <orrery/render/resolve_pass.hpp>
 
 namespace orrery::postfx {
@@ -31,7 +32,9 @@ struct PipelineAccess;
 /// Requires a current GL 4.5 core context for its whole life. Move-only.
 class Pipeline final : public render::ResolvePass {
 public:
-    /// Compiles the shaders. Fails with a file:line message when one does not compile. The bloom
+    /// Compiles the shaders of the default Settings (the chain bloom and the composites); those
+    /// of other settings (ping-pong) are compiled by the first resolve() that needs them. Fails
+    /// (create() or that resolve()) with a file:line message when one does not compile. The bloom
     /// targets are made at the first resolve, for the size of the scene target it reads, and made
     /// again when that size changes.
     [[nodiscard]] static Result<Pipeline> create();
@@ -43,6 +46,11 @@ public:
     /// ok (throws PreconditionError with its message).
     void set_settings(const Settings& settings);
     [[nodiscard]] const Settings& settings() const noexcept;
+
+    /// Times the bright pass, the bloom and the composite of each resolve() with `timer`
+    /// (Pass::Bright, Bloom, Composite); nullptr (the default) times nothing. The timer must
+    /// outlive the pipeline or be unset first.
+    void set_pass_timer(render::PassTimer* timer) noexcept;
 
     /// Bloom + composite from `scene` (colour attachment 0, RGBA16F) into framebuffer
     /// `destination` (0 = default) with settings(). Leaves blending, depth test and culling

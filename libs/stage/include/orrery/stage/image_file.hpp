@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/render/image.hpp>
@@ -30,9 +31,21 @@ inline constexpr std::uint64_t max_image_file_bytes = std::uint64_t{1} << 30;
 /// max_image_file_bytes, is an Error naming the file.
 [[nodiscard]] Result<render::Image> read_image(const std::filesystem::path& path);
 
-/// Writes `image` as a PNG. The file appears whole or not at all: it is written to a temporary
-/// file in the same folder and renamed over `path`. Fails (naming `path`) on an empty image, an
-/// unwritable folder or a full disk.
+/// PNG compression level of encode_png() and write_png(). Chosen by BM_encode_png
+/// (docs/PERFORMANCE.md): unfiltered rows at zlib level 2 encode a demo frame at 720p about 4x
+/// faster than libspng's defaults (adaptive filters, level 6) and 2x faster than level 6
+/// unfiltered, for files about a fifth larger than the defaults'.
+inline constexpr int default_png_level = 2;
+
+/// `image` as the bytes of an 8-bit RGBA PNG file (libspng, no row filters), zlib `level` in
+/// [0, 9]. Fails on an
+/// empty image (the Error names no file).
+[[nodiscard]] Result<std::vector<std::byte>> encode_png(const render::Image& image,
+                                                        int level = default_png_level);
+
+/// Writes `image` as a PNG (encode_png()). The file appears whole or not at all: it is written to a
+/// temporary file in the same folder and renamed over `path`. Fails (naming `path`) on an empty
+/// image, an unwritable folder or a full disk.
 [[nodiscard]] Status write_png(const render::Image& image, const std::filesystem::path& path);
 
 } // namespace orrery::stage

@@ -9,13 +9,15 @@
 #include <orrery/postfx/pipeline.hpp>
 #include <orrery/postfx/settings.hpp>
 #include <orrery/render/framebuffer.hpp>
+#include <orrery/render/pass_timer.hpp>
 #include <orrery/render/srgb_resolve.hpp>
 
 namespace orrery::stage {
 
 class Presenter {
 public:
-    /// Compiles both resolve passes and creates the width x height RGBA16F target (with depth).
+    /// Compiles the postfx pipeline (the plain sRGB resolve at its first use) and creates the
+    /// width x height RGBA16F target (with depth).
     /// Needs a current GL 4.5 context. Precondition: width, height >= 1.
     [[nodiscard]] static Result<Presenter> create(int width, int height);
 
@@ -30,11 +32,16 @@ public:
     /// sRGB resolve when `post` is empty. Precondition: postfx::validate(*post) is ok.
     [[nodiscard]] Status present(const std::optional<postfx::Settings>& post, unsigned destination);
 
+    /// Times the passes of present() with `timer` (nullptr: none): postfx's bright, bloom and
+    /// composite, or the plain resolve as the composite. `timer` must outlive the presenter.
+    void set_pass_timer(render::PassTimer* timer) noexcept;
+
 private:
-    Presenter(render::SrgbResolve srgb, postfx::Pipeline pipeline);
+    explicit Presenter(postfx::Pipeline pipeline);
     render::RenderTarget hdr_;
-    render::SrgbResolve srgb_;
+    std::optional<render::SrgbResolve> srgb_; // made by the first present() without post
     postfx::Pipeline pipeline_;
+    render::PassTimer* timer_ = nullptr;
 };
 
 } // namespace orrery::stage
