@@ -15,8 +15,6 @@
 
 #include <charconv>
 #include <cstdlib>
-#include <map>
-#include <mutex>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -86,32 +84,12 @@ bool has_extension(const char* list, std::string_view name) {
     return false;
 }
 
-// eglInitialize is not reference counted: a second HeadlessContext on the same display must not
-// lose it when the first one calls eglTerminate. This counts the live users of each display.
-std::mutex display_mutex;
-std::map<EGLDisplay, int>& display_users() {
-    // Never destroyed: a context kept in a static (a benchmark's fixture) may be destroyed after
-    // this function's statics would be.
-    static auto* users = new std::map<EGLDisplay, int>;
-    return *users;
-}
-
-bool acquire_display(EGLDisplay display, EGLint& major, EGLint& minor) {
-    const std::lock_guard lock(display_mutex);
-    if (eglInitialize(display, &major, &minor) == EGL_FALSE) {
-        return false;
-    }
-    ++display_users()[display];
-    return true;
-}
-
-void release_display(EGLDisplay display) {
-    const std::lock_guard lock(display_mutex);
-    auto it = display_users().find(display);
-    if (it != display_users().end() && --it->second == 0) {
-        display_users().erase(it);
-        eglTerminate(display);
-    }
+// Displays stay initialised for the rest of the process, never eglTerminate()d: eglInitialize is
+// not reference counted (terminating would pull the display from under another HeadlessContext
+// on it), initialising is slow, and Mesa unloads its driver on eglTerminate, after which a leak
+// checker (the asan preset's LSan) can no longer name the driver's own blocks to suppress them.
+bool initialise_display(EGLDisplay display, EGLint& major, EGLint& minor) {
+    return eglInitialize(display, &major, &minor) == EGL_TRUE;
 }
 
 class EglBackend final : public ContextBackend {
@@ -130,7 +108,6 @@ public:
         if (surface_ != EGL_NO_SURFACE) {
             eglDestroySurface(display_, surface_);
         }
-        release_display(display_);
     }
 
     // Config, pbuffer, context, current: the message says which step EGL refused.
@@ -316,7 +293,7 @@ Result<std::unique_ptr<ContextBackend>> create_egl_context(int width, int height
                                        : get_platform_display(c.platform, c.native, nullptr);
         EGLint major = 0;
         EGLint minor = 0;
-        if (display == EGL_NO_DISPLAY || !acquire_display(display, major, minor)) {
+        if (display == EGL_NO_DISPLAY || !initialise_display(display, major, minor)) {
             refusals += fmt::format("; {}: no display ({})", c.name, egl_error_name(eglGetError()));
             continue;
         }
