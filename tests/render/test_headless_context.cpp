@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -143,4 +144,38 @@ TEST_CASE("a triangle drawn by a shader reads back pixel for pixel") {
     // The top-left corner is in the triangle, the bottom-right is not: catches a flipped readback.
     CHECK(image.at(1, 0) == Image::Pixel{6, 254, 255, 255});
     CHECK(image.at(size - 1, size - 1) == Image::Pixel{0, 0, 64, 255});
+}
+
+TEST_CASE("ORRERY_EGL_DEVICE picks one EGL device, and a bad index is an error naming it") {
+    if (std::find(compiled_gl_backends().begin(), compiled_gl_backends().end(), GlBackend::Egl) ==
+        compiled_gl_backends().end()) {
+        MESSAGE("skipped: this build has no EGL backend");
+        return;
+    }
+    const char* saved = std::getenv("ORRERY_EGL_DEVICE");
+    const std::string kept = saved != nullptr ? saved : "";
+    ::setenv("ORRERY_EGL_DEVICE", "x", 1);
+    auto bad = HeadlessContext::create(8, 8, GlBackend::Egl);
+    REQUIRE_FALSE(bad.ok());
+    CHECK(bad.error().message.find("ORRERY_EGL_DEVICE must be a device index") !=
+          std::string::npos);
+    ::setenv("ORRERY_EGL_DEVICE", "4096", 1);
+    bad = HeadlessContext::create(8, 8, GlBackend::Egl);
+    REQUIRE_FALSE(bad.ok());
+    CHECK(bad.error().message.find("ORRERY_EGL_DEVICE=4096") != std::string::npos);
+    ::setenv("ORRERY_EGL_DEVICE", "0", 1);
+    auto first = HeadlessContext::create(8, 8, GlBackend::Egl);
+    if (first) {
+        CHECK(first->platform().find("device 0 of ") != std::string::npos);
+    } else {
+        // No device enumeration here (an EGL without EGL_EXT_device_enumeration), or device 0
+        // gives no 4.5 core context: either way the message says so.
+        MESSAGE("no context on EGL device 0 here: " << first.error().describe());
+        CHECK_FALSE(first.error().message.empty());
+    }
+    if (saved != nullptr) {
+        ::setenv("ORRERY_EGL_DEVICE", kept.c_str(), 1);
+    } else {
+        ::unsetenv("ORRERY_EGL_DEVICE");
+    }
 }
