@@ -1,19 +1,43 @@
 # Script mode (cmake -P), run as a ctest: validates FILE with glslangValidator, plain and once per
 # entry of VARIANTS (defines joined by '+', e.g. "EXPLODE+UNLIT").
+# A file without `main(` is a library of functions linked into programs next to another shader of
+# its stage (render's shadows.frag): it is validated plain only, since the variant runs link and a
+# library has no entry point; every other file of its stage and folder is linked with the
+# libraries in the variant runs, so the functions it declares resolve.
+file(READ "${FILE}" text)
+string(FIND "${text}" "main(" has_main)
+get_filename_component(dir "${FILE}" DIRECTORY)
+get_filename_component(ext "${FILE}" LAST_EXT)
+set(libraries "")
+file(GLOB siblings "${dir}/*${ext}")
+foreach(sibling IN LISTS siblings)
+    if(NOT sibling STREQUAL FILE)
+        file(READ "${sibling}" sibling_text)
+        string(FIND "${sibling_text}" "main(" sibling_main)
+        if(sibling_main EQUAL -1)
+            list(APPEND libraries "${sibling}")
+        endif()
+    endif()
+endforeach()
+
 set(runs "<plain>")
-list(APPEND runs ${VARIANTS})
+if(NOT has_main EQUAL -1)
+    list(APPEND runs ${VARIANTS})
+endif()
 foreach(variant IN LISTS runs)
     set(defines "")
+    set(linked "")
     if(NOT variant STREQUAL "<plain>")
         string(REPLACE "+" ";" names "${variant}")
         foreach(name IN LISTS names)
             list(APPEND defines "-D${name}")
         endforeach()
+        set(linked ${libraries})
     endif()
     if(defines)
         list(PREPEND defines "-l") # glslangValidator takes -D only when linking
     endif()
-    execute_process(COMMAND "${VALIDATOR}" ${defines} "${FILE}"
+    execute_process(COMMAND "${VALIDATOR}" ${defines} "${FILE}" ${linked}
         RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
     if(NOT result EQUAL 0)
         message(FATAL_ERROR "glslangValidator rejects ${FILE} (${variant}):\n${out}${err}")

@@ -26,6 +26,9 @@
         <up x="0" y="1" z="0" />
         <projection fov="50" near="0.5" far="600" />
     </camera>
+    <!-- The night sky (a dialect extension, docs/scene-format.md): orrery-demo-assets' star field,
+         or Stellarium's Milky Way when stellarium-data is installed. -->
+    <skybox file="stars.png" />
     <lights>
         <light type="point" posx="0" posy="0" posz="0" />
     </lights>

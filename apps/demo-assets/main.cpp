@@ -71,6 +71,24 @@ int make_textures(const fs::path& out, int width, int height, const fs::path& st
             return fail(s.error().describe());
         }
     }
+    // The sky: stars-procedural.png always; stars.png is Stellarium's Milky Way where installed.
+    const auto stars = orrery::demo::star_field(2048, 1024);
+    if (auto s = orrery::stage::write_png(stars, out / "stars-procedural.png"); !s) {
+        return fail(s.error().describe());
+    }
+    const orrery::render::Image* best_sky = &stars;
+    orrery::render::Image milky_way;
+    if (!stellarium.empty() && fs::exists(stellarium / "milkyway.png")) {
+        auto image = orrery::stage::read_image(stellarium / "milkyway.png");
+        if (!image) {
+            return fail(image.error().describe());
+        }
+        milky_way = std::move(image).value();
+        best_sky = &milky_way;
+    }
+    if (auto s = orrery::stage::write_png(*best_sky, out / "stars.png"); !s) {
+        return fail(s.error().describe());
+    }
     std::printf("orrery-demo-assets: %zu textures in %s (%d from %s, the rest procedural)\n",
                 orrery::demo::procedural_texture_names().size(), out.string().c_str(), real,
                 stellarium.empty() ? "no Stellarium folder" : stellarium.string().c_str());
@@ -137,8 +155,9 @@ int main(int argc, char** argv) try {
     scene->add_option("out", scene_out, "the scene to write")->required();
     scene->add_option("--rocks", belt.rocks, "number of asteroids")->check(CLI::Range(1, 1000000));
     scene->add_option("--seed", belt.seed, "asteroid placement seed");
-    scene->add_option("--texture-suffix", suffix,
-                      "rename every texture NAME.png to NAME<suffix>.png (e.g. -procedural)");
+    scene->add_option(
+        "--texture-suffix", suffix,
+        "rename every texture and skybox NAME.png to NAME<suffix>.png (e.g. -procedural)");
 
     CLI11_PARSE(app, argc, argv);
     if (textures->parsed()) {

@@ -8,6 +8,7 @@ add_executable(engine
     check_mode.cpp
     headless_mode.cpp
     inspect_mode.cpp
+    pick_mode.cpp
     postfx_options.cpp
     window_mode.cpp)
 target_link_libraries(engine PRIVATE orrery::viewer orrery::stage CLI11::CLI11 orrery::warnings)

@@ -19,9 +19,6 @@
 
 namespace orrery::engine {
 
-namespace {
-
-// "WxH" with both in [1, 16384].
 Result<std::pair<int, int>> parse_size(const std::string& text) {
     const std::size_t x = text.find('x');
     const Error bad{"", 0,
@@ -43,6 +40,8 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
     return std::pair{values[0], values[1]};
 }
 
+namespace {
+
 void progress(long long done, long long total) {
     constexpr long long width = 30;
     const long long filled = done * width / total;
@@ -60,8 +59,8 @@ void add_headless_options(CLI::App& app, Options& options) {
                    "Headless: output PNG; with --frames N > 1 a pattern with one %d or %0Nd, "
                    "e.g. 'out_%04d.png' (frame index from 0)");
     app.add_option("--size", options.size,
-                   "Headless: image size WIDTHxHEIGHT (default: the scene's <window>, 512x512 "
-                   "without one)");
+                   "Headless and --pick: image size WIDTHxHEIGHT (default: the scene's <window>, "
+                   "512x512 without one)");
     app.add_option("--frames", options.frames,
                    "Headless: the number of frames to render (default 1). Window: stop after N "
                    "frames, the scene time advancing exactly 1/60 s a frame")

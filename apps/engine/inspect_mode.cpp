@@ -147,9 +147,17 @@ void add_inspect_options(CLI::App& app, Options& options) {
                  "Print the scene evaluated at --time (default 0) as JSON on stdout: camera "
                  "matrices, lights, draws, curves (schema: docs/inspect.md). Model files are "
                  "checked to exist but not read");
+    app.add_option("--pick", options.pick,
+                   "With --inspect: what is drawn at pixel X,Y (from the top left) of the picture "
+                   "at --time, of --size or the scene's <window>: its group, model, XML line, "
+                   "depth and world position as JSON, null for the background (docs/inspect.md). "
+                   "Renders off-screen (OSMesa) and reads the models");
 }
 
 int run_inspect(const Options& options) {
+    if (!options.pick.empty()) {
+        return run_pick(options);
+    }
     const scene::LoadReport report = scene::load_scene_report(options.scene);
     if (!report.ok()) {
         print_errors(report.errors);

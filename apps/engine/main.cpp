@@ -80,6 +80,9 @@ int main(int argc, char** argv) {
         }
         return run_check(options);
     }
+    if (!options.pick.empty() && !options.inspect) {
+        return fail("--pick needs --inspect");
+    }
     if (options.inspect) {
         return run_inspect(options);
     }

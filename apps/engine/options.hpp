@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
@@ -28,6 +29,7 @@ struct Options {
     std::optional<double> time;  ///< --time T: the instant to evaluate, seconds
     bool check = false;          ///< --check
     bool inspect = false;        ///< --inspect
+    std::string pick;            ///< --inspect --pick X,Y; empty = not given
     bool headless = false;       ///< --headless
 
     // Pictures (--headless and the window).
@@ -60,6 +62,11 @@ int run_check(const Options& options);
 
 void add_inspect_options(CLI::App& app, Options& options);
 int run_inspect(const Options& options);
+/// --inspect --pick X,Y (pick_mode.cpp; add_inspect_options() declares --pick).
+int run_pick(const Options& options);
+
+/// "WxH" with both in [1, 16384] (--size).
+[[nodiscard]] Result<std::pair<int, int>> parse_size(const std::string& text);
 
 void add_headless_options(CLI::App& app, Options& options);
 int run_headless(const Options& options);

@@ -16,8 +16,11 @@ orrery_add_library(render SOURCES
     src/headless_context.cpp
     src/image.cpp
     src/mesh.cpp
+    src/pixel_probe.cpp
     src/renderer.cpp
     src/shader.cpp
+    src/shadow_pass.cpp
+    src/sky_pass.cpp
     src/srgb_resolve.cpp
     src/test_pattern.cpp
     src/texture_array.cpp)
@@ -34,5 +37,6 @@ orrery_embed_shaders(TARGET orrery_render
     NAMESPACE orrery::render::detail FUNCTION render_shader_library LIBRARY_NAME render
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
     FILES mesh.vert mesh.geom mesh.frag normals.vert normals.geom color.frag lines.vert lines.frag
-          fullscreen.vert resolve.frag
-    VARIANTS UNLIT "MAX_LIGHTS=8")
+          fullscreen.vert resolve.frag sky.vert sky.frag
+          shadow_depth.vert shadow_depth.frag shadows.frag
+    VARIANTS UNLIT "MAX_LIGHTS=8" EQUIRECT LINEAR_DEPTH)

@@ -18,6 +18,7 @@ orrery_add_library(scene SOURCES
     src/parse_groups.cpp
     src/parse_lights.cpp
     src/parse_world.cpp
+    src/parse_sky.cpp
     src/paths.cpp
     src/plan.cpp
     src/text.cpp

@@ -14,6 +14,7 @@ orrery_add_library(stage SOURCES
     src/image_file.cpp
     src/loaded_scene.cpp
     src/offscreen.cpp
+    src/picking.cpp
     src/presenter.cpp
     src/sequence.cpp
     src/stage.cpp)

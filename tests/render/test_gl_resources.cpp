@@ -119,12 +119,14 @@ TEST_CASE("every embedded render shader compiles and every program links") {
     CHECK(library.name() == "render");
     CHECK(library.find("mesh.frag") != nullptr);
     CHECK(library.find("mesh.frag")->text.starts_with("#version 450 core"));
-    for (const auto& files :
-         std::vector<std::vector<std::string_view>>{{"mesh.vert", "mesh.frag"},
-                                                    {"mesh.vert", "mesh.geom", "mesh.frag"},
-                                                    {"normals.vert", "normals.geom", "color.frag"},
-                                                    {"lines.vert", "lines.frag"},
-                                                    {"fullscreen.vert", "resolve.frag"}}) {
+    for (const auto& files : std::vector<std::vector<std::string_view>>{
+             {"mesh.vert", "mesh.frag", "shadows.frag"},
+             {"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"},
+             {"normals.vert", "normals.geom", "color.frag"},
+             {"lines.vert", "lines.frag"},
+             {"fullscreen.vert", "resolve.frag"},
+             {"sky.vert", "sky.frag"},
+             {"shadow_depth.vert", "shadow_depth.frag"}}) {
         const auto program = Program::compile(library, files);
         CHECK_MESSAGE(program.ok(), (program.ok() ? "" : program.error().describe()));
     }

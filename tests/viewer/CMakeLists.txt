@@ -10,9 +10,12 @@ if(TARGET orrery_window_scene)
     add_dependencies(viewer_tests orrery_window_scene)
 endif()
 if(ORRERY_BUILD_GL_TESTS)
+    # The picking test sends X events to the GLFW window itself (GLFW's native X11 access).
+    find_package(glfw3 REQUIRED)
+    find_package(X11 REQUIRED)
     orrery_add_test(viewer_window_tests
-        SOURCES test_viewer.cpp
-        LIBS orrery::viewer
+        SOURCES test_viewer.cpp test_pick_window.cpp
+        LIBS orrery::viewer glfw X11::X11
         LABELS window)
     target_compile_definitions(viewer_window_tests PRIVATE
         ORRERY_WINDOW_SCENE="${ORRERY_WINDOW_SCENE}")

@@ -92,7 +92,7 @@ Result<std::string> expand_template(std::string_view template_text, std::string_
     std::string text(template_text);
     BeltOptions renamed = belt;
     if (!texture_suffix.empty()) {
-        static const std::regex texture(R"((<texture\s+file\s*=\s*")([^"]+)\.png")");
+        static const std::regex texture(R"((<(?:texture|skybox)\s+file\s*=\s*")([^"]+)\.png")");
         text = std::regex_replace(text, texture, "$1$2" + std::string(texture_suffix) + ".png\"");
         const auto dot = renamed.texture.rfind(".png");
         if (dot != std::string::npos) {

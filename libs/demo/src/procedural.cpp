@@ -7,6 +7,9 @@
 #include <functional>
 #include <map>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -306,6 +309,77 @@ render::Image procedural_texture(std::string_view name, int width, int height) {
             image.set(x, y,
                       {static_cast<std::uint8_t>(c.r), static_cast<std::uint8_t>(c.g),
                        static_cast<std::uint8_t>(c.b), 255});
+        }
+    }
+    return image;
+}
+
+render::Image star_field(int width, int height, int stars, std::uint32_t seed) {
+    if (width < 8 || height < 4 || stars < 0) {
+        throw PreconditionError(
+            "demo::star_field(): expected width >= 8, height >= 4, stars >= 0, got " +
+            std::to_string(width) + "x" + std::to_string(height) + ", " + std::to_string(stars));
+    }
+    const auto w = static_cast<std::size_t>(width);
+    std::vector<glm::vec3> sky(w * static_cast<std::size_t>(height), glm::vec3(0.0f));
+    // The direction each pixel's centre looks along (the inverse of sky.frag's EQUIRECT mapping).
+    const auto direction = [&](int x, int y) {
+        const float lon =
+            ((static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 0.5f) * 2.0f * pi;
+        const float lat = (static_cast<float>(y) + 0.5f) / static_cast<float>(height) * pi;
+        return glm::vec3(std::sin(lat) * std::sin(lon), std::cos(lat),
+                         -std::sin(lat) * std::cos(lon));
+    };
+    // The band: brightest along the great circle whose pole is `band_pole`, mottled by noise.
+    const glm::vec3 band_pole = glm::normalize(glm::vec3(0.35f, 0.8f, 0.45f));
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const glm::vec3 d = direction(x, y);
+            const float off_band = std::abs(glm::dot(d, band_pole));
+            const float band = std::exp(-off_band * off_band / 0.02f);
+            const float cloud = fbm(d * 4.0f, 5, seed + 17u);
+            const float glow = band * (0.25f + 0.75f * cloud * cloud) * 0.11f;
+            sky[static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)] =
+                glow * glm::vec3(0.75f, 0.8f, 1.0f);
+        }
+    }
+    // Stars: uniform on the sphere (z uniform in [-1, 1], longitude uniform), from hashes.
+    for (int i = 0; i < stars; ++i) {
+        const float u1 = lattice(i, 1, 0, seed);
+        const float u2 = lattice(i, 2, 0, seed);
+        const float u3 = lattice(i, 3, 0, seed);
+        const float u4 = lattice(i, 4, 0, seed);
+        const float cos_lat = 1.0f - 2.0f * u1; // the y of the direction
+        const float lat = std::acos(cos_lat);
+        const float lon = (u2 - 0.5f) * 2.0f * pi;
+        const int x = std::clamp(
+            static_cast<int>((lon / (2.0f * pi) + 0.5f) * static_cast<float>(width)), 0, width - 1);
+        const int y =
+            std::clamp(static_cast<int>(lat / pi * static_cast<float>(height)), 0, height - 1);
+        // Few bright stars, many faint ones: brightness u^6.
+        const float brightness = 0.15f + 0.85f * std::pow(u3, 6.0f);
+        const glm::vec3 tint = u4 < 0.1f   ? glm::vec3(0.75f, 0.85f, 1.0f)
+                               : u4 > 0.9f ? glm::vec3(1.0f, 0.85f, 0.65f)
+                                           : glm::vec3(1.0f);
+        glm::vec3& p = sky[static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)];
+        p = glm::min(p + brightness * tint, glm::vec3(1.0f));
+        if (brightness > 0.6f) { // the brightest get a cross of dimmer neighbours
+            for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                const int nx = (x + dx + width) % width;
+                const int ny = std::clamp(y + dy, 0, height - 1);
+                glm::vec3& n = sky[static_cast<std::size_t>(ny) * w + static_cast<std::size_t>(nx)];
+                n = glm::min(n + 0.35f * brightness * tint, glm::vec3(1.0f));
+            }
+        }
+    }
+    render::Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const glm::vec3 c = sky[static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x)];
+            image.set(x, y,
+                      {static_cast<std::uint8_t>(std::lround(c.r * 255.0f)),
+                       static_cast<std::uint8_t>(std::lround(c.g * 255.0f)),
+                       static_cast<std::uint8_t>(std::lround(c.b * 255.0f)), 255});
         }
     }
     return image;

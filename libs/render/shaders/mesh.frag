@@ -2,6 +2,7 @@
 // Blinn-Phong in view space for point, directional and spot lights, plus a global ambient term,
 // the material's emissive colour and texture modulation. Writes linear (HDR) colour.
 // Variant UNLIT: every fragment is u_UnlitColor (the wireframe view).
+// Both write the object id for picking to location 1 and tint the selected object (pick_output).
 
 layout(location = 0) in vec3 g_Position;
 layout(location = 1) in vec3 g_Normal;
@@ -9,12 +10,28 @@ layout(location = 2) in vec2 g_TexCoord;
 layout(location = 3) flat in int g_Object;
 
 layout(location = 0) out vec4 o_Color;
+layout(location = 1) out uint o_Object; // FrameInput::draws index + 1 (an R32Ui attachment)
+
+// Per object, 4 texels: (diffuse, shininess), (ambient, texture layer or -1), (specular, id),
+// (emissive, 0).
+layout(binding = 1) uniform samplerBuffer u_Materials;
+
+uniform uint u_Highlight; // the selected object's id, 0 = none
+uniform vec3 u_HighlightColor;
+uniform float u_HighlightStrength;
+
+// Writes the object id and returns `color`, tinted when this is the selected object.
+vec3 pick_output(vec3 color) {
+    uint id = uint(texelFetch(u_Materials, g_Object * 4 + 2).w);
+    o_Object = id;
+    return id == u_Highlight ? mix(color, u_HighlightColor, u_HighlightStrength) : color;
+}
 
 #ifdef UNLIT
 
 uniform vec3 u_UnlitColor;
 
-void main() { o_Color = vec4(u_UnlitColor, 1.0); }
+void main() { o_Color = vec4(pick_output(u_UnlitColor), 1.0); }
 
 #else
 
@@ -22,9 +39,6 @@ void main() { o_Color = vec4(u_UnlitColor, 1.0); }
 #define MAX_LIGHTS 16
 #endif
 
-// Per object, 4 texels: (diffuse, shininess), (ambient, texture layer or -1), (specular, 0),
-// (emissive, 0).
-layout(binding = 1) uniform samplerBuffer u_Materials;
 layout(binding = 2) uniform sampler2DArray u_Textures;
 
 // Everything in view space; colours linear. std140, mirrored by LightBlock in renderer.cpp.
@@ -83,6 +97,11 @@ vec3 diffuse_specular(vec3 n, vec3 l, vec3 v, vec3 light_diffuse, vec3 light_spe
 
 float attenuation(vec4 k, float d) { return 1.0 / (k.x + k.y * d + k.z * d * d); }
 
+// shadows.frag, linked alongside: the fraction of light i reaching the fragment (1 unshadowed).
+float shadow_point(int light, vec3 view_position, vec3 view_normal);
+float shadow_directional(int light, vec3 view_position, vec3 view_normal);
+float shadow_spot(int light, vec3 view_position, vec3 view_normal);
+
 void main() {
     int base = g_Object * 4;
     vec4 t0 = texelFetch(u_Materials, base);
@@ -100,14 +119,16 @@ void main() {
         float d = length(to_light);
         vec3 l = to_light / d;
         color += (light.ambient.rgb * m.ambient +
-                  diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m)) *
+                  diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m) *
+                      shadow_point(i, g_Position, n)) *
                  attenuation(light.attenuation, d);
     }
     for (int i = 0; i < u_LightCounts.y; ++i) {
         DirectionalLight light = u_DirectionalLights[i];
         color += light.ambient.rgb * m.ambient +
                  diffuse_specular(n, light.direction.xyz, v, light.diffuse.rgb,
-                                  light.specular.rgb, m);
+                                  light.specular.rgb, m) *
+                     shadow_directional(i, g_Position, n);
     }
     for (int i = 0; i < u_LightCounts.z; ++i) {
         SpotLight light = u_SpotLights[i];
@@ -122,7 +143,8 @@ void main() {
                                         : (theta >= outer ? 1.0 : 0.0);
         // The light's ambient term ignores the cone, so a spot never leaves total darkness.
         color += (light.ambient.rgb * m.ambient +
-                  intensity * diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m)) *
+                  intensity * shadow_spot(i, g_Position, n) *
+                      diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m)) *
                  attenuation(light.attenuation, d);
     }
 
@@ -130,7 +152,7 @@ void main() {
     if (m.layer >= 0.0) {
         color *= texture(u_Textures, vec3(g_TexCoord, m.layer)).rgb;
     }
-    o_Color = vec4(color, 1.0);
+    o_Color = vec4(pick_output(color), 1.0);
 }
 
 #endif

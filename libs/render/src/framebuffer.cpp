@@ -21,6 +21,8 @@ GLenum internal_format(ColorFormat format) {
         return GL_RGBA16F;
     case ColorFormat::Rgba32F:
         return GL_RGBA32F;
+    case ColorFormat::R32Ui:
+        return GL_R32UI;
     }
     return GL_RGBA8;
 }
@@ -64,7 +66,9 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
             GlTexture::create(fmt::format("{} colour {}", desc.label, i), GL_TEXTURE_2D);
         glTextureStorage2D(texture.id(), 1, internal_format(desc.colors[i]), desc.width,
                            desc.height);
-        const GLint filter = desc.linear_filter ? GL_LINEAR : GL_NEAREST;
+        // Integer textures cannot be filtered.
+        const GLint filter =
+            desc.linear_filter && desc.colors[i] != ColorFormat::R32Ui ? GL_LINEAR : GL_NEAREST;
         glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, filter);
         glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, filter);
         glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -114,7 +118,12 @@ void RenderTarget::bind() const {
 
 void RenderTarget::clear(glm::vec4 color) const {
     for (std::size_t i = 0; i < colors_.size(); ++i) {
-        glClearNamedFramebufferfv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), &color.x);
+        if (formats_[i] == ColorFormat::R32Ui) {
+            const GLuint zero[4] = {0, 0, 0, 0};
+            glClearNamedFramebufferuiv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), zero);
+        } else {
+            glClearNamedFramebufferfv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), &color.x);
+        }
     }
     if (depth_) {
         const float one = 1.0f;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -19,6 +20,8 @@
 #include <orrery/render/texture_array.hpp>
 
 #include "embedded_shaders.hpp"
+#include "shadow_pass.hpp"
+#include "sky_pass.hpp"
 
 namespace orrery::render {
 
@@ -86,6 +89,9 @@ struct Renderer::Impl {
     Buffer lights;
     Buffer line_vertices;
     GlVertexArray line_vao;
+    detail::SkyPass sky;
+    detail::ShadowPass shadows;
+    std::vector<glm::vec4> mesh_bounds; // per mesh: centre, radius (model space)
 
     // Reused every frame so steady-state rendering does not allocate.
     std::vector<std::uint32_t> order;
@@ -101,6 +107,8 @@ struct Renderer::Impl {
     template <class DrawRun>
     void for_each_run(const FrameInput& frame, DrawRun&& draw_run) const;
     void draw_meshes(const FrameInput& frame, const ViewOptions& view);
+    [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
+    void draw_shadow_maps(const FrameInput& frame, const ViewOptions& view);
     void draw_normals(const FrameInput& frame, const ViewOptions& view);
     void draw_lines(const FrameInput& frame, const ViewOptions& view);
 
@@ -142,9 +150,9 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
         std::string_view label;
     };
     const Variant variants[] = {
-        {&impl->lit, {"mesh.vert", "mesh.frag"}, {max_lights}, "mesh (lit)"},
+        {&impl->lit, {"mesh.vert", "mesh.frag", "shadows.frag"}, {max_lights}, "mesh (lit)"},
         {&impl->lit_explode,
-         {"mesh.vert", "mesh.geom", "mesh.frag"},
+         {"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"},
          {max_lights},
          "mesh (lit, explode)"},
         {&impl->unlit, {"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
@@ -163,6 +171,16 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
         }
         *variant.program = std::move(program).value();
     }
+    Result<detail::SkyPass> sky = detail::SkyPass::create();
+    if (!sky) {
+        return sky.error();
+    }
+    impl->sky = std::move(*sky);
+    Result<detail::ShadowPass> shadows = detail::ShadowPass::create(options);
+    if (!shadows) {
+        return shadows.error();
+    }
+    impl->shadows = std::move(*shadows);
     impl->transforms = TextureBuffer::create("object transforms");
     impl->materials = TextureBuffer::create("object materials");
     impl->lights = Buffer::create("lights");
@@ -180,6 +198,22 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
 }
 
 MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label) {
+    // A bounding sphere for fitting shadow maps: the box's centre, the farthest vertex.
+    glm::vec3 lo(0.0f);
+    glm::vec3 hi(0.0f);
+    if (!mesh.positions.empty()) {
+        lo = hi = mesh.positions.front();
+        for (const glm::vec3& p : mesh.positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    }
+    const glm::vec3 centre = 0.5f * (lo + hi);
+    float radius = 0.0f;
+    for (const glm::vec3& p : mesh.positions) {
+        radius = std::max(radius, glm::length(p - centre));
+    }
+    impl_->mesh_bounds.emplace_back(centre, radius);
     impl_->meshes.push_back(upload_mesh(mesh, label));
     return static_cast<MeshId>(impl_->meshes.size() - 1);
 }
@@ -203,6 +237,14 @@ int Renderer::add_texture(const Image& image, std::string_view /*label*/) {
     impl_->textures.push_back(resize_srgb(image, size, size));
     impl_->textures_dirty = true;
     return static_cast<int>(impl_->textures.size() - 1);
+}
+
+void Renderer::set_sky(std::span<const Image> images) {
+    impl_->sky.set_images(images);
+}
+
+bool Renderer::has_sky() const noexcept {
+    return impl_->sky.has_sky();
 }
 
 int Renderer::texture_count() const noexcept {
@@ -244,6 +286,20 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
                                      draw.material.texture_layer, textures.size())};
         }
     }
+    int maps_2d = 0;
+    int maps_cube = 0;
+    detail::ShadowPass::count(frame, ViewOptions{}, maps_2d, maps_cube);
+    if (maps_2d > max_shadow_maps) {
+        return Error{"", 0,
+                     fmt::format("{} directional and spot lights cast shadows, more than the limit "
+                                 "of {}",
+                                 maps_2d, max_shadow_maps)};
+    }
+    if (maps_cube > max_shadow_maps) {
+        return Error{"", 0,
+                     fmt::format("{} point lights cast shadows, more than the limit of {}",
+                                 maps_cube, max_shadow_maps)};
+    }
     for (const SpotLight& spot : frame.spot_lights) {
         if (!(spot.inner_cutoff >= 0.0f && spot.inner_cutoff <= spot.outer_cutoff &&
               spot.outer_cutoff <= 90.0f)) {
@@ -282,7 +338,8 @@ void Renderer::Impl::pack_objects(const FrameInput& frame) {
         glm::vec4* mt = &material_data[slot * material_texels];
         mt[0] = rgb(m.diffuse, m.shininess);
         mt[1] = rgb(m.ambient, static_cast<float>(m.texture_layer));
-        mt[2] = rgb(m.specular);
+        // The object id for picking (draw index + 1), exact in a float up to 2^24.
+        mt[2] = rgb(m.specular, static_cast<float>(order[slot] + 1));
         mt[3] = rgb(m.emissive);
     }
     if (count > 0) {
@@ -359,6 +416,47 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
     }
 }
 
+detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
+    // The box around every draw's bounding sphere, then the sphere around that box.
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(std::numeric_limits<float>::lowest());
+    for (const DrawItem& draw : frame.draws) {
+        const glm::vec4 local = mesh_bounds[draw.mesh];
+        const glm::vec3 centre(draw.world * glm::vec4(glm::vec3(local), 1.0f));
+        const float scale =
+            std::max({glm::length(glm::vec3(draw.world[0])), glm::length(glm::vec3(draw.world[1])),
+                      glm::length(glm::vec3(draw.world[2]))});
+        const float r = local.w * scale;
+        lo = glm::min(lo, centre - r);
+        hi = glm::max(hi, centre + r);
+    }
+    if (frame.draws.empty()) {
+        return {};
+    }
+    return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
+}
+
+void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions& view) {
+    transforms.bind(unit_transforms);
+    const detail::Bounds bounds = world_bounds(frame);
+    shadows.render(
+        frame, view, bounds,
+        [&](const Program& program) {
+            const int base_location = program.uniform_location("u_ObjectBase");
+            std::size_t calls = 0;
+            for_each_run(frame, [&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
+                glBindVertexArray(mesh.vertex_array());
+                glProgramUniform1i(program.id(), base_location, static_cast<GLint>(begin));
+                glDrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(mesh.index_count()),
+                                        GL_UNSIGNED_INT, nullptr,
+                                        static_cast<GLsizei>(end - begin));
+                ++calls;
+            });
+            return calls;
+        },
+        stats);
+}
+
 void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
     const Program& program =
@@ -373,10 +471,15 @@ void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& vie
         program.set("u_UnlitColor", view.wireframe_color);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
+    program.set("u_Highlight",
+                view.highlight >= 0 ? static_cast<unsigned>(view.highlight) + 1u : 0u);
+    program.set("u_HighlightColor", view.highlight_color);
+    program.set("u_HighlightStrength", view.highlight_strength);
     transforms.bind(unit_transforms);
     materials.bind(unit_materials);
     texture_array.bind(unit_textures);
     lights.bind_uniform(binding_lights);
+    shadows.bind();
     const int base_location = program.uniform_location("u_ObjectBase");
     for_each_run(frame, [&](const GpuMesh& mesh, std::size_t begin, std::size_t end) {
         glBindVertexArray(mesh.vertex_array());
@@ -475,10 +578,24 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     r.pack_objects(frame);
     r.pack_lights(frame);
     r.stats = RenderStats{.objects = frame.draws.size()};
+    r.draw_shadow_maps(frame, view);
     r.begin_target(frame, target);
     r.draw_meshes(frame, view);
+    // Later passes write colour only: the object ids stay the meshes'.
+    const bool has_ids = target.color_count() > 1;
+    if (has_ids) {
+        const GLenum color_only[] = {GL_COLOR_ATTACHMENT0};
+        glNamedFramebufferDrawBuffers(target.framebuffer(), 1, color_only);
+    }
+    if (view.sky) {
+        r.sky.draw(frame.camera, target.width(), target.height());
+    }
     r.draw_normals(frame, view);
     r.draw_lines(frame, view);
+    if (has_ids) {
+        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glNamedFramebufferDrawBuffers(target.framebuffer(), 2, both);
+    }
     glBindVertexArray(0);
     return Ok{};
 }

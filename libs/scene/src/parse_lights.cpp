@@ -75,16 +75,29 @@ void Parser::parse_light(const XMLElement* e) {
     case LightType::Point:
         valid &=
             check_attributes(e, {"type", "posx", "posy", "posz", "constant", "linear", "quadratic",
-                                 "dirx", "diry", "dirz", "cutoff", "outerCutoff"});
+                                 "dirx", "diry", "dirz", "cutoff", "outerCutoff", "shadows"});
         break;
     case LightType::Directional:
-        valid &= check_attributes(e, {"type", "dirx", "diry", "dirz", "posx", "posy", "posz",
-                                      "cutoff", "outerCutoff", "constant", "linear", "quadratic"});
+        valid &=
+            check_attributes(e, {"type", "dirx", "diry", "dirz", "posx", "posy", "posz", "cutoff",
+                                 "outerCutoff", "constant", "linear", "quadratic", "shadows"});
         break;
     case LightType::Spot:
-        valid &= check_attributes(e, {"type", "posx", "posy", "posz", "dirx", "diry", "dirz",
-                                      "cutoff", "outerCutoff", "constant", "linear", "quadratic"});
+        valid &=
+            check_attributes(e, {"type", "posx", "posy", "posz", "dirx", "diry", "dirz", "cutoff",
+                                 "outerCutoff", "constant", "linear", "quadratic", "shadows"});
         break;
+    }
+    // Orrery's extension (docs/scene-format.md, "Shadows"): the light casts shadows.
+    if (const XMLAttribute* shadows = find(e, "shadows")) {
+        if (const auto b = parse_bool(shadows->Value())) {
+            light.shadows = *b;
+        } else {
+            fail(shadows->GetLineNum(),
+                 "attribute 'shadows' of <light> must be true or false, got " +
+                     quote(shadows->Value()));
+            valid = false;
+        }
     }
     if (positioned) {
         if (const auto p = vec3(e, "posx", "posy", "posz")) {

@@ -165,6 +165,7 @@ void Parser::parse_world(const XMLElement* world) {
     const XMLElement* camera = nullptr;
     const XMLElement* lights = nullptr;
     const XMLElement* group = nullptr;
+    const XMLElement* skybox = nullptr;
     for (const XMLElement* c = world->FirstChildElement(); c != nullptr;
          c = c->NextSiblingElement()) {
         const std::string_view name = c->Name();
@@ -180,6 +181,10 @@ void Parser::parse_world(const XMLElement* world) {
             if (take_once(lights, c, world)) {
                 parse_lights(c);
             }
+        } else if (iequals(name, "skybox")) {
+            if (take_once(skybox, c, world)) {
+                parse_skybox(c);
+            }
         } else if (iequals(name, "group")) {
             if (group != nullptr) {
                 fail(c, fmt::format("second top-level <group> (the first is at line {}); a world "
@@ -190,7 +195,7 @@ void Parser::parse_world(const XMLElement* world) {
                 parse_groups(c);
             }
         } else {
-            unknown_element(c, world, {"window", "camera", "lights", "group"});
+            unknown_element(c, world, {"window", "camera", "lights", "group", "skybox"});
         }
     }
     if (camera == nullptr) {

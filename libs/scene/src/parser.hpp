@@ -74,6 +74,10 @@ public:
     void parse_window(const tinyxml2::XMLElement* e);
     void parse_camera(const tinyxml2::XMLElement* e);
     void parse_lights(const tinyxml2::XMLElement* e);
+    void parse_skybox(const tinyxml2::XMLElement* e);
+    /// A file named by an attribute other than a model's or texture's (the sky's images): resolved
+    /// and checked to exist, not entered into a table. `kind` names it in messages.
+    std::optional<FileEntry> other_file(const tinyxml2::XMLAttribute* file, std::string_view kind);
     void parse_light(const tinyxml2::XMLElement* e);
     void parse_groups(const tinyxml2::XMLElement* top);
     void parse_transform(const tinyxml2::XMLElement* e);

@@ -46,6 +46,47 @@ Decoded decode_textures(const scene::Scene& s) {
     return out;
 }
 
+// The sky's images: each decoded, the cube faces square and of one size. Errors at the image's
+// own line (the <skybox> element's).
+std::vector<render::Image> decode_sky(const scene::Scene& s, std::vector<Error>& errors) {
+    std::vector<render::Image> images;
+    if (!s.skybox) {
+        return images;
+    }
+    const std::string file = s.source.string();
+    bool ok = true;
+    for (const scene::FileEntry& entry : s.skybox->images) {
+        Result<render::Image> image = read_image(entry.path);
+        if (!image) {
+            errors.push_back(
+                Error{file, entry.line,
+                      fmt::format("skybox image '{}': {}", entry.file, image.error().describe())});
+            ok = false;
+            continue;
+        }
+        images.push_back(std::move(image).value());
+    }
+    if (!ok) {
+        return {};
+    }
+    if (s.skybox->cube()) {
+        const render::Image& first = images.front();
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const render::Image& face = images[i];
+            if (face.width != face.height || face.width != first.width) {
+                errors.push_back(Error{
+                    file, s.skybox->images[i].line,
+                    fmt::format("skybox face '{}' is {}x{}: the six faces of a cube map must be "
+                                "square and of one size ('{}' is {}x{})",
+                                s.skybox->images[i].file, face.width, face.height,
+                                s.skybox->images[0].file, first.width, first.height)});
+                return {};
+            }
+        }
+    }
+    return images;
+}
+
 } // namespace
 
 std::vector<Error> check_renderer_limits(const scene::Scene& s) {
@@ -93,11 +134,12 @@ LoadReport load_scene_report(const std::filesystem::path& xml) {
                       fmt::format("texture '{}': {}", t.file, error->describe())});
         }
     }
+    std::vector<render::Image> sky = decode_sky(s, report.errors);
     std::stable_sort(report.errors.begin(), report.errors.end(),
                      [](const Error& a, const Error& b) { return a.line < b.line; });
     if (report.errors.empty()) {
-        report.scene =
-            LoadedScene{std::move(s), std::move(models.meshes), std::move(textures.images)};
+        report.scene = LoadedScene{std::move(s), std::move(models.meshes),
+                                   std::move(textures.images), std::move(sky)};
     }
     return report;
 }

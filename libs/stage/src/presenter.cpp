@@ -31,11 +31,12 @@ Status Presenter::resize(int width, int height) {
     if (hdr_.width() == width && hdr_.height() == height) {
         return Ok{};
     }
-    auto hdr = render::RenderTarget::create({.width = width,
-                                             .height = height,
-                                             .colors = {render::ColorFormat::Rgba16F},
-                                             .depth = true,
-                                             .label = "scene HDR colour"});
+    auto hdr = render::RenderTarget::create(
+        {.width = width,
+         .height = height,
+         .colors = {render::ColorFormat::Rgba16F, render::ColorFormat::R32Ui},
+         .depth = true,
+         .label = "scene HDR colour"});
     if (!hdr) {
         return hdr.error();
     }

@@ -16,6 +16,11 @@ struct Stage::Impl {
     // Reused every frame.
     scene::Frame frame;
     render::FrameInput input;
+    // Picking without a stall: the pixel goes through a pixel-buffer object; the camera it was
+    // drawn with is kept to place the hit in the world.
+    render::PixelProbe probe;
+    scene::CameraFrame probe_camera;
+    int probe_x = 0, probe_y = 0, probe_width = 1, probe_height = 1;
 };
 
 Stage::Stage(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -37,6 +42,9 @@ Result<Stage> Stage::create(const LoadedScene& scene, int width, int height,
     for (std::size_t i = 0; i < scene.textures.size(); ++i) {
         layers.push_back(renderer->add_texture(scene.textures[i], scene.scene.textures[i].file));
     }
+    if (!scene.sky.empty()) {
+        renderer->set_sky(scene.sky);
+    }
     auto presenter = Presenter::create(width, height);
     if (!presenter) {
         return presenter.error();
@@ -48,6 +56,8 @@ Result<Stage> Stage::create(const LoadedScene& scene, int width, int height,
                                        std::move(*presenter),
                                        scene::EvaluationPlan(scene.scene, {.curves = false}),
                                        {},
+                                       {},
+                                       render::PixelProbe::create("pick probe"),
                                        {}}));
 }
 
@@ -79,6 +89,37 @@ Status Stage::draw(const FrameRequest& request, unsigned destination) {
         return Error{scene.source.string(), 0, drawn.error().describe()};
     }
     return s.presenter.present(request.post, destination);
+}
+
+std::optional<PickHit> Stage::pick(int x, int y) const {
+    const Impl& s = *impl_;
+    const render::PixelSample sample =
+        render::read_pixel_sample(s.presenter.hdr_target(), Presenter::id_attachment, x, y);
+    return resolve_pick(s.scene->scene, s.frame.draws, s.frame.camera, sample, x, y, width(),
+                        height());
+}
+
+void Stage::request_pick(int x, int y) {
+    Impl& s = *impl_;
+    s.probe.request(s.presenter.hdr_target(), Presenter::id_attachment, x, y);
+    s.probe_camera = s.frame.camera;
+    s.probe_x = x;
+    s.probe_y = y;
+    s.probe_width = width();
+    s.probe_height = height();
+}
+
+std::optional<Stage::PickAnswer> Stage::poll_pick() {
+    Impl& s = *impl_;
+    const std::optional<render::PixelSample> sample = s.probe.poll();
+    if (!sample) {
+        return std::nullopt;
+    }
+    // The draws keep their order from frame to frame (the scene is the same): the id of the
+    // earlier frame names the same draw now.
+    return PickAnswer{s.probe_x, s.probe_y,
+                      resolve_pick(s.scene->scene, s.frame.draws, s.probe_camera, *sample,
+                                   s.probe_x, s.probe_y, s.probe_width, s.probe_height)};
 }
 
 const render::RenderTarget& Stage::hdr_target() const noexcept {

@@ -40,6 +40,20 @@ std::string file_name(const scene::FileEntry& entry) {
     return entry.file;
 }
 
+// Whether `node` is the selected group or one of its ancestors.
+bool on_selection_path(const MenuState& state, const scene::Scene& s, std::uint32_t node) {
+    if (!state.selection) {
+        return false;
+    }
+    for (std::uint32_t n = state.selection->node; n != scene::no_parent && n < s.nodes.size();
+         n = s.nodes[n].parent) {
+        if (n == node) {
+            return true;
+        }
+    }
+    return false;
+}
+
 void draw_node(const MenuState& state, const MenuContext& context, std::uint32_t index) {
     const scene::Scene& s = context.scene.scene;
     const scene::Node& node = s.nodes[index];
@@ -59,10 +73,20 @@ void draw_node(const MenuState& state, const MenuContext& context, std::uint32_t
     if (state.expand_all && node.depth < 2) {
         ImGui::SetNextItemOpen(true, ImGuiCond_Once);
     }
-    const bool open = ImGui::TreeNodeEx(label.c_str(), children.empty() && node.op_count == 0 &&
-                                                               node.instance_count == 0
-                                                           ? ImGuiTreeNodeFlags_Leaf
-                                                           : 0);
+    const bool selected = state.selection && state.selection->node == index;
+    if (state.reveal_selection && on_selection_path(state, s, index)) {
+        ImGui::SetNextItemOpen(true, ImGuiCond_Always);
+    }
+    ImGuiTreeNodeFlags flags = children.empty() && node.op_count == 0 && node.instance_count == 0
+                                   ? ImGuiTreeNodeFlags_Leaf
+                                   : 0;
+    if (selected) {
+        flags |= ImGuiTreeNodeFlags_Selected;
+    }
+    const bool open = ImGui::TreeNodeEx(label.c_str(), flags);
+    if (selected && state.reveal_selection) {
+        ImGui::SetScrollHereY(0.3f);
+    }
     if (open) {
         if (index < context.frame.node_world.size()) {
             const glm::vec3 at(context.frame.node_world[index][3]);
@@ -81,6 +105,16 @@ void draw_node(const MenuState& state, const MenuContext& context, std::uint32_t
         // A belt of thousands of groups: only the rows on screen are drawn.
         ImGuiListClipper clipper;
         clipper.Begin(static_cast<int>(children.size()));
+        if (state.reveal_selection) {
+            // The child on the way to the selection is drawn even when it is off screen, so that
+            // it can open and scroll into view.
+            for (std::size_t i = 0; i < children.size(); ++i) {
+                if (on_selection_path(state, s, children[i])) {
+                    clipper.ForceDisplayRangeByIndices(static_cast<int>(i),
+                                                       static_cast<int>(i) + 1);
+                }
+            }
+        }
         while (clipper.Step()) {
             for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
                 draw_node(state, context, children[static_cast<std::size_t>(i)]);
@@ -89,6 +123,23 @@ void draw_node(const MenuState& state, const MenuContext& context, std::uint32_t
         ImGui::TreePop();
     }
     ImGui::PopID();
+}
+
+void selection_section(MenuState& state, const MenuContext& context) {
+    const stage::PickHit& hit = *state.selection;
+    const scene::Scene& s = context.scene.scene;
+    ImGui::Text("model %s", hit.model < s.models.size() ? s.models[hit.model].file.c_str() : "?");
+    ImGui::Text("XML line %d, group line %d", hit.line,
+                hit.node < s.nodes.size() ? s.nodes[hit.node].line : 0);
+    if (hit.draw < context.frame.draws.size()) {
+        const glm::vec3 origin(context.frame.draws[hit.draw].world[3]);
+        ImGui::Text("world position %s", vec(origin).c_str());
+    }
+    ImGui::TextDisabled("clicked point %s, %.3g from the eye", vec(hit.world).c_str(),
+                        static_cast<double>(hit.view_depth));
+    if (ImGui::Button("clear selection (Esc)")) {
+        state.clear_selection_requested = true;
+    }
 }
 
 void time_section(MenuState& state) {
@@ -146,6 +197,10 @@ void views_section(MenuState& state, const MenuContext& context) {
     ImGui::Checkbox("textures", &state.switches.textures);
     ImGui::SameLine();
     ImGui::Checkbox("instancing", &state.view.instancing);
+    if (context.scene.scene.skybox) {
+        ImGui::SameLine();
+        ImGui::Checkbox("sky", &state.view.sky);
+    }
     const auto& lights = context.scene.scene.lights;
     state.switches.lights_enabled.resize(lights.size(), true);
     for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -246,6 +301,13 @@ void draw_menu(MenuState& state, CameraRig& rig, const MenuContext& context) {
     if (ImGui::Button("screenshot (F12)")) {
         state.screenshot_requested = true;
     }
+    if (state.selection) {
+        if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) {
+            selection_section(state, context);
+        }
+    } else {
+        ImGui::TextDisabled("click an object to select it");
+    }
     expand(state);
     if (ImGui::CollapsingHeader("Time", ImGuiTreeNodeFlags_DefaultOpen)) {
         time_section(state);
@@ -263,11 +325,15 @@ void draw_menu(MenuState& state, CameraRig& rig, const MenuContext& context) {
         post_section(state.post);
     }
     expand(state);
+    if (state.reveal_selection && state.selection) {
+        ImGui::SetNextItemOpen(true, ImGuiCond_Always);
+    }
     if (ImGui::CollapsingHeader("Scene tree")) {
         if (!context.scene.scene.nodes.empty()) {
             draw_node(state, context, 0);
         }
     }
+    state.reveal_selection = false;
     ImGui::End();
 }
 

@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <ctime>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -34,6 +35,10 @@ struct Events {
     bool toggle_pause = false;
     int camera_mode = -1;
     float scroll = 0.0f;
+    // A left click (press and release without dragging the camera) in window coordinates.
+    std::optional<glm::dvec2> click;
+    // Where the left button went down; empty while it is up or when ImGui took the press.
+    std::optional<glm::dvec2> press;
 };
 
 Events& events_of(GLFWwindow* window) {
@@ -72,6 +77,29 @@ void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mod
         break;
     default:
         break;
+    }
+}
+
+// A click selects (picking): the left button pressed and released within a few pixels, on the
+// picture rather than the menu. Anything longer is a camera drag.
+void on_mouse_button(GLFWwindow* window, int button, int action, int /*mods*/) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT) {
+        return;
+    }
+    Events& e = events_of(window);
+    glm::dvec2 at(0.0);
+    glfwGetCursorPos(window, &at.x, &at.y);
+    if (action == GLFW_PRESS) {
+        const bool menu = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureMouse;
+        e.press = menu ? std::nullopt : std::optional(at);
+        return;
+    }
+    if (action == GLFW_RELEASE && e.press) {
+        constexpr double max_click_travel = 3.0; // pixels
+        if (glm::length(at - *e.press) <= max_click_travel) {
+            e.click = at;
+        }
+        e.press.reset();
     }
 }
 
@@ -223,6 +251,7 @@ Result<Viewer> Viewer::open(const std::filesystem::path& scene_path, const Viewe
     // Ours first: ImGui's backend chains to callbacks installed before it.
     glfwSetKeyCallback(handle, on_key);
     glfwSetScrollCallback(handle, on_scroll);
+    glfwSetMouseButtonCallback(handle, on_mouse_button);
     impl->imgui = std::make_unique<DearImGui>(handle);
     impl->gl_info = impl->window.renderer_string();
 
@@ -271,6 +300,7 @@ void Viewer::Impl::reload() {
         return;
     }
     stage = std::move(next);
+    menu.selection.reset(); // the draw it named belongs to the old scene
     rig.set_scene_camera(loaded.value().scene.camera);
     menu.children = node_children(loaded.value().scene);
     menu.message = "reloaded " + scene_path.string();
@@ -290,8 +320,22 @@ Result<bool> Viewer::step(render::Image* capture) {
 
     // One-shot keys and menu buttons.
     Events& events = *v.events;
+    // The answer to a click of an earlier frame, once the GL has it.
+    if (auto answer = v.stage->poll_pick()) {
+        menu.selection = answer->hit;
+        menu.reveal_selection = answer->hit.has_value();
+    }
     if (events.quit) {
-        v.window.request_close();
+        // Esc clears the selection first, and closes the window when nothing is selected.
+        if (menu.selection) {
+            menu.selection.reset();
+        } else {
+            v.window.request_close();
+        }
+    }
+    if (menu.clear_selection_requested) {
+        menu.selection.reset();
+        menu.clear_selection_requested = false;
     }
     if (events.toggle_menu) {
         menu.visible = !menu.visible;
@@ -311,7 +355,10 @@ Result<bool> Viewer::step(render::Image* capture) {
     }
     const bool want_screenshot = events.screenshot || menu.screenshot_requested;
     const float scroll = events.scroll;
+    const std::optional<glm::dvec2> click = events.click;
+    const std::optional<glm::dvec2> press = events.press;
     events = Events{};
+    events.press = press; // a press still held goes on to the next frame
     menu.reload_requested = false;
     menu.screenshot_requested = false;
     menu.reset_camera_requested = false;
@@ -332,13 +379,27 @@ Result<bool> Viewer::step(render::Image* capture) {
         menu.message = problem; // a menu value out of range: show the plain picture meanwhile
         menu.post.enabled = false;
     }
+    render::ViewOptions view = menu.view;
+    view.highlight = menu.selection ? static_cast<int>(menu.selection->draw) : -1;
     const stage::FrameRequest request{.time = menu.time,
                                       .camera = v.rig.pose(),
-                                      .view = menu.view,
+                                      .view = view,
                                       .switches = menu.switches,
                                       .post = menu.post.active()};
     if (Status drawn = v.stage->draw(request, 0); !drawn) {
         return drawn.error();
+    }
+    if (click) {
+        // Window coordinates to framebuffer pixels (they differ on high-DPI screens).
+        int window_w = 0;
+        int window_h = 0;
+        glfwGetWindowSize(v.window.handle(), &window_w, &window_h);
+        const glm::dvec2 scale =
+            glm::dvec2(size) / glm::dvec2(glm::max(glm::ivec2(window_w, window_h), 1));
+        const glm::ivec2 pixel(glm::floor(*click * scale));
+        if (pixel.x >= 0 && pixel.y >= 0 && pixel.x < size.x && pixel.y < size.y) {
+            v.stage->request_pick(pixel.x, pixel.y); // read back a frame later, no stall
+        }
     }
 
     ImGui_ImplOpenGL3_NewFrame();

@@ -32,7 +32,7 @@ endif()
 
 if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(engine_gl_tests
-        SOURCES test_postfx_flags.cpp test_conformance.cpp
+        SOURCES test_postfx_flags.cpp test_conformance.cpp test_pick.cpp
         LIBS orrery::render
         LABELS gl)
     target_compile_definitions(engine_gl_tests PRIVATE ${_engine_defs}

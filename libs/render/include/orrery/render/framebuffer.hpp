@@ -21,6 +21,7 @@ enum class ColorFormat {
     Srgb8Alpha8, ///< GL_SRGB8_ALPHA8, writes are sRGB-encoded when GL_FRAMEBUFFER_SRGB is on
     Rgba16F,     ///< GL_RGBA16F, the HDR scene colour
     Rgba32F,     ///< GL_RGBA32F
+    R32Ui,       ///< GL_R32UI, one unsigned integer (object ids); cleared to 0, never filtered
 };
 
 struct RenderTargetDesc {
@@ -52,13 +53,14 @@ public:
 
     /// Binds as GL_FRAMEBUFFER and sets the viewport to the whole target.
     void bind() const;
-    /// Clears every colour attachment to `color` and depth to 1.
+    /// Clears every colour attachment to `color` (integer attachments to 0) and depth to 1.
     void clear(glm::vec4 color = {0, 0, 0, 1}) const;
 
     /// Reads colour attachment `index` as floats (RGBA, rows top to bottom).
     [[nodiscard]] std::vector<glm::vec4> read_float(std::size_t index = 0) const;
     /// Reads colour attachment `index` as 8-bit RGBA (values clamped, no gamma), top row first.
     [[nodiscard]] Image read_rgba8(std::size_t index = 0) const;
+    [[nodiscard]] bool has_depth() const noexcept { return static_cast<bool>(depth_); }
 
 private:
     int width_ = 0;

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -26,6 +27,9 @@ namespace orrery::render {
 
 /// Most lights of each kind (point, directional, spot) one frame may hold.
 inline constexpr int max_lights_per_kind = 16;
+/// Most shadow-casting lights one frame may hold: directional and spot lights together (2D depth
+/// maps), and point lights (cube depth maps), each.
+inline constexpr int max_shadow_maps = 4;
 /// Most textures one renderer holds: GL 4.5's guaranteed minimum of GL_MAX_ARRAY_TEXTURE_LAYERS.
 inline constexpr int max_texture_layers = 2048;
 /// Largest width or height of an image add_texture() takes: GL 4.5's guaranteed minimum of
@@ -56,11 +60,14 @@ struct PointLight {
     glm::vec3 position{0.0f}; ///< world space
     LightColors colors;
     Attenuation attenuation;
+    bool shadows = false; ///< casts shadows (a cube depth map); see ViewOptions::shadows
 };
 
 struct DirectionalLight {
     glm::vec3 direction{0.0f, 1.0f, 0.0f}; ///< world space, TOWARDS the light; need not be unit
     LightColors colors;
+    /// Casts shadows: an orthographic depth map over the bounding sphere of every draw.
+    bool shadows = false;
 };
 
 struct SpotLight {
@@ -73,6 +80,9 @@ struct SpotLight {
     float outer_cutoff = 10.0f;
     LightColors colors;
     Attenuation attenuation;
+    /// Casts shadows: a perspective depth map over the cone (at most 170 degrees wide: beyond an
+    /// outer cutoff of 85 degrees the rim of the cone is lit without shadows).
+    bool shadows = false;
 };
 
 /// Blinn-Phong material (linear colours). texture_layer is a layer returned by
@@ -128,13 +138,26 @@ struct ViewOptions {
     glm::vec3 wireframe_color{1.0f};
     glm::vec3 normal_color{1.0f, 1.0f, 0.0f};
     bool instancing = true; ///< draws sharing a mesh go out as one instanced draw
+    bool sky = true;        ///< draw the sky (Renderer::set_sky()) behind everything
+    /// Shadows of the lights that cast them (PointLight::shadows, ...); false: none at all, and
+    /// no shadow pass runs.
+    bool shadows = true;
     /// Runs the geometry (explode) stage even when explode == 0 (for testing that it is neutral).
     bool force_geometry_stage = false;
+    /// The selection: the FrameInput::draws index whose fragments are tinted towards
+    /// highlight_color (by highlight_strength, 0..1); -1 = nothing selected.
+    int highlight = -1;
+    glm::vec3 highlight_color{1.0f, 0.55f, 0.1f};
+    float highlight_strength = 0.45f;
 };
 
 struct RendererOptions {
     /// Every texture is resized to this square size in the texture array (a power of two).
     int texture_size = 1024;
+    /// Side of the depth map of each shadowed directional or spot light, pixels (>= 16).
+    int shadow_map_size = 2048;
+    /// Side of each face of a shadowed point light's cube depth map, pixels (>= 16).
+    int point_shadow_map_size = 1024;
 };
 
 /// What the last render() did.
@@ -142,6 +165,8 @@ struct RenderStats {
     std::size_t mesh_draw_calls = 0; ///< draw calls for the meshes (normals view excluded)
     std::size_t objects = 0;
     std::size_t triangles = 0;
+    std::size_t shadow_maps = 0;       ///< depth maps drawn (a point light's cube counts 6)
+    std::size_t shadow_draw_calls = 0; ///< draw calls of the shadow passes
 };
 
 /// Owns the GPU resources of a scene (meshes, textures, shaders, per-object buffers).
@@ -164,9 +189,26 @@ public:
     int add_texture(const Image& image, std::string_view label = "texture");
     [[nodiscard]] int texture_count() const noexcept;
 
+    /// Largest side of a sky image: cube faces are resized to at most this, an equirectangular
+    /// image to at most twice this wide and this high (keeping its shape).
+    static constexpr int max_sky_size = 2048;
+    /// The sky, drawn after the opaque meshes wherever they left the far plane, without depth
+    /// writes, following the camera's rotation only. `images` holds one equirectangular image
+    /// (the centre column looks down -Z, +X a quarter to the right, the top row up +Y) or six cube
+    /// faces +X -X +Y -Y +Z -Z (square, of one size, as seen from inside the cube: GL's cube map
+    /// convention); they are sRGB. An empty span removes the sky. Precondition: 0, 1 or 6 images,
+    /// as described, each 1 to max_texture_size pixels a side.
+    void set_sky(std::span<const Image> images);
+    [[nodiscard]] bool has_sky() const noexcept;
+
     /// Draws `frame` into `target` (binds it, sets the viewport, clears colour and depth).
-    /// Fails when a draw names an unknown mesh or texture layer, or a light kind exceeds
-    /// max_lights_per_kind.
+    /// When `target` has a second colour attachment of format ColorFormat::R32Ui, the mesh pass
+    /// writes there each fragment's object id: its FrameInput::draws index + 1 (no_object = 0
+    /// where no mesh is; <orrery/render/pixel_probe.hpp> reads it back). Ids are exact up to 2^24
+    /// draws. Shadowed lights (ViewOptions::shadows) first draw their depth maps. Fails when a
+    /// draw names an unknown mesh or texture layer, a light kind exceeds max_lights_per_kind or
+    /// more than max_shadow_maps lights of the 2D (directional + spot) or cube (point) kind cast
+    /// shadows.
     [[nodiscard]] Status render(const FrameInput& frame, const ViewOptions& view,
                                 const RenderTarget& target);
 

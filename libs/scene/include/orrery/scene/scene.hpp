@@ -59,7 +59,8 @@ struct Light {
     float constant = 1.0F; ///< attenuation 1 / (constant + linear·d + quadratic·d²); point, spot
     float linear = 0.0F;
     float quadratic = 0.0F;
-    int line = 0; ///< line of the <light> element
+    bool shadows = false; ///< `shadows="true"` (Orrery's extension): the light casts shadows
+    int line = 0;         ///< line of the <light> element
     friend bool operator==(const Light&, const Light&) = default;
 };
 
@@ -81,6 +82,19 @@ struct FileEntry {
     std::string file;           ///< as first written in the XML (after `\` → `/`)
     int line = 0;               ///< line of the first element that names it
     friend bool operator==(const FileEntry&, const FileEntry&) = default;
+};
+
+/// `<skybox>`, an extension of the course's dialect (docs/scene-format.md): the images of the sky
+/// drawn behind everything. Either one equirectangular image (`file`: longitude along the width,
+/// from -Z through +X, the top row looking up +Y) or the six faces of a cube map (`right left top
+/// bottom front back` = +X -X +Y -Y +Z -Z, as GL_TEXTURE_CUBE_MAP_POSITIVE_X onwards).
+struct Skybox {
+    /// One image (equirectangular) or six (the cube faces, +X -X +Y -Y +Z -Z); resolved, existing
+    /// regular files.
+    std::vector<FileEntry> images;
+    int line = 0; ///< the <skybox> element's line
+    [[nodiscard]] bool cube() const noexcept { return images.size() == 6; }
+    friend bool operator==(const Skybox&, const Skybox&) = default;
 };
 
 /// A `<model>` inside a group's `<models>`.
@@ -119,6 +133,7 @@ struct Scene {
     std::vector<ModelInstance> instances;
     std::vector<FileEntry> models;
     std::vector<FileEntry> textures;
+    std::optional<Skybox> skybox; ///< the scene's <skybox>, if it has one
 
     [[nodiscard]] std::span<const TransformOp> ops_of(const Node& node) const {
         return std::span<const TransformOp>(ops).subspan(node.first_op, node.op_count);

@@ -19,6 +19,9 @@ struct LoadedScene {
     scene::Scene scene;
     std::vector<geometry::MeshData> meshes; ///< one per Scene::models entry, same order
     std::vector<render::Image> textures;    ///< one per Scene::textures entry, same order
+    /// The <skybox> images decoded: none, one (equirectangular) or six (cube faces, all square
+    /// and of one size), in Scene::skybox->images' order.
+    std::vector<render::Image> sky;
 };
 
 /// Every problem a scene has, and the loaded scene when there is none.

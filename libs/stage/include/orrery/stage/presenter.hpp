@@ -15,13 +15,16 @@ namespace orrery::stage {
 
 class Presenter {
 public:
-    /// Compiles both resolve passes and creates the width x height RGBA16F target (with depth).
+    /// Compiles both resolve passes and creates the width x height target: RGBA16F colour, the
+    /// object ids as attachment 1 (R32Ui, for picking) and depth.
     /// Needs a current GL 4.5 context. Precondition: width, height >= 1.
     [[nodiscard]] static Result<Presenter> create(int width, int height);
 
     /// A new target for a new size (no-op when unchanged). Precondition: width, height >= 1.
     [[nodiscard]] Status resize(int width, int height);
     [[nodiscard]] const render::RenderTarget& hdr_target() const noexcept { return hdr_; }
+    /// The colour attachment of hdr_target() holding the object ids.
+    static constexpr std::size_t id_attachment = 1;
     [[nodiscard]] int width() const noexcept { return hdr_.width(); }
     [[nodiscard]] int height() const noexcept { return hdr_.height(); }
 

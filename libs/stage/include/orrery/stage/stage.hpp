@@ -20,6 +20,7 @@
 #include <orrery/scene/scene.hpp>
 #include <orrery/stage/frame_builder.hpp>
 #include <orrery/stage/loaded_scene.hpp>
+#include <orrery/stage/picking.hpp>
 
 namespace orrery::stage {
 
@@ -60,6 +61,20 @@ public:
     /// must be width() x height()). No readback: the GL work may still be queued.
     /// Precondition: request.post, when set, passes postfx::validate().
     [[nodiscard]] Status draw(const FrameRequest& request, unsigned destination);
+
+    /// What the last draw() shows at pixel (x, y) (from the left, from the top): waits for the GL.
+    /// Empty for the background. Precondition: a draw() happened, (x, y) inside width x height.
+    [[nodiscard]] std::optional<PickHit> pick(int x, int y) const;
+    /// The same without waiting: queues the read of (x, y) of the last draw() (replacing a pick
+    /// still pending) and returns at once; poll_pick() hands the answer over a frame or so later.
+    void request_pick(int x, int y);
+    /// The answer to the last request_pick() once the GL has it (returned once): `hit` empty for
+    /// the background. Empty while it is pending or when none is.
+    struct PickAnswer {
+        int x = 0, y = 0;
+        std::optional<PickHit> hit;
+    };
+    [[nodiscard]] std::optional<PickAnswer> poll_pick();
 
     /// The HDR target draw() renders into before presenting (linear colour, RGBA16F).
     [[nodiscard]] const render::RenderTarget& hdr_target() const noexcept;

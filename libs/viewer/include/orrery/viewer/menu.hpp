@@ -16,6 +16,7 @@
 #include <orrery/stage/camera.hpp>
 #include <orrery/stage/frame_builder.hpp>
 #include <orrery/stage/loaded_scene.hpp>
+#include <orrery/stage/picking.hpp>
 
 namespace orrery::viewer {
 
@@ -51,6 +52,12 @@ struct MenuState {
     std::string message;
     /// Children of each scene node (rebuilt when the scene changes).
     std::vector<std::vector<std::uint32_t>> children;
+    /// The selected object (a click on it in the picture); empty: nothing selected.
+    std::optional<stage::PickHit> selection;
+    /// Open the scene tree down to the selection and scroll it into view at the next menu draw.
+    bool reveal_selection = false;
+    /// Set by the menu's "clear selection" button.
+    bool clear_selection_requested = false;
 };
 
 /// What the menu shows but does not change.

@@ -1,0 +1,265 @@
+#include "shadow_pass.hpp"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace orrery::render::detail {
+
+namespace {
+
+constexpr unsigned binding_shadows = 1; // layout(std140, binding = 1) in shadows.frag
+constexpr unsigned unit_maps_2d = 4;
+constexpr unsigned unit_maps_cube = 5;
+constexpr float max_spot_fov_degrees = 170.0f;
+
+// std140 mirror of the `Shadows` block in shadows.frag.
+struct Map2DStd140 {
+    glm::mat4 matrix;
+    glm::vec4 origin, axis, params;
+};
+struct MapCubeStd140 {
+    glm::vec4 position, params;
+};
+struct ShadowBlock {
+    glm::mat4 view_to_world{1.0f};
+    glm::ivec4 slots[max_lights_per_kind];
+    Map2DStd140 maps_2d[max_shadow_maps];
+    MapCubeStd140 maps_cube[max_shadow_maps];
+};
+static_assert(sizeof(Map2DStd140) == 112 && sizeof(MapCubeStd140) == 32);
+static_assert(sizeof(ShadowBlock) ==
+              64 + 16 * max_lights_per_kind + 112 * max_shadow_maps + 32 * max_shadow_maps);
+
+glm::vec3 unit(glm::vec3 v) {
+    const float length = glm::length(v);
+    return length > 0.0f ? v / length : glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
+// An up vector not parallel to `axis`.
+glm::vec3 up_for(glm::vec3 axis) {
+    return std::abs(axis.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+}
+
+GlTexture depth_array(GLenum target, int size, int layers, std::string_view label) {
+    GlTexture texture = GlTexture::create(label, target);
+    glTextureStorage3D(texture.id(), 1, GL_DEPTH_COMPONENT32F, size, size, layers);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    return texture;
+}
+
+} // namespace
+
+Result<ShadowPass> ShadowPass::create(const RendererOptions& options) {
+    if (options.shadow_map_size < 16 || options.point_shadow_map_size < 16) {
+        throw PreconditionError(fmt::format("render::Renderer::create(): expected shadow map sizes "
+                                            ">= 16, got {} and {}",
+                                            options.shadow_map_size,
+                                            options.point_shadow_map_size));
+    }
+    ShadowPass pass;
+    pass.options_ = options;
+    const ShaderLibrary& library = render_shaders();
+    auto depth =
+        Program::compile(library, {"shadow_depth.vert", "shadow_depth.frag"}, {}, "shadow depth");
+    if (!depth) {
+        return depth.error();
+    }
+    auto linear = Program::compile(library, {"shadow_depth.vert", "shadow_depth.frag"},
+                                   {"LINEAR_DEPTH"}, "shadow depth (distance)");
+    if (!linear) {
+        return linear.error();
+    }
+    pass.depth_ = std::move(*depth);
+    pass.linear_depth_ = std::move(*linear);
+    pass.framebuffer_ = GlFramebuffer::create("shadow maps");
+    glNamedFramebufferDrawBuffer(pass.framebuffer_.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(pass.framebuffer_.id(), GL_NONE);
+    pass.block_ = Buffer::create("shadow block");
+    ShadowBlock empty{};
+    for (glm::ivec4& slot : empty.slots) {
+        slot = glm::ivec4(-1);
+    }
+    pass.block_.set_data(std::as_bytes(std::span(&empty, 1)), true);
+    // One layer each, so the samplers always have complete textures behind them.
+    pass.ensure_capacity(1, 1);
+    return pass;
+}
+
+void ShadowPass::count(const FrameInput& frame, const ViewOptions& view, int& maps_2d,
+                       int& maps_cube) {
+    maps_2d = 0;
+    maps_cube = 0;
+    if (!view.shadows) {
+        return;
+    }
+    for (const auto& l : frame.directional_lights) {
+        maps_2d += l.shadows ? 1 : 0;
+    }
+    for (const auto& l : frame.spot_lights) {
+        maps_2d += l.shadows ? 1 : 0;
+    }
+    for (const auto& l : frame.point_lights) {
+        maps_cube += l.shadows ? 1 : 0;
+    }
+}
+
+void ShadowPass::ensure_capacity(int maps_2d, int maps_cube) {
+    if (maps_2d > capacity_2d_) {
+        maps_2d_ = depth_array(GL_TEXTURE_2D_ARRAY, options_.shadow_map_size, maps_2d,
+                               "shadow maps (directional, spot)");
+        capacity_2d_ = maps_2d;
+    }
+    if (maps_cube > capacity_cube_) {
+        maps_cube_ = depth_array(GL_TEXTURE_CUBE_MAP_ARRAY, options_.point_shadow_map_size,
+                                 6 * maps_cube, "shadow maps (point)");
+        capacity_cube_ = maps_cube;
+    }
+}
+
+void ShadowPass::render(const FrameInput& frame, const ViewOptions& view, const Bounds& bounds,
+                        const std::function<std::size_t(const Program&)>& draw_objects,
+                        RenderStats& stats) {
+    int wanted_2d = 0;
+    int wanted_cube = 0;
+    count(frame, view, wanted_2d, wanted_cube);
+    if (wanted_2d + wanted_cube == 0) {
+        // Nothing to draw: the block says so (every slot -1), written once until shadows return.
+        if (!block_empty_) {
+            ShadowBlock empty{};
+            for (glm::ivec4& slot : empty.slots) {
+                slot = glm::ivec4(-1);
+            }
+            block_.write(std::as_bytes(std::span(&empty, 1)));
+            block_empty_ = true;
+        }
+        return;
+    }
+    block_empty_ = false;
+    ensure_capacity(wanted_2d, wanted_cube);
+
+    ShadowBlock block{};
+    block.view_to_world = glm::inverse(frame.camera.view);
+    for (glm::ivec4& slot : block.slots) {
+        slot = glm::ivec4(-1);
+    }
+    const float radius = std::max(bounds.radius, 1e-3f);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    // Both faces: thin single-sided occluders (the course's planes) cast shadows too; the lookup's
+    // normal offset keeps lit surfaces off their own depth.
+    glDisable(GL_CULL_FACE);
+
+    const auto draw_layer = [&](GLuint texture, int layer, int size, const Program& program,
+                                const glm::mat4& view_projection) {
+        glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, texture, 0, layer);
+        glViewport(0, 0, size, size);
+        const float one = 1.0f;
+        glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &one);
+        program.set("u_LightViewProjection", view_projection);
+        stats.shadow_draw_calls += draw_objects(program);
+        ++stats.shadow_maps;
+    };
+
+    int slot_2d = 0;
+    if (view.shadows) {
+        for (std::size_t i = 0; i < frame.directional_lights.size(); ++i) {
+            const DirectionalLight& l = frame.directional_lights[i];
+            if (!l.shadows) {
+                continue;
+            }
+            // An orthographic map over the bounding sphere, from 2 radii towards the light.
+            const glm::vec3 towards = unit(l.direction);
+            const glm::vec3 eye = bounds.centre + towards * (2.0f * radius);
+            const float near = 0.5f * radius;
+            const float far = 3.5f * radius;
+            const glm::mat4 matrix = glm::ortho(-radius, radius, -radius, radius, near, far) *
+                                     glm::lookAt(eye, bounds.centre, up_for(towards));
+            depth_.use();
+            draw_layer(maps_2d_.id(), slot_2d, options_.shadow_map_size, depth_, matrix);
+            block.maps_2d[slot_2d] = {
+                matrix, glm::vec4(eye, 1.0f), glm::vec4(-towards, 0.0f),
+                glm::vec4(0.0f, near, 1.0f / (far - near),
+                          2.0f * radius / static_cast<float>(options_.shadow_map_size))};
+            block.slots[i].y = slot_2d++;
+        }
+        for (std::size_t i = 0; i < frame.spot_lights.size(); ++i) {
+            const SpotLight& l = frame.spot_lights[i];
+            if (!l.shadows) {
+                continue;
+            }
+            const glm::vec3 axis = unit(l.direction);
+            const float far = glm::length(l.position - bounds.centre) + radius;
+            const float near = std::max(far * 1e-4f, 1e-4f);
+            const float fov = std::min(2.0f * l.outer_cutoff, max_spot_fov_degrees);
+            const glm::mat4 matrix =
+                glm::perspective(glm::radians(std::max(fov, 1.0f)), 1.0f, near, far) *
+                glm::lookAt(l.position, l.position + axis, up_for(axis));
+            linear_depth_.use();
+            linear_depth_.set("u_LightPosition", l.position);
+            linear_depth_.set("u_InverseFar", 1.0f / far);
+            draw_layer(maps_2d_.id(), slot_2d, options_.shadow_map_size, linear_depth_, matrix);
+            const float footprint = 2.0f * std::tan(glm::radians(std::max(fov, 1.0f)) * 0.5f) /
+                                    static_cast<float>(options_.shadow_map_size);
+            block.maps_2d[slot_2d] = {matrix, glm::vec4(l.position, 1.0f), glm::vec4(axis, 0.0f),
+                                      glm::vec4(1.0f, 0.0f, 1.0f / far, footprint)};
+            block.slots[i].z = slot_2d++;
+        }
+        int slot_cube = 0;
+        for (std::size_t i = 0; i < frame.point_lights.size(); ++i) {
+            const PointLight& l = frame.point_lights[i];
+            if (!l.shadows) {
+                continue;
+            }
+            const float far = glm::length(l.position - bounds.centre) + radius;
+            const float near = std::max(far * 1e-4f, 1e-4f);
+            const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
+            // GL's cube faces +X -X +Y -Y +Z -Z, each looked at with the up vector that makes the
+            // rendered face match the cube map's orientation.
+            const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                       {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+            const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                      {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+            linear_depth_.use();
+            linear_depth_.set("u_LightPosition", l.position);
+            linear_depth_.set("u_InverseFar", 1.0f / far);
+            for (int face = 0; face < 6; ++face) {
+                const glm::mat4 matrix =
+                    projection * glm::lookAt(l.position, l.position + axes[face], ups[face]);
+                draw_layer(maps_cube_.id(), slot_cube * 6 + face, options_.point_shadow_map_size,
+                           linear_depth_, matrix);
+            }
+            block.maps_cube[slot_cube] = {
+                glm::vec4(l.position, 1.0f),
+                glm::vec4(1.0f / far, 0.0f, 0.0f,
+                          2.0f / static_cast<float>(options_.point_shadow_map_size))};
+            block.slots[i].x = slot_cube++;
+        }
+    }
+    glEnable(GL_CULL_FACE);
+    block_.write(std::as_bytes(std::span(&block, 1)));
+}
+
+void ShadowPass::bind() const {
+    block_.bind_uniform(binding_shadows);
+    glBindTextureUnit(unit_maps_2d, maps_2d_.id());
+    glBindTextureUnit(unit_maps_cube, maps_cube_.id());
+}
+
+} // namespace orrery::render::detail
