@@ -4,7 +4,7 @@ if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(render_gl_tests
         SOURCES test_headless_context.cpp test_gl_resources.cpp test_lighting.cpp
                 test_views.cpp test_golden.cpp test_picking.cpp
-                test_sky.cpp
+                test_sky.cpp test_shadows.cpp
         LIBS orrery::render orrery::geometry
         LABELS gl)
 endif()

@@ -4,8 +4,11 @@
 // fragment, 1 for a light without a shadow map (exactly 1: a scene without shadows is lit as
 // before). Filtered edges: 3 x 3 taps of hardware 2 x 2 percentage-closer filtering.
 // Bias, in world units, scaled with the map's texel footprint at the fragment: the lookup point
-// moves 1.5 texels along the surface normal and the stored depth must be nearer by one more
-// texel. The course's flat planes (and curved meshes) show no acne with that.
+// moves 1.5 texels along the surface normal, and the stored depth must be nearer by one texel
+// plus 2.5 for each unit of the surface's slope seen from the light (tan of the angle between
+// the normal and the light, at most 10): the filter's taps reach a texel and a half sideways, and
+// a sloped surface climbs that much towards the light there. The course's flat planes (and curved
+// meshes) show no acne with that, from straight above to grazing.
 // Everything mirrors ShadowBlock in shadow_pass.cpp (std140).
 
 #ifndef MAX_LIGHTS
@@ -35,6 +38,12 @@ layout(std140, binding = 1) uniform Shadows {
 layout(binding = 4) uniform sampler2DArrayShadow u_ShadowMaps2D;
 layout(binding = 5) uniform samplerCubeArrayShadow u_ShadowMapsCube;
 
+// Depth bias, in texels, for a surface with normal n lit from the unit direction l.
+float slope_bias(vec3 n, vec3 l) {
+    float c = clamp(abs(dot(n, l)), 0.05, 1.0);
+    return 1.0 + 2.5 * min(sqrt(1.0 - c * c) / c, 10.0);
+}
+
 float lookup_2d(int slot, vec3 view_position, vec3 view_normal) {
     ShadowMap2D m = u_Maps2D[slot];
     vec3 p = (u_ViewToWorld * vec4(view_position, 1.0)).xyz;
@@ -50,8 +59,9 @@ float lookup_2d(int slot, vec3 view_position, vec3 view_normal) {
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) {
         return 1.0; // outside the map (a spot's rim beyond 85 degrees): unshadowed
     }
+    vec3 l = perspective ? normalize(m.origin.xyz - p) : -m.axis.xyz;
     float distance = perspective ? length(q - m.origin.xyz) : dot(q - m.origin.xyz, m.axis.xyz);
-    float reference = (distance - texel - m.params.y) * m.params.z;
+    float reference = (distance - texel * slope_bias(n, l) - m.params.y) * m.params.z;
     vec2 step = 1.0 / vec2(textureSize(u_ShadowMaps2D, 0).xy);
     float lit = 0.0;
     for (int y = -1; y <= 1; ++y) {
@@ -69,7 +79,7 @@ float lookup_cube(int slot, vec3 view_position, vec3 view_normal) {
     float texel = m.params.w * length(p - m.position.xyz);
     vec3 q = p + n * (1.5 * texel);
     vec3 d = q - m.position.xyz;
-    float reference = (length(d) - texel) * m.params.x;
+    float reference = (length(d) - texel * slope_bias(n, normalize(m.position.xyz - p))) * m.params.x;
     // Taps around d in the plane across it, one texel apart.
     vec3 a = normalize(cross(d, abs(d.y) < 0.9 * length(d) ? vec3(0, 1, 0) : vec3(1, 0, 0)));
     vec3 b = normalize(cross(d, a));

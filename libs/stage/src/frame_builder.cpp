@@ -20,6 +20,8 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
             continue;
         }
         const scene::Light& l = frame.lights[i];
+        const bool shadows =
+            l.shadows && (i >= switches.shadows_enabled.size() || switches.shadows_enabled[i]);
         const render::LightColors colors{.ambient = scene_color_to_linear(l.ambient),
                                          .diffuse = scene_color_to_linear(l.diffuse),
                                          .specular = scene_color_to_linear(l.specular)};
@@ -27,11 +29,14 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
             .constant = l.constant, .linear = l.linear, .quadratic = l.quadratic};
         switch (l.type) {
         case scene::LightType::Point:
-            out.point_lights.push_back(
-                {.position = l.position, .colors = colors, .attenuation = attenuation});
+            out.point_lights.push_back({.position = l.position,
+                                        .colors = colors,
+                                        .attenuation = attenuation,
+                                        .shadows = shadows});
             break;
         case scene::LightType::Directional:
-            out.directional_lights.push_back({.direction = l.direction, .colors = colors});
+            out.directional_lights.push_back(
+                {.direction = l.direction, .colors = colors, .shadows = shadows});
             break;
         case scene::LightType::Spot:
             out.spot_lights.push_back({.position = l.position,
@@ -39,7 +44,8 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
                                        .inner_cutoff = l.cutoff_degrees,
                                        .outer_cutoff = l.outer_cutoff_degrees,
                                        .colors = colors,
-                                       .attenuation = attenuation});
+                                       .attenuation = attenuation,
+                                       .shadows = shadows});
             break;
         }
     }

@@ -104,6 +104,25 @@ std::vector<Error> check_renderer_limits(const scene::Scene& s) {
                             render::max_lights_per_kind)});
         }
     }
+    // Shadow maps: directional and spot lights share one limit, point lights have their own.
+    int shadowed_2d = 0;
+    int shadowed_cube = 0;
+    for (const scene::Light& light : s.lights) {
+        if (!light.shadows) {
+            continue;
+        }
+        int& count = light.type == scene::LightType::Point ? shadowed_cube : shadowed_2d;
+        if (++count == render::max_shadow_maps + 1) {
+            errors.push_back(
+                Error{file, light.line,
+                      fmt::format(
+                          "more than {} {} lights cast shadows: the renderer draws at most {} "
+                          "shadow maps of that kind",
+                          render::max_shadow_maps,
+                          light.type == scene::LightType::Point ? "point" : "directional and spot",
+                          render::max_shadow_maps)});
+        }
+    }
     if (s.textures.size() > static_cast<std::size_t>(render::max_texture_layers)) {
         const scene::FileEntry& first_over = s.textures[render::max_texture_layers];
         errors.push_back(Error{file, first_over.line,

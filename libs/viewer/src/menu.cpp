@@ -203,6 +203,14 @@ void views_section(MenuState& state, const MenuContext& context) {
     }
     const auto& lights = context.scene.scene.lights;
     state.switches.lights_enabled.resize(lights.size(), true);
+    state.switches.shadows_enabled.resize(lights.size(), true);
+    bool any_shadows = false;
+    for (const scene::Light& light : lights) {
+        any_shadows = any_shadows || light.shadows;
+    }
+    if (any_shadows) {
+        ImGui::Checkbox("shadows", &state.view.shadows);
+    }
     for (std::size_t i = 0; i < lights.size(); ++i) {
         static const char* kinds[] = {"point", "directional", "spot"};
         const std::string label = fmt::format(
@@ -210,6 +218,13 @@ void views_section(MenuState& state, const MenuContext& context) {
         bool on = state.switches.lights_enabled[i];
         if (ImGui::Checkbox(label.c_str(), &on)) {
             state.switches.lights_enabled[i] = on;
+        }
+        if (lights[i].shadows) {
+            ImGui::SameLine();
+            bool shadowed = state.switches.shadows_enabled[i];
+            if (ImGui::Checkbox(fmt::format("shadows##{}", i).c_str(), &shadowed)) {
+                state.switches.shadows_enabled[i] = shadowed;
+            }
         }
     }
     if (lights.empty()) {

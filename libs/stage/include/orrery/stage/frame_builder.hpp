@@ -23,10 +23,14 @@ namespace orrery::stage {
 struct FrameSwitches {
     bool textures = true;             ///< false: every draw untextured
     std::vector<bool> lights_enabled; ///< per Scene::lights entry; missing entries count as on
+    /// Per Scene::lights entry: false drops the shadows of a light with `shadows="true"`; missing
+    /// entries keep them.
+    std::vector<bool> shadows_enabled;
 };
 
 /// Fills `out` (reusing its vectors) with `frame`: its camera (frame.camera's matrices), the
-/// scene's lights (minus those switched off), one DrawItem per Frame::draws entry, the curves as
+/// scene's lights (minus those switched off; shadows where the scene asks and the switches
+/// allow), one DrawItem per Frame::draws entry, the curves as
 /// closed paths; every colour through scene_color_to_linear(). `texture_layers` maps each
 /// Scene::textures entry to its renderer layer. An unlit scene (no <lights>) gets no light and
 /// no global ambient, so it shows only emissive colour; default_view() draws it as wireframe, as
