@@ -30,7 +30,8 @@
          or Stellarium's Milky Way when stellarium-data is installed. -->
     <skybox file="stars.png" />
     <lights>
-        <light type="point" posx="0" posy="0" posz="0" />
+        <!-- The sun casts shadows (a cube depth map around it): moons eclipse their planets. -->
+        <light type="point" posx="0" posy="0" posz="0" shadows="true" />
     </lights>
     <group>
         <!-- The sun: emissive, so the HDR bright-pass picks it up and it blooms. -->

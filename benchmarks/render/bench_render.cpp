@@ -126,6 +126,43 @@ void BM_FramePerObject(benchmark::State& state) {
     render_frames(state, static_cast<int>(state.range(0)), false);
 }
 
+// The cost of one shadow-casting light: the 1 000-sphere grid with its two lights unshadowed
+// (argument 0, the baseline), then with one light casting shadows: 1 the directional light (one
+// 2048^2 map), 2 a spot light added above the grid (one 2048^2 map), 3 the point light (a cube of
+// six 1024^2 faces). The difference to argument 0 is the price of that light.
+void BM_FrameShadows(benchmark::State& state) {
+    Gl& g = gl();
+    FrameInput frame = grid_frame(g.sphere, 1000);
+    const auto kind = state.range(0);
+    SpotLight spot;
+    spot.position = {0.0f, 0.0f, 60.0f};
+    spot.direction = {0.0f, 0.0f, -1.0f};
+    spot.inner_cutoff = 30.0f;
+    spot.outer_cutoff = 40.0f;
+    spot.colors.diffuse = glm::vec3(0.0f); // lights nothing: only its shadow pass costs
+    if (kind == 1) {
+        frame.directional_lights[0].shadows = true;
+    } else if (kind == 2) {
+        spot.shadows = true;
+        frame.spot_lights.push_back(spot);
+    } else if (kind == 3) {
+        frame.point_lights[0].shadows = true;
+    }
+    if (!g.renderer.render(frame, {}, g.hdr).ok()) { // warm-up
+        state.SkipWithError("render failed");
+        return;
+    }
+    glFinish();
+    for (auto _ : state) {
+        const Status status = g.renderer.render(frame, {}, g.hdr);
+        benchmark::DoNotOptimize(status.ok());
+        glFinish();
+    }
+    state.SetItemsProcessed(state.iterations() * 1000);
+    state.counters["shadow_maps"] = double(g.renderer.stats().shadow_maps);
+    state.SetLabel(threads_label());
+}
+
 // Mesh upload: an N x N sphere (N = 16, 64, 256: 287, 4 223, 66 047 vertices) per iteration; the
 // MeshData is built once, the GPU mesh is destroyed at the end of each iteration (the name is
 // reused).
@@ -161,6 +198,7 @@ BENCHMARK(BM_FramePerObject)
     ->Arg(10000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_FrameShadows)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_UploadMesh)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 BENCHMARK_MAIN();

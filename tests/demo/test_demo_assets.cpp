@@ -64,7 +64,8 @@ TEST_CASE("the asteroid belt is the same for the same seed and different for ano
 
 TEST_CASE("the template's marker is replaced by the belt, indented like the marker") {
     const std::string text = "<world>\n  <group>\n      <!-- @asteroid-belt@ -->\n  </group>\n"
-                             "  <texture file=\"sun.png\" />\n</world>\n";
+                             "  <texture file=\"sun.png\" />\n  <skybox file=\"stars.png\" />\n"
+                             "</world>\n";
     BeltOptions belt;
     belt.rocks = 3;
     auto out = expand_template(text, "t.xml", belt, "");
@@ -78,6 +79,7 @@ TEST_CASE("the template's marker is replaced by the belt, indented like the mark
     CHECK(count(*renamed, "<texture file=\"asteroid-procedural.png\"/>") == 3);
     CHECK(renamed->find("<texture file=\"sun-procedural.png\" />") != std::string::npos);
     CHECK(renamed->find("\"sun.png\"") == std::string::npos);
+    CHECK(renamed->find("<skybox file=\"stars-procedural.png\" />") != std::string::npos);
 }
 
 TEST_CASE("a template without the marker, or with two, is refused with its name") {
@@ -133,4 +135,38 @@ TEST_CASE("resample averages 2x2 blocks when halving and keeps flat images flat"
     const auto big = resample(half, 7, 3);
     CHECK(big.at(3, 1).g == 100);
     CHECK(big.at(3, 1).b == 50);
+}
+
+TEST_CASE("the star field is a night sky: dark, with stars, and the same for the same arguments") {
+    const auto sky = star_field(256, 128, 800, 7);
+    REQUIRE(sky.width == 256);
+    REQUIRE(sky.height == 128);
+    CHECK(sky.rgba == star_field(256, 128, 800, 7).rgba);
+    CHECK(sky.rgba != star_field(256, 128, 800, 8).rgba);
+    int dark = 0;
+    int stars = 0;
+    for (int y = 0; y < sky.height; ++y) {
+        for (int x = 0; x < sky.width; ++x) {
+            const auto p = sky.at(x, y);
+            dark += (p.r < 40 && p.g < 40 && p.b < 40) ? 1 : 0;
+            stars += (p.r > 100 || p.g > 100 || p.b > 100) ? 1 : 0;
+            CHECK(p.a == 255);
+        }
+    }
+    // Most of the sky is dark; every star lights at least one pixel above 0.15 * 255 = 38, and
+    // stars that land on one pixel or in the band merge, so between a quarter of them and all
+    // of them (plus the bright ones' crosses) stand out.
+    CHECK(dark > sky.width * sky.height * 8 / 10);
+    const auto brighter_than = [&](int level) {
+        int n = 0;
+        for (std::size_t i = 0; i < sky.rgba.size(); i += 4) {
+            n += sky.rgba[i] > level ? 1 : 0;
+        }
+        return n;
+    };
+    CHECK(brighter_than(36) >= 200);
+    CHECK(brighter_than(36) <= 800 * 5);
+    CHECK(stars >= 10); // a few bright ones
+    CHECK(star_field(8, 4, 0).rgba.size() == 8 * 4 * 4);
+    CHECK_THROWS_AS((void)star_field(4, 4, 10), orrery::PreconditionError);
 }

@@ -3,7 +3,7 @@
 # the presenter and the demo's golden image under OSMesa (label gl).
 orrery_add_test(stage_tests
     SOURCES test_camera.cpp test_frame_builder.cpp test_image_file.cpp test_loaded_scene.cpp
-            test_sequence.cpp
+            test_sequence.cpp test_sky_and_shadow_limits.cpp
     LIBS orrery::stage
     LABELS cpu)
 if(ORRERY_BUILD_GL_TESTS)

@@ -125,3 +125,27 @@ TEST_CASE("an unlit scene gets no light and no global ambient, and starts as wir
     CHECK(input.ambient_light == glm::vec3(1.0f));
     CHECK_FALSE(default_view(lit).wireframe);
 }
+
+TEST_CASE("shadows=\"true\" reaches the renderer's light, and the per-light switch drops it") {
+    const scene::Scene s =
+        parse("shadow_switches",
+              scene_text("      <model file=\"plane.3d\"/>\n",
+                         "    <light type=\"point\" posx=\"0\" posy=\"3\" posz=\"0\" "
+                         "shadows=\"true\"/>\n"
+                         "    <light type=\"directional\" dirx=\"0\" diry=\"1\" dirz=\"0\"/>\n"
+                         "    <light type=\"spot\" posx=\"0\" posy=\"3\" posz=\"0\" dirx=\"0\" "
+                         "diry=\"-1\" dirz=\"0\" cutoff=\"20\" shadows=\"True\"/>\n"));
+    REQUIRE(s.lights.size() == 3);
+    CHECK(s.lights[0].shadows);
+    CHECK_FALSE(s.lights[1].shadows);
+    CHECK(s.lights[2].shadows);
+    const scene::Frame frame = scene::evaluate(s, 0.0);
+    render::FrameInput input;
+    build_frame_input(frame, {}, {}, input);
+    CHECK(input.point_lights[0].shadows);
+    CHECK_FALSE(input.directional_lights[0].shadows);
+    CHECK(input.spot_lights[0].shadows);
+    build_frame_input(frame, {}, {.shadows_enabled = {true, true, false}}, input);
+    CHECK(input.point_lights[0].shadows);
+    CHECK_FALSE(input.spot_lights[0].shadows);
+}

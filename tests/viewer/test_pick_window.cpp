@@ -9,9 +9,14 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#define GLFW_EXPOSE_NATIVE_X11
-#include <GLFW/glfw3native.h>
 #include <X11/Xlib.h>
+
+// GLFW's native X11 access (glfw3native.h, whose X11 part also wants the Xrandr headers, which
+// nothing else here needs): the two functions, as Debian's libglfw3 exports them.
+extern "C" {
+Display* glfwGetX11Display(void);
+Window glfwGetX11Window(GLFWwindow* window);
+}
 
 #include <cmath>
 #include <cstdlib>

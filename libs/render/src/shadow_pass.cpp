@@ -162,9 +162,11 @@ void ShadowPass::render(const FrameInput& frame, const ViewOptions& view, const 
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    // Both faces: thin single-sided occluders (the course's planes) cast shadows too; the lookup's
-    // normal offset keeps lit surfaces off their own depth.
-    glDisable(GL_CULL_FACE);
+    // Only faces that face the light cast shadows: a light inside a closed mesh (the demo's sun)
+    // shines out of it, and a single-sided plane casts when its front is lit. The lookup's bias
+    // keeps lit surfaces off their own depth.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
 
     const auto draw_layer = [&](GLuint texture, int layer, int size, const Program& program,
                                 const glm::mat4& view_projection) {
@@ -252,7 +254,6 @@ void ShadowPass::render(const FrameInput& frame, const ViewOptions& view, const 
             block.slots[i].x = slot_cube++;
         }
     }
-    glEnable(GL_CULL_FACE);
     block_.write(std::as_bytes(std::span(&block, 1)));
 }
 
