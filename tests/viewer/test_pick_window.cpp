@@ -10,6 +10,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <X11/Xlib.h>
+#include <X11/keysym.h>
 
 // GLFW's native X11 access (glfw3native.h, whose X11 part also wants the Xrandr headers, which
 // nothing else here needs): the two functions, as Debian's libglfw3 exports them.
@@ -75,6 +76,23 @@ void send_button(GLFWwindow* window, int type, glm::ivec2 at) {
     XFlush(display);
 }
 
+void send_key(GLFWwindow* window, KeySym key) {
+    Display* display = glfwGetX11Display();
+    for (const int type : {KeyPress, KeyRelease}) {
+        XEvent event{};
+        event.xkey.type = type;
+        event.xkey.display = display;
+        event.xkey.window = glfwGetX11Window(window);
+        event.xkey.root = DefaultRootWindow(display);
+        event.xkey.keycode = XKeysymToKeycode(display, key);
+        event.xkey.same_screen = True;
+        event.xkey.time = CurrentTime;
+        XSendEvent(display, event.xkey.window, True,
+                   type == KeyPress ? KeyPressMask : KeyReleaseMask, &event);
+    }
+    XFlush(display);
+}
+
 // A left click at window pixel `at`, then frames until the viewer has the answer (it reads the
 // pixel back a frame or so later).
 void click(viewer::Viewer& v, glm::ivec2 at) {
@@ -137,6 +155,23 @@ TEST_CASE("a click on an object selects it, tints it and a background click clea
     CHECK_FALSE(v.menu().selection.has_value());
     REQUIRE(v.step(&shot).ok());
     CHECK(shot.at(red.x, red.y).g <= 5); // untinted again
+
+    // Esc clears a selection first; with nothing selected it closes the window.
+    click(v, red);
+    REQUIRE(v.menu().selection.has_value());
+    send_key(v.window().handle(), XK_Escape);
+    auto more = v.step();
+    REQUIRE(more.ok());
+    CHECK(*more);
+    CHECK_FALSE(v.menu().selection.has_value());
+    send_key(v.window().handle(), XK_Escape);
+    more = v.step();
+    REQUIRE(more.ok());
+    if (*more) { // the close request is seen at the next step
+        more = v.step();
+        REQUIRE(more.ok());
+    }
+    CHECK_FALSE(*more);
 }
 
 TEST_CASE("a drag turns the camera and selects nothing") {

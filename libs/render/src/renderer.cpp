@@ -578,7 +578,10 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     r.pack_objects(frame);
     r.pack_lights(frame);
     r.stats = RenderStats{.objects = frame.draws.size()};
-    r.draw_shadow_maps(frame, view);
+    // The wireframe view is unlit: no shadow maps to draw for it.
+    ViewOptions shadow_view = view;
+    shadow_view.shadows = view.shadows && !view.wireframe;
+    r.draw_shadow_maps(frame, shadow_view);
     r.begin_target(frame, target);
     r.draw_meshes(frame, view);
     // Later passes write colour only: the object ids stay the meshes'.
