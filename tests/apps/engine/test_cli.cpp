@@ -285,6 +285,24 @@ TEST_CASE("engine --check: one file:line: error: line per problem, exit 2") {
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
 }
 
+TEST_CASE("engine --check: a <skybox> with a missing or undecodable image is a file:line error") {
+    const fs::path dir = test::scratch_dir("cli-check-sky");
+    write_box(dir);
+    test::write_text(dir / "fake.png", "not an image");
+    const fs::path xml = dir / "sky.xml";
+    const std::string models = "<models><model file=\"box.3d\"/></models>\n";
+    // scene_text() puts the extra element on line 7.
+    test::write_text(xml, test::scene_text(models, "<skybox file=\"gone.png\"/>\n"));
+    Run r = engine(shell_quote(xml.string()) + " --check");
+    CHECK(r.status == 2);
+    CHECK(r.err.find(xml.string() + ":7: error: skybox image 'gone.png' not found") == 0);
+    test::write_text(xml, test::scene_text(models, "<skybox file=\"fake.png\"/>\n"));
+    r = engine(shell_quote(xml.string()) + " --check");
+    CHECK(r.status == 2);
+    CHECK(r.err.find(xml.string() + ":7: error: skybox image 'fake.png': ") == 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
+
 TEST_CASE("engine --check: every staged official scene passes") {
     const fs::path staged{ORRERY_STAGED_CONFORMANCE_DIR};
     if (staged.empty() || !fs::is_directory(staged / "phase1")) {
