@@ -73,7 +73,7 @@ void send_button(GLFWwindow* window, int type, glm::ivec2 at) {
     event.xbutton.time = CurrentTime;
     XSendEvent(display, event.xbutton.window, True,
                type == ButtonPress ? ButtonPressMask : ButtonReleaseMask, &event);
-    XFlush(display);
+    XSync(display, False); // the event is in the queue GLFW reads before the next step
 }
 
 void send_key(GLFWwindow* window, KeySym key) {
@@ -90,7 +90,7 @@ void send_key(GLFWwindow* window, KeySym key) {
         XSendEvent(display, event.xkey.window, True,
                    type == KeyPress ? KeyPressMask : KeyReleaseMask, &event);
     }
-    XFlush(display);
+    XSync(display, False); // the event is in the queue GLFW reads before the next step
 }
 
 // A left click at window pixel `at`, then frames until the viewer has the answer (it reads the
