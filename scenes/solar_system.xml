@@ -26,8 +26,12 @@
         <up x="0" y="1" z="0" />
         <projection fov="50" near="0.5" far="600" />
     </camera>
+    <!-- The night sky (a dialect extension, docs/scene-format.md): orrery-demo-assets' star field,
+         or Stellarium's Milky Way when stellarium-data is installed. -->
+    <skybox file="stars.png" />
     <lights>
-        <light type="point" posx="0" posy="0" posz="0" />
+        <!-- The sun casts shadows (a cube depth map around it): moons eclipse their planets. -->
+        <light type="point" posx="0" posy="0" posz="0" shadows="true" />
     </lights>
     <group>
         <!-- The sun: emissive, so the HDR bright-pass picks it up and it blooms. -->

@@ -29,9 +29,6 @@
 
 namespace orrery::engine {
 
-namespace {
-
-// "WxH" with both in [1, 16384].
 Result<std::pair<int, int>> parse_size(const std::string& text) {
     const std::size_t x = text.find('x');
     const Error bad{"", 0,
@@ -52,6 +49,8 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
     }
     return std::pair{values[0], values[1]};
 }
+
+namespace {
 
 // About what one pixel of the picture costs while it is rendered: OSMesa's colour (4 bytes) and
 // depth-stencil (4) buffers, the Stage's HDR target (RGBA16F 8 + depth 4), the RGBA8 display
@@ -102,8 +101,8 @@ void add_headless_options(CLI::App& app, Options& options) {
                    "else OSMesa). Default: the environment variable ORRERY_GL, else auto")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
     app.add_option("--size", options.size,
-                   "Headless: image size WIDTHxHEIGHT (default: the scene's <window>, 512x512 "
-                   "without one)");
+                   "Headless and --pick: image size WIDTHxHEIGHT (default: the scene's <window>, "
+                   "512x512 without one)");
     app.add_option("--frames", options.frames,
                    "Headless: the number of frames to render (default 1). Window: stop after N "
                    "frames, the scene time advancing exactly 1/60 s a frame")

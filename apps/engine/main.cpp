@@ -146,6 +146,9 @@ int run(int argc, char** argv) {
         }
         return run_check(options);
     }
+    if (!options.pick.empty() && !options.inspect) {
+        return fail("--pick needs --inspect");
+    }
     if (options.inspect) {
         return run_inspect(options);
     }

@@ -22,6 +22,8 @@ GLenum internal_format(ColorFormat format) {
         return GL_RGBA16F;
     case ColorFormat::Rgba32F:
         return GL_RGBA32F;
+    case ColorFormat::R32Ui:
+        return GL_R32UI;
     }
     return GL_RGBA8;
 }
@@ -83,7 +85,9 @@ Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
                                                   : f == ColorFormat::Rgba16F ? 8.0
                                                                               : 4.0);
         }
-        const GLint filter = desc.linear_filter ? GL_LINEAR : GL_NEAREST;
+        // Integer textures cannot be filtered.
+        const GLint filter =
+            desc.linear_filter && desc.colors[i] != ColorFormat::R32Ui ? GL_LINEAR : GL_NEAREST;
         glTextureParameteri(texture.id(), GL_TEXTURE_MIN_FILTER, filter);
         glTextureParameteri(texture.id(), GL_TEXTURE_MAG_FILTER, filter);
         glTextureParameteri(texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -136,7 +140,12 @@ void RenderTarget::bind() const {
 
 void RenderTarget::clear(glm::vec4 color) const {
     for (std::size_t i = 0; i < colors_.size(); ++i) {
-        glClearNamedFramebufferfv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), &color.x);
+        if (formats_[i] == ColorFormat::R32Ui) {
+            const GLuint zero[4] = {0, 0, 0, 0};
+            glClearNamedFramebufferuiv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), zero);
+        } else {
+            glClearNamedFramebufferfv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), &color.x);
+        }
     }
     if (depth_) {
         const float one = 1.0f;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -21,6 +22,8 @@
 
 #include "embedded_shaders.hpp"
 #include "texture_set.hpp"
+#include "shadow_pass.hpp"
+#include "sky_pass.hpp"
 
 namespace orrery::render {
 
@@ -35,7 +38,7 @@ constexpr unsigned unit_materials = 1;
 constexpr unsigned unit_textures = 2;
 constexpr unsigned binding_lights = 0;
 
-constexpr std::size_t material_texels = 4;
+constexpr std::size_t material_texels = 5; // mesh.frag's layout
 
 // Per-instance vertex attributes (mesh.vert, normals.vert), one Instance per drawn object in
 // slot order, read through vertex-buffer binding 1 with divisor 1: a draw of objects
@@ -98,6 +101,14 @@ struct LineVertex {
     glm::vec3 color;
 };
 
+// Whether the frame draws any shadow map (ShadowPass::count).
+bool casts_shadows(const FrameInput& frame, const ViewOptions& view) {
+    int maps_2d = 0;
+    int maps_cube = 0;
+    detail::ShadowPass::count(frame, view, maps_2d, maps_cube);
+    return maps_2d + maps_cube > 0;
+}
+
 bool blended(const DrawItem& draw) {
     return draw.material.alpha_mode == AlphaMode::Blend;
 }
@@ -129,6 +140,8 @@ struct Renderer::Impl {
     Buffer lights;
     Buffer line_vertices;
     GlVertexArray line_vao;
+    detail::SkyPass sky;
+    detail::ShadowPass shadows;
 
     // Reused every frame so steady-state rendering does not allocate.
     std::vector<std::uint32_t> order;     // drawn objects (culled ones left out), by run
@@ -150,6 +163,8 @@ struct Renderer::Impl {
     [[nodiscard]] Status draw_meshes(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] Status draw_normals(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] Status draw_lines(const FrameInput& frame, const ViewOptions& view);
+    [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
+    void draw_shadow_maps(const FrameInput& frame, const ViewOptions& view);
 };
 
 Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
@@ -164,8 +179,8 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
     };
     const std::string max_lights = define_max_lights();
     const Variant variants[] = {
-        {{"mesh.vert", "mesh.frag"}, {max_lights}, "mesh (lit)"},
-        {{"mesh.vert", "mesh.geom", "mesh.frag"}, {max_lights}, "mesh (lit, explode)"},
+        {{"mesh.vert", "mesh.frag", "shadows.frag"}, {max_lights}, "mesh (lit)"},
+        {{"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"}, {max_lights}, "mesh (lit, explode)"},
         {{"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
         {{"mesh.vert", "mesh.geom", "mesh.frag"}, {"UNLIT"}, "mesh (unlit, explode)"},
         {{"normals.vert", "normals.geom", "color.frag"}, {}, "normals"},
@@ -200,6 +215,16 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
     if (Result<const Program*> lit = impl->program(ProgramKind::Lit); !lit) {
         return lit.error();
     }
+    Result<detail::SkyPass> sky = detail::SkyPass::create();
+    if (!sky) {
+        return sky.error();
+    }
+    impl->sky = std::move(*sky);
+    Result<detail::ShadowPass> shadows = detail::ShadowPass::create(options);
+    if (!shadows) {
+        return shadows.error();
+    }
+    impl->shadows = std::move(*shadows);
     impl->instances = Buffer::create("object instances");
     impl->materials = TextureBuffer::create("object materials");
     impl->lights = Buffer::create("lights");
@@ -239,6 +264,14 @@ int Renderer::add_texture(const Image& image, std::string_view /*label*/) {
             "render::Renderer::add_texture(): expected at most {} textures", max_texture_layers));
     }
     return impl_->textures.add(image);
+}
+
+void Renderer::set_sky(std::span<const Image> images) {
+    impl_->sky.set_images(images);
+}
+
+bool Renderer::has_sky() const noexcept {
+    return impl_->sky.has_sky();
 }
 
 int Renderer::texture_count() const noexcept {
@@ -282,6 +315,20 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
                          fmt::format("draw {} names texture layer {} but {} are loaded", i,
                                      draw.material.texture_layer, textures.size())};
         }
+    }
+    int maps_2d = 0;
+    int maps_cube = 0;
+    detail::ShadowPass::count(frame, ViewOptions{}, maps_2d, maps_cube);
+    if (maps_2d > max_shadow_maps) {
+        return Error{"", 0,
+                     fmt::format("{} directional and spot lights cast shadows, more than the limit "
+                                 "of {}",
+                                 maps_2d, max_shadow_maps)};
+    }
+    if (maps_cube > max_shadow_maps) {
+        return Error{"", 0,
+                     fmt::format("{} point lights cast shadows, more than the limit of {}",
+                                 maps_cube, max_shadow_maps)};
     }
     for (const SpotLight& spot : frame.spot_lights) {
         if (!(spot.inner_cutoff >= 0.0f && spot.inner_cutoff <= spot.outer_cutoff &&
@@ -354,6 +401,8 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
                                                                     : m.alpha_cutoff;
         mt[2] = rgb(m.specular, m.opacity);
         mt[3] = rgb(m.emissive, alpha_rule);
+        // The object id for picking (draw index + 1), exact in a float up to 2^24.
+        mt[4] = glm::vec4(static_cast<float>(order[slot] + 1), 0.0f, 0.0f, 0.0f);
     }
     if (drawn > 0) {
         instances.write(std::as_bytes(std::span(instance_data)));
@@ -433,6 +482,40 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
     }
 }
 
+detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
+    // The box around every draw's bounding sphere, then the sphere around that box.
+    glm::vec3 lo(std::numeric_limits<float>::max());
+    glm::vec3 hi(std::numeric_limits<float>::lowest());
+    for (const DrawItem& draw : frame.draws) {
+        const BoundingSphere world = transform_sphere(bounds[draw.mesh], draw.world);
+        lo = glm::min(lo, world.center - world.radius);
+        hi = glm::max(hi, world.center + world.radius);
+    }
+    if (frame.draws.empty()) {
+        return {};
+    }
+    return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
+}
+
+void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions& view) {
+    const detail::Bounds bounds = world_bounds(frame);
+    shadows.render(
+        frame, view, bounds,
+        [&](const Program& program) {
+            static_cast<void>(program); // the world matrices arrive as instance attributes
+            std::size_t calls = 0;
+            for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end) {
+                glBindVertexArray(mesh.vertex_array());
+                glDrawElementsInstancedBaseInstance(
+                    GL_TRIANGLES, static_cast<GLsizei>(mesh.index_count()), GL_UNSIGNED_INT,
+                    nullptr, static_cast<GLsizei>(end - begin), static_cast<GLuint>(begin));
+                ++calls;
+            });
+            return calls;
+        },
+        stats);
+}
+
 Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
     const ProgramKind kind = view.wireframe
@@ -453,8 +536,12 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
         p.set("u_UnlitColor", view.wireframe_color);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
+    p.set("u_Highlight", view.highlight >= 0 ? static_cast<unsigned>(view.highlight) + 1u : 0u);
+    p.set("u_HighlightColor", view.highlight_color);
+    p.set("u_HighlightStrength", view.highlight_strength);
     materials.bind(unit_materials);
     lights.bind_uniform(binding_lights);
+    shadows.bind();
     bool blending = false;
     for_each_run(frame, [&](const GpuMesh& mesh, int group, std::size_t begin, std::size_t end) {
         if (!blending && !view.wireframe && blended(frame.draws[order[begin]])) {
@@ -573,8 +660,15 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     }
     r.textures.build();
     r.stats = RenderStats{.objects = frame.draws.size()};
-    r.pack_objects(frame, view);
+    // Shadow casters outside the view still cast into it: with a shadowed light, nothing is
+    // culled.
+    ViewOptions shadow_view = view;
+    shadow_view.shadows = view.shadows && !view.wireframe;
+    ViewOptions pack_view = view;
+    pack_view.culling = view.culling && !casts_shadows(frame, shadow_view);
+    r.pack_objects(frame, pack_view);
     r.pack_lights(frame);
+    r.draw_shadow_maps(frame, shadow_view);
     r.begin_target(frame, target);
     // The query starts after every upload and the target's binding: llvmpipe loses a
     // time-elapsed query's start when the GL flushes its work in between (a texture upload, a
@@ -583,11 +677,24 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         r.timer->begin(Pass::Scene);
     }
     Status drawn = r.draw_meshes(frame, view);
+    // Later passes write colour only: the object ids stay the meshes'.
+    const bool has_ids = target.color_count() > 1;
+    if (has_ids) {
+        const GLenum color_only[] = {GL_COLOR_ATTACHMENT0};
+        glNamedFramebufferDrawBuffers(target.framebuffer(), 1, color_only);
+    }
+    if (drawn && view.sky) {
+        r.sky.draw(frame.camera, target.width(), target.height());
+    }
     if (drawn) {
         drawn = r.draw_normals(frame, view);
     }
     if (drawn) {
         drawn = r.draw_lines(frame, view);
+    }
+    if (has_ids) {
+        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glNamedFramebufferDrawBuffers(target.framebuffer(), 2, both);
     }
     if (r.timer != nullptr) {
         r.timer->end(Pass::Scene);

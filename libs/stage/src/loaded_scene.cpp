@@ -63,6 +63,47 @@ Decoded decode_textures(const scene::Scene& s, const std::vector<Embedded>& embe
     return out;
 }
 
+// The sky's images: each decoded, the cube faces square and of one size. Errors at the image's
+// own line (the <skybox> element's).
+std::vector<render::Image> decode_sky(const scene::Scene& s, std::vector<Error>& errors) {
+    std::vector<render::Image> images;
+    if (!s.skybox) {
+        return images;
+    }
+    const std::string file = s.source.string();
+    bool ok = true;
+    for (const scene::FileEntry& entry : s.skybox->images) {
+        Result<render::Image> image = read_image(entry.path);
+        if (!image) {
+            errors.push_back(
+                Error{file, entry.line,
+                      fmt::format("skybox image '{}': {}", entry.file, image.error().describe())});
+            ok = false;
+            continue;
+        }
+        images.push_back(std::move(image).value());
+    }
+    if (!ok) {
+        return {};
+    }
+    if (s.skybox->cube()) {
+        const render::Image& first = images.front();
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const render::Image& face = images[i];
+            if (face.width != face.height || face.width != first.width) {
+                errors.push_back(Error{
+                    file, s.skybox->images[i].line,
+                    fmt::format("skybox face '{}' is {}x{}: the six faces of a cube map must be "
+                                "square and of one size ('{}' is {}x{})",
+                                s.skybox->images[i].file, face.width, face.height,
+                                s.skybox->images[0].file, first.width, first.height)});
+                return {};
+            }
+        }
+    }
+    return images;
+}
+
 } // namespace
 
 std::vector<Error> check_renderer_limits(const scene::Scene& s) {
@@ -78,6 +119,25 @@ std::vector<Error> check_renderer_limits(const scene::Scene& s) {
                 fmt::format("more than {} {} lights: the renderer draws at most {} of each kind",
                             render::max_lights_per_kind, kinds[kind],
                             render::max_lights_per_kind)});
+        }
+    }
+    // Shadow maps: directional and spot lights share one limit, point lights have their own.
+    int shadowed_2d = 0;
+    int shadowed_cube = 0;
+    for (const scene::Light& light : s.lights) {
+        if (!light.shadows) {
+            continue;
+        }
+        int& count = light.type == scene::LightType::Point ? shadowed_cube : shadowed_2d;
+        if (++count == render::max_shadow_maps + 1) {
+            errors.push_back(
+                Error{file, light.line,
+                      fmt::format(
+                          "more than {} {} lights cast shadows: the renderer draws at most {} "
+                          "shadow maps of that kind",
+                          render::max_shadow_maps,
+                          light.type == scene::LightType::Point ? "point" : "directional and spot",
+                          render::max_shadow_maps)});
         }
     }
     if (s.textures.size() > static_cast<std::size_t>(render::max_texture_layers)) {
@@ -192,11 +252,12 @@ LoadReport load_scene_report(const std::filesystem::path& xml) {
                                                    error->describe())});
         }
     }
+    std::vector<render::Image> sky = decode_sky(s, report.errors);
     std::stable_sort(report.errors.begin(), report.errors.end(),
                      [](const Error& a, const Error& b) { return a.line < b.line; });
     if (report.errors.empty()) {
         report.scene = LoadedScene{std::move(s), std::move(parts.meshes), std::move(parts.models),
-                                   std::move(textures.images)};
+                                   std::move(textures.images), std::move(sky)};
     }
     return report;
 }
