@@ -12,5 +12,6 @@ endfunction()
 
 orrery_app_if(generator geometry)
 orrery_app_if(glinfo stage)
+orrery_app_if(compare stage)
 orrery_app_if(engine viewer)
 orrery_app_if(demo-assets demo stage)

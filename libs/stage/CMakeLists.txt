@@ -10,6 +10,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 orrery_add_library(stage SOURCES
     src/atomic_file.cpp
     src/camera.cpp
+    src/compare.cpp
     src/frame_builder.cpp
     src/image_file.cpp
     src/loaded_scene.cpp

@@ -2,7 +2,7 @@
 # frame builder's colour rule and camera, sequences, the cameras (label cpu); the frame loop,
 # the presenter and the demo's golden image under OSMesa (label gl).
 orrery_add_test(stage_tests
-    SOURCES test_camera.cpp test_frame_builder.cpp test_image_file.cpp test_loaded_scene.cpp
+    SOURCES test_camera.cpp test_compare.cpp test_frame_builder.cpp test_image_file.cpp test_loaded_scene.cpp
             test_sequence.cpp
     LIBS orrery::stage
     LABELS cpu)
