@@ -20,7 +20,7 @@ foreach(_dir IN ITEMS phase1 phase2 phase3 phase4 patches)
     file(GLOB _files LIST_DIRECTORIES false "${ORRERY_CONFORMANCE_DIR}/${_dir}/*")
     foreach(_file IN LISTS _files)
         get_filename_component(_name "${_file}" NAME)
-        if(_name MATCHES "\\.mp4$") # the expected animation: no test reads it
+        if(_name MATCHES "\\.mp4$") # the expected animation: the video test reads it in place
             continue()
         endif()
         add_custom_command(OUTPUT "${_stage}/${_dir}/${_name}"
@@ -40,7 +40,10 @@ set(_models
     "sphere_1_10_10.3d|sphere|1|10|10"
     "sphere_1_8_8.3d|sphere|1|8|8"
     "cone_1_2_4_3.3d|cone|1|2|4|3"
-    "bezier_10.3d|patch|${_teapot}|10")
+    "bezier_10.3d|patch|${_teapot}|10"
+    # 4_7.png's finer meshes (MANIFEST.md: the 2021/22 test_4_7.xml's cone and sphere).
+    "cone_1_2_10_10.3d|cone|1|2|10|10"
+    "sphere_1_32_32.3d|sphere|1|32|32")
 file(MAKE_DIRECTORY "${_stage}/models")
 foreach(_entry IN LISTS _models)
     string(REPLACE "|" ";" _parts "${_entry}")
@@ -62,6 +65,22 @@ foreach(_entry IN LISTS _models)
         list(APPEND _outputs "${_stage}/${_dir}/${_name}")
     endforeach()
 endforeach()
+
+# test_4_7.xml: 4_7.png has no XML in this set. MANIFEST.md: the same scene as test_4_6 with
+# finer meshes, whose 2021/22 XML used `cone 1 2 10 10` and `sphere 1 32 32`, in an 800x800
+# window. Ours is test_4_6.xml with those two models and that window (the camera, lights,
+# transforms and textures as in 4_6: the screenshot shows the same view).
+set(_xml_46 "${ORRERY_CONFORMANCE_DIR}/phase4/test_4_6.xml")
+if(EXISTS "${_xml_46}")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_xml_46}")
+    file(READ "${_xml_46}" _xml)
+    string(REPLACE "cone_1_2_4_3.3d" "cone_1_2_10_10.3d" _xml "${_xml}")
+    string(REPLACE "cone 1 2 4 3" "cone 1 2 10 10" _xml "${_xml}")
+    string(REPLACE "sphere_1_8_8.3d" "sphere_1_32_32.3d" _xml "${_xml}")
+    string(REPLACE "sphere 1 8 8" "sphere 1 32 32" _xml "${_xml}")
+    string(REPLACE "width=\"512\" height=\"512\"" "width=\"800\" height=\"800\"" _xml "${_xml}")
+    file(WRITE "${_stage}/phase4/test_4_7.xml" "${_xml}")
+endif()
 
 add_custom_target(orrery_conformance_data ALL DEPENDS ${_outputs})
 set(ORRERY_STAGED_CONFORMANCE_DIR "${_stage}" CACHE INTERNAL

@@ -73,6 +73,16 @@ void add_headless_options(CLI::App& app, Options& options) {
     app.add_flag("--no-postfx", options.no_postfx,
                  "Plain sRGB output instead of the HDR post-processing (bloom, tone mapping): "
                  "headless, and the window's start setting (its menu switches it)");
+    app.add_option_function<std::string>(
+           "--look",
+           [&options](const std::string& name) {
+               options.look = name == "course" ? render::Look::Course : render::Look::Modern;
+           },
+           "Headless, and the window's start (its menu switches it): modern (per-fragment "
+           "lighting in linear light, sRGB output, post-processing; the default) or course (the "
+           "course's fixed-function OpenGL: lit per vertex, colours as the file gives them, no "
+           "post-processing; docs/CONFORMANCE.md)")
+        ->check(CLI::IsMember({"modern", "course"}));
     app.add_flag("--wireframe", options.wireframe,
                  "Headless: draw white wireframes, unlit (as phases 1-3)");
     app.add_flag("--axes", options.axes, "Headless: draw the world axes: X red, Y green, Z blue");
@@ -138,6 +148,7 @@ int run_headless(const Options& options) {
     view.paths = options.curves;
     view.normals = options.normals;
     view.explode = static_cast<float>(options.explode);
+    view.look = options.look;
 
     stage::PngSequence sink(*pattern);
     const stage::Sequence sequence{

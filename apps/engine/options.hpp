@@ -13,6 +13,7 @@
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
+#include <orrery/render/renderer.hpp>
 
 namespace CLI {
 class App;
@@ -31,8 +32,9 @@ struct Options {
     bool headless = false;       ///< --headless
 
     // Pictures (--headless and the window).
-    int frames = 0;                   ///< --frames N; 0 = not given
-    bool no_postfx = false;           ///< --no-postfx: the plain sRGB resolve instead of postfx
+    int frames = 0;         ///< --frames N; 0 = not given
+    bool no_postfx = false; ///< --no-postfx: the plain sRGB resolve instead of postfx
+    render::Look look = render::Look::Modern; ///< --look modern|course
     postfx::Settings postfx;          ///< --bloom, --exposure, --tonemap, ... (postfx_options.cpp)
     std::filesystem::path output;     ///< --headless -o OUT.png, or a pattern with one %d
     std::string size;                 ///< --headless --size WxH; empty = the scene's window

@@ -27,6 +27,7 @@ int run_window(const Options& options) {
         .vsync = !options.no_vsync,
         .menu = !options.no_menu,
         .post = options.no_postfx ? std::nullopt : std::optional(options.postfx),
+        .look = options.look,
         .frames = options.frames,
         .screenshot = options.screenshot};
     auto viewer = viewer::Viewer::open(options.scene, viewer_options);

@@ -34,5 +34,5 @@ orrery_embed_shaders(TARGET orrery_render
     NAMESPACE orrery::render::detail FUNCTION render_shader_library LIBRARY_NAME render
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
     FILES mesh.vert mesh.geom mesh.frag normals.vert normals.geom color.frag lines.vert lines.frag
-          fullscreen.vert resolve.frag
+          fullscreen.vert resolve.frag course.vert course.geom course.frag
     VARIANTS UNLIT "MAX_LIGHTS=8")

@@ -3,6 +3,7 @@
 if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(render_gl_tests
         SOURCES test_headless_context.cpp test_gl_resources.cpp test_lighting.cpp
+                test_course_look.cpp
                 test_views.cpp test_golden.cpp
         LIBS orrery::render orrery::geometry
         LABELS gl)

@@ -81,7 +81,7 @@ struct Renderer::Impl {
     TextureArray texture_array;
     bool textures_dirty = true;
 
-    Program lit, lit_explode, unlit, unlit_explode, normals, lines;
+    Program lit, lit_explode, course, course_explode, unlit, unlit_explode, normals, lines;
     TextureBuffer transforms, materials;
     Buffer lights;
     Buffer line_vertices;
@@ -147,6 +147,11 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
          {"mesh.vert", "mesh.geom", "mesh.frag"},
          {max_lights},
          "mesh (lit, explode)"},
+        {&impl->course, {"course.vert", "course.frag"}, {max_lights}, "mesh (course look)"},
+        {&impl->course_explode,
+         {"course.vert", "course.geom", "course.frag"},
+         {max_lights},
+         "mesh (course look, explode)"},
         {&impl->unlit, {"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
         {&impl->unlit_explode,
          {"mesh.vert", "mesh.geom", "mesh.frag"},
@@ -361,8 +366,10 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
 
 void Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
-    const Program& program =
-        view.wireframe ? (explode ? unlit_explode : unlit) : (explode ? lit_explode : lit);
+    const bool course_look = view.look == Look::Course;
+    const Program& program = view.wireframe ? (explode ? unlit_explode : unlit)
+                             : course_look  ? (explode ? course_explode : course)
+                                            : (explode ? lit_explode : lit);
     program.use();
     program.set("u_View", frame.camera.view);
     program.set("u_Projection", frame.camera.projection);

@@ -9,7 +9,9 @@ glm::vec3 scene_color_to_linear(glm::vec3 display) noexcept {
 }
 
 void build_frame_input(const scene::Frame& frame, const std::vector<int>& texture_layers,
-                       const FrameSwitches& switches, render::FrameInput& out) {
+                       const FrameSwitches& switches, render::FrameInput& out, render::Look look) {
+    const bool display = look == render::Look::Course;
+    const auto color = [display](glm::vec3 c) { return display ? c : scene_color_to_linear(c); };
     out.camera = {.view = frame.camera.view, .projection = frame.camera.projection};
     out.ambient_light = frame.lit ? frame.global_ambient : glm::vec3(0.0f);
     out.point_lights.clear();
@@ -20,9 +22,9 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
             continue;
         }
         const scene::Light& l = frame.lights[i];
-        const render::LightColors colors{.ambient = scene_color_to_linear(l.ambient),
-                                         .diffuse = scene_color_to_linear(l.diffuse),
-                                         .specular = scene_color_to_linear(l.specular)};
+        const render::LightColors colors{.ambient = color(l.ambient),
+                                         .diffuse = color(l.diffuse),
+                                         .specular = color(l.specular)};
         const render::Attenuation attenuation{
             .constant = l.constant, .linear = l.linear, .quadratic = l.quadratic};
         switch (l.type) {
@@ -49,10 +51,10 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
         render::DrawItem& item = out.draws[i];
         item.mesh = d.model;
         item.world = d.world;
-        item.material = {.diffuse = scene_color_to_linear(d.material.diffuse),
-                         .ambient = scene_color_to_linear(d.material.ambient),
-                         .specular = scene_color_to_linear(d.material.specular),
-                         .emissive = scene_color_to_linear(d.material.emissive),
+        item.material = {.diffuse = color(d.material.diffuse),
+                         .ambient = color(d.material.ambient),
+                         .specular = color(d.material.specular),
+                         .emissive = color(d.material.emissive),
                          .shininess = d.material.shininess,
                          .texture_layer =
                              switches.textures && d.texture ? texture_layers.at(*d.texture) : -1};

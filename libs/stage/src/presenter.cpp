@@ -4,19 +4,23 @@
 
 namespace orrery::stage {
 
-Presenter::Presenter(render::SrgbResolve srgb, postfx::Pipeline pipeline)
-    : srgb_(std::move(srgb)), pipeline_(std::move(pipeline)) {}
+Presenter::Presenter(render::SrgbResolve srgb, render::SrgbResolve copy, postfx::Pipeline pipeline)
+    : srgb_(std::move(srgb)), copy_(std::move(copy)), pipeline_(std::move(pipeline)) {}
 
 Result<Presenter> Presenter::create(int width, int height) {
     auto srgb = render::SrgbResolve::create();
     if (!srgb) {
         return srgb.error();
     }
+    auto copy = render::SrgbResolve::create(1.0f);
+    if (!copy) {
+        return copy.error();
+    }
     auto pipeline = postfx::Pipeline::create();
     if (!pipeline) {
         return pipeline.error();
     }
-    Presenter presenter(std::move(*srgb), std::move(*pipeline));
+    Presenter presenter(std::move(*srgb), std::move(*copy), std::move(*pipeline));
     if (auto sized = presenter.resize(width, height); !sized) {
         return sized.error();
     }
@@ -50,6 +54,10 @@ Status Presenter::present(const std::optional<postfx::Settings>& post, unsigned 
         pass = &pipeline_;
     }
     return pass->resolve(hdr_, destination, hdr_.width(), hdr_.height());
+}
+
+Status Presenter::present_display(unsigned destination) {
+    return copy_.resolve(hdr_, destination, hdr_.width(), hdr_.height());
 }
 
 } // namespace orrery::stage

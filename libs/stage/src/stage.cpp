@@ -73,10 +73,13 @@ Status Stage::draw(const FrameRequest& request, unsigned destination) {
     if (request.camera) {
         s.frame.camera = scene::camera_frame(*request.camera, aspect);
     }
-    build_frame_input(s.frame, s.texture_layers, request.switches, s.input);
+    build_frame_input(s.frame, s.texture_layers, request.switches, s.input, view.look);
     if (Status drawn = s.renderer.render(s.input, view, s.presenter.hdr_target()); !drawn) {
         // Loading checked the renderer's limits, so this is rare; name the scene at least.
         return Error{scene.source.string(), 0, drawn.error().describe()};
+    }
+    if (view.look == render::Look::Course) {
+        return s.presenter.present_display(destination);
     }
     return s.presenter.present(request.post, destination);
 }

@@ -133,6 +133,12 @@ void camera_section(MenuState& state, CameraRig& rig) {
 }
 
 void views_section(MenuState& state, const MenuContext& context) {
+    // The course look lights per vertex as the course's fixed-function engine
+    // (docs/CONFORMANCE.md); it has no post-processing.
+    int look = static_cast<int>(state.view.look);
+    if (ImGui::Combo("look", &look, "modern\0course (fixed-function GL)\0")) {
+        state.view.look = static_cast<render::Look>(look);
+    }
     ImGui::Checkbox("wireframe", &state.view.wireframe);
     ImGui::SameLine();
     ImGui::Checkbox("normals", &state.view.normals);

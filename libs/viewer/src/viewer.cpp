@@ -240,6 +240,7 @@ Result<Viewer> Viewer::open(const std::filesystem::path& scene_path, const Viewe
     menu.time = options.start_time;
     menu.children = node_children(loaded);
     menu.view = stage::default_view(loaded);
+    menu.view.look = options.look;
     menu.post.enabled = options.post.has_value();
     menu.post.settings = options.post.value_or(postfx::Settings{});
     double x = 0.0;

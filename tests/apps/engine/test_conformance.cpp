@@ -1,18 +1,19 @@
-// Conformance: every official course scene rendered by `engine --headless` at 512x512 and
-// compared with the course's screenshot. Metric and thresholds: docs/CONFORMANCE.md.
+// Conformance: every official course scene rendered by `engine --headless` and compared with the
+// course's screenshot, in both looks. Metric and thresholds: docs/CONFORMANCE.md.
 //
 // Phases 1-3 are drawn --wireframe --axes (test_3_1 also --curves), phase 4 lit with --axes, as
-// the screenshots show. The screenshot's 512x512 client area sits at (1, 31) in a 514x544 window
-// capture; three are hand-cropped, so the offset is searched near there (the best offset is
-// reported; where a crop cut the client area short, the missing rows are left out). Foreground
-// masks (max channel > 40 of 255) of ours and theirs are compared with a tolerance of `radius`
-// pixels (a 1-2 px line offset between rasterisers is not an error):
-//   precision = our foreground pixels within `radius` of a reference foreground pixel / ours
-//   recall    = reference foreground pixels within `radius` of ours / theirs
+// the screenshots show; phase 4 and 4_7 once in the modern look and once in the course look
+// (--look course: the course's fixed-function lighting). The metric is the one of
+// <orrery/stage/compare.hpp> (as orrery-compare): the window capture's client area is found by
+// stage::find_client_area() (three screenshots are hand-cropped; where a crop cut the client area
+// short, the missing rows are left out), then foreground masks (max channel > 40 of 255) are
+// compared with a tolerance of 2 px:
+//   precision = our foreground pixels within 2 px of a reference foreground pixel / ours
+//   recall    = reference foreground pixels within 2 px of ours / theirs
 //   F = 2 P R / (P + R)
 // Phase 4 also bounds the mean colour difference over the reference foreground.
 // Side-by-side images (ours | reference client area | difference x4) are written to
-// build/<preset>/tests/apps/engine/engine_conformance_tests-output/conformance/<scene>.png.
+// build/<preset>/tests/apps/engine/engine_gl_tests-output/conformance/<scene>[.course].png.
 // Skips, saying so, when the staged conformance data or the engine is absent.
 
 #include <doctest/doctest.h>
@@ -25,7 +26,7 @@
 #include <vector>
 
 #include <orrery/render/image.hpp>
-#include <orrery/testing/image_compare.hpp>
+#include <orrery/stage/compare.hpp>
 #include <orrery/testing/png.hpp>
 #include <orrery/testing/run.hpp>
 
@@ -33,127 +34,25 @@ using namespace orrery;
 using namespace orrery::render;
 using namespace orrery::testing;
 using orrery::render::Image;
+namespace stage = orrery::stage;
 
 namespace {
 
 const std::filesystem::path staged = ORRERY_STAGED_CONFORMANCE_DIR;
 const std::string engine = ORRERY_PROGRAM_ENGINE;
 
-struct Mask {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> bits;
-    [[nodiscard]] bool at(int x, int y) const {
-        return bits[static_cast<std::size_t>(y * width + x)] != 0;
-    }
-};
-
-Mask foreground(const Image& image, int x0, int y0, int w, int h) {
-    Mask mask{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w * h))};
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            const Image::Pixel p = image.at(x0 + x, y0 + y);
-            mask.bits[static_cast<std::size_t>(y * w + x)] = std::max({p.r, p.g, p.b}) > 40 ? 1 : 0;
-        }
-    }
-    return mask;
-}
-
-// Square dilation by `radius` (separable: rows then columns).
-Mask dilate(const Mask& in, int radius) {
-    Mask rows = in;
-    for (int y = 0; y < in.height; ++y) {
-        for (int x = 0; x < in.width; ++x) {
-            bool any = false;
-            for (int d = -radius; d <= radius && !any; ++d) {
-                const int xx = x + d;
-                any = xx >= 0 && xx < in.width && in.at(xx, y);
-            }
-            rows.bits[static_cast<std::size_t>(y * in.width + x)] = any ? 1 : 0;
-        }
-    }
-    Mask out = rows;
-    for (int y = 0; y < in.height; ++y) {
-        for (int x = 0; x < in.width; ++x) {
-            bool any = false;
-            for (int d = -radius; d <= radius && !any; ++d) {
-                const int yy = y + d;
-                any = yy >= 0 && yy < in.height && rows.at(x, yy);
-            }
-            out.bits[static_cast<std::size_t>(y * in.width + x)] = any ? 1 : 0;
-        }
-    }
-    return out;
-}
-
+// The metric lives in <orrery/stage/compare.hpp> (orrery-compare uses the same functions).
 struct Score {
-    double precision = 0, recall = 0, f = 0;
-    double colour = 0; ///< mean |ours - theirs| per channel over the reference foreground
-    int offset_x = 0, offset_y = 0;
+    stage::Comparison c;
+    stage::Placement at;
 };
 
-// Our pixel (x, y) is compared with reference pixel (x + ox, y + oy); our pixels whose
-// counterpart falls outside the (hand-cropped) screenshot are left out of every count.
-Score score_at(const Image& ours, const Mask& our_mask, const Mask& our_dilated, const Mask& their,
-               const Mask& their_dilated, const Image& reference, int ox, int oy) {
-    long long ours_n = 0, ours_hit = 0, theirs_n = 0, theirs_hit = 0, colour_sum = 0;
-    for (int y = std::max(0, -oy); y < std::min(512, reference.height - oy); ++y) {
-        for (int x = std::max(0, -ox); x < std::min(512, reference.width - ox); ++x) {
-            const bool theirs_here = their.at(x + ox, y + oy);
-            if (our_mask.at(x, y)) {
-                ++ours_n;
-                ours_hit += their_dilated.at(x + ox, y + oy) ? 1 : 0;
-            }
-            if (theirs_here) {
-                ++theirs_n;
-                theirs_hit += our_dilated.at(x, y) ? 1 : 0;
-                const Image::Pixel a = ours.at(x, y);
-                const Image::Pixel b = reference.at(x + ox, y + oy);
-                colour_sum += std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
-            }
-        }
-    }
-    Score s;
-    s.precision = ours_n ? double(ours_hit) / double(ours_n) : 0.0;
-    s.recall = theirs_n ? double(theirs_hit) / double(theirs_n) : 0.0;
-    s.f = s.precision + s.recall > 0 ? 2 * s.precision * s.recall / (s.precision + s.recall) : 0;
-    s.colour = theirs_n ? double(colour_sum) / double(theirs_n * 3) : 255.0;
-    s.offset_x = ox;
-    s.offset_y = oy;
-    return s;
-}
-
-// The best-scoring placement of the 512x512 client area: x in [-4, 4], y in [24, 38] around
-// the nominal (1, 31) of an uncropped capture.
+// The capture's client area found by the F-score, then measured there.
 Score best_score(const Image& ours, const Image& reference, int radius) {
-    const Mask our_mask = foreground(ours, 0, 0, 512, 512);
-    const Mask our_dilated = dilate(our_mask, radius);
-    const Mask their = foreground(reference, 0, 0, reference.width, reference.height);
-    const Mask their_dilated = dilate(their, radius);
-    Score best;
-    best.f = -1;
-    for (int oy = 24; oy <= 38; ++oy) {
-        for (int ox = -4; ox <= 4; ++ox) {
-            const Score s =
-                score_at(ours, our_mask, our_dilated, their, their_dilated, reference, ox, oy);
-            if (s.f > best.f) {
-                best = s;
-            }
-        }
-    }
-    return best;
-}
-
-// The reference's client area at the chosen offset, black where the screenshot has no pixel.
-Image client_area(const Image& reference, int ox, int oy) {
-    Image out(512, 512);
-    for (int y = 0; y < 512; ++y) {
-        for (int x = 0; x < 512; ++x) {
-            const int rx = x + ox, ry = y + oy;
-            const bool inside = rx >= 0 && ry >= 0 && rx < reference.width && ry < reference.height;
-            out.set(x, y, inside ? reference.at(rx, ry) : Image::Pixel{0, 0, 0, 255});
-        }
-    }
-    return out;
+    const stage::CompareOptions options{.tolerance = radius};
+    const auto at = stage::find_client_area(ours, reference, options);
+    REQUIRE_MESSAGE(at.ok(), at.error().message);
+    return {stage::compare_pictures(ours, reference, *at, options), *at};
 }
 
 bool available(std::string& why) {
@@ -176,18 +75,18 @@ std::filesystem::path output_dir() {
 
 // Renders `xml` with `flags`; returns the image (a failed run fails the test).
 Image render_scene(const std::string& phase, const std::string& xml, const std::string& flags,
-                   const std::string& suffix = "") {
+                   const std::string& suffix = "", int size = 512) {
     const std::filesystem::path out = output_dir() / (xml + suffix + ".ours.png");
     std::filesystem::remove(out);
     const std::string command = "exec '" + engine + "' '" + (staged / phase / xml).string() +
-                                "' --headless --size 512x512 " + flags + " -o '" + out.string() +
-                                "'";
+                                "' --headless --size " + std::to_string(size) + "x" +
+                                std::to_string(size) + " " + flags + " -o '" + out.string() + "'";
     const RunResult run = run_program({"/bin/sh", "-c", command});
     REQUIRE_MESSAGE(run.status == 0, "engine failed: " << command << "\n" << run.err);
     auto image = read_png(out);
     REQUIRE_MESSAGE(image.has_value(), "no picture from " << command);
-    REQUIRE(image->width == 512);
-    REQUIRE(image->height == 512);
+    REQUIRE(image->width == size);
+    REQUIRE(image->height == size);
     return std::move(image).value();
 }
 
@@ -198,6 +97,7 @@ struct Case {
     const char* flags;
     double min_f;      ///< docs/CONFORMANCE.md
     double max_colour; ///< mean colour difference bound (phase 4); 255 = not checked
+    int size = 512;    ///< the client area's side
 };
 
 void run_case(const Case& c) {
@@ -206,22 +106,22 @@ void run_case(const Case& c) {
         MESSAGE("SKIPPED " << c.xml << ": " << why);
         return;
     }
-    const Image ours = render_scene(c.phase, c.xml, c.flags);
+    const std::string suffix =
+        std::string(c.flags).find("--look course") != std::string::npos ? ".course" : "";
+    const Image ours = render_scene(c.phase, c.xml, c.flags, suffix, c.size);
     const auto reference = read_png(staged / c.phase / c.reference);
     REQUIRE_MESSAGE(reference.has_value(), "cannot read " << c.reference);
     const Score s = best_score(ours, *reference, 2);
-    const Image client = client_area(*reference, s.offset_x, s.offset_y);
-    Image diff = compare_images(ours, client).difference;
-    (void)write_png(side_by_side({&ours, &client, &diff}),
-                    output_dir() / (std::string(c.xml) + ".png"));
+    (void)write_png(stage::difference_picture(ours, *reference, s.at),
+                    output_dir() / (std::string(c.xml) + suffix + ".png"));
     std::ostringstream line;
-    line << std::fixed << std::setprecision(3) << c.xml << ": F " << s.f << " (precision "
-         << s.precision << ", recall " << s.recall << "), mean colour difference "
-         << std::setprecision(1) << s.colour << ", client area at (" << s.offset_x << ", "
-         << s.offset_y << ")";
+    line << std::fixed << std::setprecision(3) << c.xml << suffix << ": F " << s.c.f
+         << " (precision " << s.c.precision << ", recall " << s.c.recall
+         << "), mean colour difference " << std::setprecision(1) << s.c.colour
+         << ", client area at (" << s.at.x << ", " << s.at.y << ")";
     MESSAGE(line.str());
-    CHECK(s.f >= c.min_f);
-    CHECK(s.colour <= c.max_colour);
+    CHECK(s.c.f >= c.min_f);
+    CHECK(s.c.colour <= c.max_colour);
 }
 
 } // namespace
@@ -262,6 +162,26 @@ CONFORMANCE_CASE("phase4", "test_4_4.xml", "4_4.png", "--no-postfx --axes", 0.94
 CONFORMANCE_CASE("phase4", "test_4_5.xml", "4_5.png", "--axes", 0.89, 40)
 CONFORMANCE_CASE("phase4", "test_4_6.xml", "4_6.png", "--no-postfx --axes", 0.97, 26)
 
+// The course look (--look course): F >= 0.97 and colour <= 6 for the untextured scenes, which it
+// reproduces to within rounding (measured: colour 0.0-0.6). The textured ones (4_6, 4_7) stay
+// above 6: the mean colour matches, the texel-level detail does not (texture filtering and
+// mipmaps differ from the course's GPU; docs/CONFORMANCE.md, note (e)); their bounds sit a little
+// above what is measured.
+#define COURSE_CASE(xml, reference, size, max_colour)                                              \
+    TEST_CASE("conformance (course look): " xml) {                                                 \
+        run_case({"phase4", xml, reference, "--look course --axes", 0.97, max_colour, size});      \
+    }
+
+COURSE_CASE("test_4_1.xml", "4_1.png", 512, 6.0)
+COURSE_CASE("test_4_2.xml", "4_2.png", 512, 6.0)
+COURSE_CASE("test_4_3.xml", "4_3.png", 512, 6.0)
+COURSE_CASE("test_4_4.xml", "4_4.png", 512, 6.0)
+COURSE_CASE("test_4_5.xml", "4_5.png", 512, 6.0)
+COURSE_CASE("test_4_6.xml", "4_6.png", 512, 18.0)
+// 4_7.png has no XML in this set: test_4_7.xml is test_4_6.xml at 800x800 with the finer cone
+// and sphere MANIFEST.md names (staged by cmake/OrreryConformance.cmake).
+COURSE_CASE("test_4_7.xml", "4_7.png", 800, 22.0)
+
 // Not a check: ORRERY_CONFORMANCE_SEARCH=1 scans test_3_1 over one 30 s period (lcm of the 3 s
 // rotation and the 10 s path) and prints the best-matching times (how ORRERY_TEST_3_1_TIME was
 // chosen).
@@ -286,6 +206,6 @@ TEST_CASE("conformance: test_3_1 time search (ORRERY_CONFORMANCE_SEARCH=1)") {
             render_scene("phase3", "test_3_1.xml",
                          "--no-postfx --wireframe --axes --curves --time " + time.str(), ".search");
         const Score s = best_score(ours, *reference, 2);
-        MESSAGE("t = " << time.str() << ": F " << s.f);
+        MESSAGE("t = " << time.str() << ": F " << s.c.f);
     }
 }

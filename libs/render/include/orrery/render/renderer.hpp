@@ -116,8 +116,22 @@ struct FrameInput {
     glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
+/// How lit meshes are shaded.
+enum class Look {
+    /// Per-fragment Blinn-Phong in linear light (mesh.vert, mesh.frag): FrameInput's colours are
+    /// linear, the target receives linear HDR colour for an sRGB or postfx resolve.
+    Modern,
+    /// The course's reference engine: OpenGL 2.1 fixed-function lighting per vertex, Gouraud
+    /// interpolated (course.vert, course.frag; the formula is in course.vert). FrameInput's
+    /// colours are display values (a scene file's 0-255 / 255, not linearised), spot lights use
+    /// outer_cutoff as GL_SPOT_CUTOFF with exponent 0, textures modulate, and the target receives
+    /// the clamped display colour: present it unencoded (SrgbResolve with gamma 1).
+    Course,
+};
+
 /// Debug views and switches.
 struct ViewOptions {
+    Look look = Look::Modern;   ///< lit meshes; wireframes, axes, paths and normals are the same
     bool wireframe = false;     ///< polygon mode line, unlit, wireframe_color
     bool axes = false;          ///< world X (red), Y (green), Z (blue) through the origin
     bool paths = false;         ///< FrameInput::paths as lines

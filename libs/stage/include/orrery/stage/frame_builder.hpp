@@ -27,12 +27,15 @@ struct FrameSwitches {
 
 /// Fills `out` (reusing its vectors) with `frame`: its camera (frame.camera's matrices), the
 /// scene's lights (minus those switched off), one DrawItem per Frame::draws entry, the curves as
-/// closed paths; every colour through scene_color_to_linear(). `texture_layers` maps each
+/// closed paths; every colour through scene_color_to_linear() for the modern look, or as the
+/// file gives it (0-255 / 255) for the course look (render::Look::Course lights with display
+/// values, as the course's fixed-function engine did). `texture_layers` maps each
 /// Scene::textures entry to its renderer layer. An unlit scene (no <lights>) gets no light and
 /// no global ambient, so it shows only emissive colour; default_view() draws it as wireframe, as
 /// the course's reference pictures do.
 void build_frame_input(const scene::Frame& frame, const std::vector<int>& texture_layers,
-                       const FrameSwitches& switches, render::FrameInput& out);
+                       const FrameSwitches& switches, render::FrameInput& out,
+                       render::Look look = render::Look::Modern);
 
 /// The views a scene starts with: wireframe for an unlit scene (the course's phase 1-3 pictures
 /// are white wireframes), filled otherwise.

@@ -30,10 +30,15 @@ public:
     /// sRGB resolve when `post` is empty. Precondition: postfx::validate(*post) is ok.
     [[nodiscard]] Status present(const std::optional<postfx::Settings>& post, unsigned destination);
 
+    /// Writes hdr_target() clamped to [0, 1] into `destination` with no encoding, tone curve or
+    /// bloom: the course look, whose target already holds display colour (render::Look::Course).
+    [[nodiscard]] Status present_display(unsigned destination);
+
 private:
-    Presenter(render::SrgbResolve srgb, postfx::Pipeline pipeline);
+    Presenter(render::SrgbResolve srgb, render::SrgbResolve copy, postfx::Pipeline pipeline);
     render::RenderTarget hdr_;
     render::SrgbResolve srgb_;
+    render::SrgbResolve copy_; // gamma 1: value^(1/1), a clamped copy
     postfx::Pipeline pipeline_;
 };
 

@@ -31,7 +31,8 @@ struct FrameRequest {
     /// Debug views; empty: default_view(scene) (wireframe for an unlit scene).
     std::optional<render::ViewOptions> view;
     FrameSwitches switches;
-    /// Post-processing (bloom, tone curve, gamma); empty: the plain sRGB resolve.
+    /// Post-processing (bloom, tone curve, gamma); empty: the plain sRGB resolve. The course look
+    /// (view->look == render::Look::Course) has none: its colour is written as lit and clamped.
     std::optional<postfx::Settings> post = postfx::Settings{};
 };
 

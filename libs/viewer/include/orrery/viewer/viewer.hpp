@@ -26,6 +26,9 @@ struct ViewerOptions {
     bool menu = true;        ///< start with the menu shown (F1 toggles)
     /// The post-processing the menu starts with; empty: the plain sRGB output.
     std::optional<postfx::Settings> post = postfx::Settings{};
+    /// The look the menu starts with (render::Look::Course: the course's fixed-function lighting,
+    /// no post-processing).
+    render::Look look = render::Look::Modern;
     /// 0: run until closed. N > 0: stop after N frames, advancing the scene time by exactly
     /// 1/60 s a frame (unless paused), whatever the wall clock does: repeatable pictures.
     int frames = 0;
