@@ -39,14 +39,14 @@ endif()
 
 if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(engine_gl_tests
-        SOURCES test_postfx_flags.cpp test_conformance.cpp
+        SOURCES test_postfx_flags.cpp test_conformance.cpp test_video.cpp
         LIBS orrery::render orrery::stage
         LABELS gl)
     target_compile_definitions(engine_gl_tests PRIVATE ${_engine_defs}
         # The frame time of the test_3_1 screenshot is unknown: docs/CONFORMANCE.md, "test_3_1".
         ORRERY_TEST_3_1_TIME="26.85"
         # The scene time at the first frame of test_3_1.mp4: docs/CONFORMANCE.md, "The video".
-        ORRERY_VIDEO_OFFSET=0.0
+        ORRERY_VIDEO_OFFSET=22.367
         ORRERY_FFMPEG="${ORRERY_FFMPEG}")
     add_dependencies(engine_gl_tests ${_engine_deps})
 
