@@ -51,7 +51,9 @@ struct Score {
 Score best_score(const Image& ours, const Image& reference, int radius) {
     const stage::CompareOptions options{.tolerance = radius};
     const auto at = stage::find_client_area(ours, reference, options);
-    REQUIRE_MESSAGE(at.ok(), at.error().message);
+    if (!at) {
+        FAIL(at.error().message);
+    }
     return {stage::compare_pictures(ours, reference, *at, options), *at};
 }
 

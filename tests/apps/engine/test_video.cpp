@@ -169,7 +169,9 @@ TEST_CASE("video: test_3_1 follows the course's video frame by frame") {
     const std::vector<Image> ours = render(dir, offset, stride, compared);
     // The client area, located once (the window does not move during the recording).
     const auto client = stage::find_client_area(ours[0], theirs[0]);
-    REQUIRE_MESSAGE(client.ok(), client.error().message);
+    if (!client) {
+        FAIL(client.error().message);
+    }
     MESSAGE("client area at (" << client->x << ", " << client->y << "), " << client_w << "x"
                                << client_h);
     // Right of the taskbar, under the title bar's last row 5 (docs/CONFORMANCE.md); one row of
