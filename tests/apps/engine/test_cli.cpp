@@ -305,7 +305,9 @@ TEST_CASE("engine --check: every staged official scene passes") {
             ++count;
         }
     }
-    CHECK(count == 17);
+    // The course's 17 scenes plus test_4_7.xml, which cmake/OrreryConformance.cmake stages for
+    // 4_7.png (test_4_6 with finer meshes at 800x800).
+    CHECK(count == 18);
 }
 
 TEST_CASE("engine --inspect: valid JSON with the documented fields and the frame at --time") {

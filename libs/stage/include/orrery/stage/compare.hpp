@@ -29,8 +29,9 @@ inline constexpr int max_capture_margin = 64;
 inline constexpr int client_search_slack = 4;
 
 struct CompareOptions {
-    int tolerance = 2; ///< radius in pixels, >= 0 (a 1-2 px offset between rasterisers is no error)
-    int threshold = 40; ///< foreground: largest channel > threshold, in [0, 255)
+    /// Radius in pixels, in [0, 64] (a 1-2 px offset between two rasterisers is no error).
+    int tolerance = 2;
+    int threshold = 40; ///< foreground: largest channel > threshold, in [0, 254]
 };
 
 /// Where our picture's pixel (0, 0) lies in the reference.
