@@ -240,6 +240,13 @@ TEST_CASE("engine: --help, no mode, unknown options") {
     CHECK(engine(scene + " --inspect --time abc").status == 2);
     CHECK(engine(scene + " --check --time 1").status == 2);
     CHECK(engine("--check").status == 2); // no scene
+    // --look takes modern or course; anything else is a bad argument, before any picture.
+    CHECK(help.out.find("--look") != std::string::npos);
+    const fs::path out = dir / "look.png";
+    const Run look = engine(scene + " --headless --look fancy -o " + shell_quote(out.string()));
+    CHECK(look.status == 2);
+    CHECK(look.err.find("--look") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("engine --check: silent success on a good scene") {
