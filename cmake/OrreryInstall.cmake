@@ -32,8 +32,10 @@ if(ORRERY_HAVE_OSMESA)
            "\n    pkg_check_modules(OSMESA REQUIRED QUIET IMPORTED_TARGET osmesa)")
 endif()
 set(_orrery_find_postfx "find_dependency(fmt CONFIG)")
-string(CONCAT _orrery_find_stage "find_dependency(fmt CONFIG)\n    find_dependency(PkgConfig)\n"
-    "    pkg_check_modules(STB REQUIRED QUIET IMPORTED_TARGET stb)")
+string(CONCAT _orrery_find_stage "find_dependency(fmt CONFIG)\n    find_dependency(Threads)\n"
+    "    find_dependency(PkgConfig)\n"
+    "    pkg_check_modules(STB REQUIRED QUIET IMPORTED_TARGET stb)\n"
+    "    pkg_check_modules(SPNG REQUIRED QUIET IMPORTED_TARGET spng)")
 
 set(ORRERY_INSTALLED_LIBS "")
 set(ORRERY_CONFIG_COMPONENTS "")

@@ -14,6 +14,7 @@
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
+#include <orrery/render/renderer.hpp>
 
 namespace CLI {
 class App;
@@ -38,6 +39,7 @@ struct Options {
     std::optional<long long> first_frame; ///< --headless --first-frame K: frames K..K+N-1
     std::string gl;                       ///< --headless --gl auto|egl|osmesa; empty = ORRERY_GL
     bool no_postfx = false;               ///< --no-postfx: the plain sRGB resolve instead of postfx
+    render::Look look = render::Look::Modern; ///< --look modern|course
     postfx::Settings postfx;          ///< --bloom, --exposure, --tonemap, ... (postfx_options.cpp)
     std::filesystem::path output;     ///< --headless -o OUT.png, or a pattern with one %d
     std::string size;                 ///< --headless --size WxH; empty = the scene's window

@@ -66,4 +66,5 @@ orrery_embed_shaders(TARGET orrery_render
     FILES mesh.vert mesh.geom mesh.frag normals.vert normals.geom color.frag lines.vert lines.frag
           fullscreen.vert resolve.frag sky.vert sky.frag
           shadow_depth.vert shadow_depth.frag shadows.frag
+          course.vert course.geom course.frag
     VARIANTS UNLIT "MAX_LIGHTS=8" EQUIRECT LINEAR_DEPTH)

@@ -13,6 +13,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng) # PNG encoding (faster tha
 orrery_add_library(stage SOURCES
     src/atomic_file.cpp
     src/camera.cpp
+    src/compare.cpp
     src/frame_builder.cpp
     src/frame_stats.cpp
     src/image_file.cpp

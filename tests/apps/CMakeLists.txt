@@ -15,3 +15,7 @@ foreach(_program IN ITEMS generator engine orrery-glinfo)
             PASS_REGULAR_EXPRESSION "^${_program} \\(Orrery\\) ${_version_regex}\n$")
     endif()
 endforeach()
+
+if(TARGET orrery-compare)
+    add_subdirectory(compare)
+endif()

@@ -125,7 +125,17 @@ std::string define_max_lights() {
 
 // The shader programs, compiled at their first use: a frame that shows no wireframe, explode,
 // normals or lines compiles only the lit mesh program.
-enum class ProgramKind { Lit, LitExplode, Unlit, UnlitExplode, Normals, Lines, Count };
+enum class ProgramKind {
+    Lit,
+    LitExplode,
+    Unlit,
+    UnlitExplode,
+    Normals,
+    Lines,
+    Course,
+    CourseExplode,
+    Count
+};
 
 struct Renderer::Impl {
     RendererOptions options;
@@ -185,6 +195,8 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
         {{"mesh.vert", "mesh.geom", "mesh.frag"}, {"UNLIT"}, "mesh (unlit, explode)"},
         {{"normals.vert", "normals.geom", "color.frag"}, {}, "normals"},
         {{"lines.vert", "lines.frag"}, {}, "lines"},
+        {{"course.vert", "course.frag"}, {max_lights}, "mesh (course look)"},
+        {{"course.vert", "course.geom", "course.frag"}, {max_lights}, "mesh (course look, explode)"},
     };
     const Variant& variant = variants[static_cast<int>(kind)];
     Result<Program> compiled =
@@ -401,8 +413,10 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
                                                                     : m.alpha_cutoff;
         mt[2] = rgb(m.specular, m.opacity);
         mt[3] = rgb(m.emissive, alpha_rule);
-        // The object id for picking (draw index + 1), exact in a float up to 2^24.
-        mt[4] = glm::vec4(static_cast<float>(order[slot] + 1), 0.0f, 0.0f, 0.0f);
+        // The object id for picking (DrawItem::id, else the draw index + 1), exact in a float up
+        // to 2^24.
+        const std::uint32_t id = draw.id != 0 ? draw.id : order[slot] + 1;
+        mt[4] = glm::vec4(static_cast<float>(id), 0.0f, 0.0f, 0.0f);
     }
     if (drawn > 0) {
         instances.write(std::as_bytes(std::span(instance_data)));
@@ -518,9 +532,11 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
 
 Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
+    const bool course_look = view.look == Look::Course;
     const ProgramKind kind = view.wireframe
                                  ? (explode ? ProgramKind::UnlitExplode : ProgramKind::Unlit)
-                                 : (explode ? ProgramKind::LitExplode : ProgramKind::Lit);
+                             : course_look ? (explode ? ProgramKind::CourseExplode : ProgramKind::Course)
+                                           : (explode ? ProgramKind::LitExplode : ProgramKind::Lit);
     const Result<const Program*> compiled = program(kind);
     if (!compiled) {
         return compiled.error();

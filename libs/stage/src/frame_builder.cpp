@@ -8,8 +8,14 @@ glm::vec3 scene_color_to_linear(glm::vec3 display) noexcept {
     return render::srgb_to_linear(display);
 }
 
-render::Material file_material(const geometry::Material& m) noexcept {
-    const auto color = [&](glm::vec3 c) { return m.linear ? c : scene_color_to_linear(c); };
+render::Material file_material(const geometry::Material& m, render::Look look) noexcept {
+    const bool display = look == render::Look::Course;
+    const auto color = [&](glm::vec3 c) {
+        if (display) {
+            return m.linear ? render::linear_to_srgb(c) : c;
+        }
+        return m.linear ? c : scene_color_to_linear(c);
+    };
     return {.diffuse = color(m.diffuse),
             .ambient = color(m.ambient),
             .specular = color(m.specular),
@@ -23,11 +29,14 @@ render::Material file_material(const geometry::Material& m) noexcept {
 
 namespace {
 
-render::Material xml_material(const scene::Material& m) noexcept {
-    return {.diffuse = scene_color_to_linear(m.diffuse),
-            .ambient = scene_color_to_linear(m.ambient),
-            .specular = scene_color_to_linear(m.specular),
-            .emissive = scene_color_to_linear(m.emissive),
+// The XML's material: linear colours for the modern look, display values for the course look.
+render::Material xml_material(const scene::Material& m, render::Look look) noexcept {
+    const bool display = look == render::Look::Course;
+    const auto color = [display](glm::vec3 c) { return display ? c : scene_color_to_linear(c); };
+    return {.diffuse = color(m.diffuse),
+            .ambient = color(m.ambient),
+            .specular = color(m.specular),
+            .emissive = color(m.emissive),
             .shininess = m.shininess,
             .texture_layer = -1};
 }
@@ -36,7 +45,9 @@ render::Material xml_material(const scene::Material& m) noexcept {
 // models are all one mesh, as the tests and benchmarks build them by hand).
 void build(const scene::Frame& frame, const std::span<const LoadedModel>* models,
            const std::vector<int>& texture_layers, const FrameSwitches& switches,
-           render::FrameInput& out) {
+           render::FrameInput& out, render::Look look) {
+    const bool display = look == render::Look::Course;
+    const auto color = [display](glm::vec3 c) { return display ? c : scene_color_to_linear(c); };
     out.camera = {.view = frame.camera.view, .projection = frame.camera.projection};
     out.ambient_light = frame.lit ? frame.global_ambient : glm::vec3(0.0f);
     out.point_lights.clear();
@@ -49,9 +60,9 @@ void build(const scene::Frame& frame, const std::span<const LoadedModel>* models
         const scene::Light& l = frame.lights[i];
         const bool shadows =
             l.shadows && (i >= switches.shadows_enabled.size() || switches.shadows_enabled[i]);
-        const render::LightColors colors{.ambient = scene_color_to_linear(l.ambient),
-                                         .diffuse = scene_color_to_linear(l.diffuse),
-                                         .specular = scene_color_to_linear(l.specular)};
+        const render::LightColors colors{.ambient = color(l.ambient),
+                                         .diffuse = color(l.diffuse),
+                                         .specular = color(l.specular)};
         const render::Attenuation attenuation{
             .constant = l.constant, .linear = l.linear, .quadratic = l.quadratic};
         switch (l.type) {
@@ -86,19 +97,22 @@ void build(const scene::Frame& frame, const std::span<const LoadedModel>* models
             render::DrawItem& item = out.draws[i];
             item.mesh = d.model;
             item.world = d.world;
-            item.material = xml_material(d.material);
+            item.material = xml_material(d.material, look);
             item.material.texture_layer = layer(d.texture);
         }
     } else {
         out.draws.clear();
-        for (const scene::Draw& d : frame.draws) {
+        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+            const scene::Draw& d = frame.draws[i];
             for (const ModelPart& part : (*models)[d.model].parts) {
                 render::DrawItem& item = out.draws.emplace_back();
                 item.mesh = part.mesh;
                 item.world = d.world;
+                // Every part of one model is one object for picking: Frame::draws index + 1.
+                item.id = static_cast<std::uint32_t>(i + 1);
                 item.material = d.color_given || !part.material.defined
-                                    ? xml_material(d.material)
-                                    : file_material(part.material);
+                                    ? xml_material(d.material, look)
+                                    : file_material(part.material, look);
                 item.material.texture_layer = layer(d.texture ? d.texture : part.texture);
             }
         }
@@ -115,14 +129,14 @@ void build(const scene::Frame& frame, const std::span<const LoadedModel>* models
 } // namespace
 
 void build_frame_input(const scene::Frame& frame, const std::vector<int>& texture_layers,
-                       const FrameSwitches& switches, render::FrameInput& out) {
-    build(frame, nullptr, texture_layers, switches, out);
+                       const FrameSwitches& switches, render::FrameInput& out, render::Look look) {
+    build(frame, nullptr, texture_layers, switches, out, look);
 }
 
 void build_frame_input(const scene::Frame& frame, std::span<const LoadedModel> models,
                        const std::vector<int>& texture_layers, const FrameSwitches& switches,
-                       render::FrameInput& out) {
-    build(frame, &models, texture_layers, switches, out);
+                       render::FrameInput& out, render::Look look) {
+    build(frame, &models, texture_layers, switches, out, look);
 }
 
 render::ViewOptions default_view(const scene::Scene& scene) {

@@ -66,4 +66,22 @@ void Presenter::set_pass_timer(render::PassTimer* timer) noexcept {
     pipeline_.set_pass_timer(timer);
 }
 
+Status Presenter::present_display(unsigned destination) {
+    if (!copy_) {
+        auto copy = render::SrgbResolve::create(1.0f);
+        if (!copy) {
+            return copy.error();
+        }
+        copy_ = std::move(*copy);
+    }
+    if (timer_ != nullptr) {
+        timer_->begin(render::Pass::Composite);
+    }
+    Status resolved = copy_->resolve(hdr_, destination, hdr_.width(), hdr_.height());
+    if (timer_ != nullptr) {
+        timer_->end(render::Pass::Composite);
+    }
+    return resolved;
+}
+
 } // namespace orrery::stage

@@ -20,7 +20,7 @@ inline constexpr std::uint32_t no_object = 0;
 
 /// One pixel of a scene target.
 struct PixelSample {
-    std::uint32_t object = no_object; ///< FrameInput::draws index + 1; no_object for background
+    std::uint32_t object = no_object; ///< the DrawItem::id drawn there; no_object for background
     float depth = 1.0f;               ///< window-space depth in [0, 1] (1 = far plane / cleared)
 };
 

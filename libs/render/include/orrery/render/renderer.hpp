@@ -114,6 +114,10 @@ struct DrawItem {
     MeshId mesh = 0;
     glm::mat4 world{1.0f}; ///< model -> world
     Material material;
+    /// The object id the mesh pass writes for picking and ViewOptions::highlight compares with
+    /// (highlight + 1); 0: this draw's FrameInput::draws index + 1. Several draws may share one
+    /// (the parts of one model). Exact up to 2^24.
+    std::uint32_t id = 0;
 };
 
 /// A polyline in world space (the scene's Catmull-Rom paths, sampled by the caller).
@@ -137,8 +141,22 @@ struct FrameInput {
     glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
+/// How lit meshes are shaded.
+enum class Look {
+    /// Per-fragment Blinn-Phong in linear light (mesh.vert, mesh.frag): FrameInput's colours are
+    /// linear, the target receives linear HDR colour for an sRGB or postfx resolve.
+    Modern,
+    /// The course's reference engine: OpenGL 2.1 fixed-function lighting per vertex, Gouraud
+    /// interpolated (course.vert, course.frag; the formula is in course.vert). FrameInput's
+    /// colours are display values (a scene file's 0-255 / 255, not linearised), spot lights use
+    /// outer_cutoff as GL_SPOT_CUTOFF with exponent 0, textures modulate, and the target receives
+    /// the clamped display colour: present it unencoded (SrgbResolve with gamma 1).
+    Course,
+};
+
 /// Debug views and switches.
 struct ViewOptions {
+    Look look = Look::Modern;   ///< lit meshes; wireframes, axes, paths and normals are the same
     bool wireframe = false;     ///< polygon mode line, unlit, wireframe_color
     bool axes = false;          ///< world X (red), Y (green), Z (blue) through the origin
     bool paths = false;         ///< FrameInput::paths as lines
@@ -158,8 +176,9 @@ struct ViewOptions {
     bool shadows = true;
     /// Runs the geometry (explode) stage even when explode == 0 (for testing that it is neutral).
     bool force_geometry_stage = false;
-    /// The selection: the FrameInput::draws index whose fragments are tinted towards
-    /// highlight_color (by highlight_strength, 0..1); -1 = nothing selected.
+    /// The selection: the object (DrawItem::id - 1; by default its FrameInput::draws index) whose
+    /// fragments are tinted towards highlight_color (by highlight_strength, 0..1); -1 = nothing
+    /// selected.
     int highlight = -1;
     glm::vec3 highlight_color{1.0f, 0.55f, 0.1f};
     float highlight_strength = 0.45f;

@@ -32,13 +32,16 @@ struct FrameSwitches {
 
 /// Fills `out` (reusing its vectors) with `frame`: its camera (frame.camera's matrices), the
 /// scene's lights (minus those switched off; shadows where the scene asks and the switches
-/// allow), one DrawItem per Frame::draws entry, the curves as
-/// closed paths; every colour through scene_color_to_linear(). `texture_layers` maps each
+/// allow), one DrawItem per Frame::draws entry, the curves as closed paths; every colour through
+/// scene_color_to_linear() for the modern look, or as the file gives it (0-255 / 255) for the
+/// course look (render::Look::Course lights with display values, as the course's fixed-function
+/// engine did). `texture_layers` maps each
 /// Scene::textures entry to its renderer layer. An unlit scene (no <lights>) gets no light and
 /// no global ambient, so it shows only emissive colour; default_view() draws it as wireframe, as
 /// the course's reference pictures do.
 void build_frame_input(const scene::Frame& frame, const std::vector<int>& texture_layers,
-                       const FrameSwitches& switches, render::FrameInput& out);
+                       const FrameSwitches& switches, render::FrameInput& out,
+                       render::Look look = render::Look::Modern);
 
 /// As above for a scene whose models have parts (LoadedScene::models, one per Scene::models
 /// entry): each Frame::draws entry becomes one DrawItem per part of its model (mesh =
@@ -47,12 +50,14 @@ void build_frame_input(const scene::Frame& frame, const std::vector<int>& textur
 /// or the file defines none; its texture is the file's unless the <model> has a <texture>.
 void build_frame_input(const scene::Frame& frame, std::span<const LoadedModel> models,
                        const std::vector<int>& texture_layers, const FrameSwitches& switches,
-                       render::FrameInput& out);
+                       render::FrameInput& out, render::Look look = render::Look::Modern);
 
 /// The renderer's material for `material` (a model file's): its colours in linear RGB (display
 /// values decoded by scene_color_to_linear(), linear ones kept), shininess, alpha mode, opacity
-/// and cutoff as the file says, no texture.
-[[nodiscard]] render::Material file_material(const geometry::Material& material) noexcept;
+/// and cutoff as the file says, no texture. For the course look the colours are display values
+/// instead (linear ones encoded with render::linear_to_srgb()).
+[[nodiscard]] render::Material file_material(const geometry::Material& material,
+                                             render::Look look = render::Look::Modern) noexcept;
 
 /// The views a scene starts with: wireframe for an unlit scene (the course's phase 1-3 pictures
 /// are white wireframes), filled otherwise.

@@ -39,10 +39,16 @@ public:
     /// composite, or the plain resolve as the composite. `timer` must outlive the presenter.
     void set_pass_timer(render::PassTimer* timer) noexcept;
 
+    /// Writes hdr_target() clamped to [0, 1] into `destination` with no encoding, tone curve or
+    /// bloom: the course look, whose target already holds display colour (render::Look::Course).
+    [[nodiscard]] Status present_display(unsigned destination);
+
 private:
     explicit Presenter(postfx::Pipeline pipeline);
     render::RenderTarget hdr_;
     std::optional<render::SrgbResolve> srgb_; // made by the first present() without post
+    std::optional<render::SrgbResolve> copy_; // gamma 1, a clamped copy: made by the first
+                                              // present_display()
     postfx::Pipeline pipeline_;
     render::PassTimer* timer_ = nullptr;
 };
