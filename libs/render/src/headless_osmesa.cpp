@@ -79,11 +79,13 @@ Result<std::unique_ptr<ContextBackend>> create_osmesa_context(int width, int hei
         backend = std::make_unique<OSMesaBackend>(context, width, height);
     } catch (const std::bad_alloc&) {
         OSMesaDestroyContext(context); // the backend that would own it was never made
-        return Error{"", 0,
-                     fmt::format("out of memory for a {}x{} picture (its colour buffer alone is "
-                                 "{} MiB)",
-                                 width, height,
-                                 (static_cast<std::size_t>(width) * height * 4) >> 20)};
+        return Error{
+            "", 0,
+            fmt::format("out of memory for a {}x{} picture (its colour buffer alone is "
+                        "{} MiB)",
+                        width, height,
+                        (static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) >>
+                            20)};
     }
     if (!backend->bind()) {
         return Error{"", 0,
