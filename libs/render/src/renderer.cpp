@@ -21,9 +21,9 @@
 #include <orrery/render/texture_array.hpp>
 
 #include "embedded_shaders.hpp"
-#include "texture_set.hpp"
 #include "shadow_pass.hpp"
 #include "sky_pass.hpp"
+#include "texture_set.hpp"
 
 namespace orrery::render {
 
@@ -190,13 +190,17 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
     const std::string max_lights = define_max_lights();
     const Variant variants[] = {
         {{"mesh.vert", "mesh.frag", "shadows.frag"}, {max_lights}, "mesh (lit)"},
-        {{"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"}, {max_lights}, "mesh (lit, explode)"},
+        {{"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"},
+         {max_lights},
+         "mesh (lit, explode)"},
         {{"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
         {{"mesh.vert", "mesh.geom", "mesh.frag"}, {"UNLIT"}, "mesh (unlit, explode)"},
         {{"normals.vert", "normals.geom", "color.frag"}, {}, "normals"},
         {{"lines.vert", "lines.frag"}, {}, "lines"},
         {{"course.vert", "course.frag"}, {max_lights}, "mesh (course look)"},
-        {{"course.vert", "course.geom", "course.frag"}, {max_lights}, "mesh (course look, explode)"},
+        {{"course.vert", "course.geom", "course.frag"},
+         {max_lights},
+         "mesh (course look, explode)"},
     };
     const Variant& variant = variants[static_cast<int>(kind)];
     Result<Program> compiled =
@@ -533,10 +537,10 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
 Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
     const bool course_look = view.look == Look::Course;
-    const ProgramKind kind = view.wireframe
-                                 ? (explode ? ProgramKind::UnlitExplode : ProgramKind::Unlit)
-                             : course_look ? (explode ? ProgramKind::CourseExplode : ProgramKind::Course)
-                                           : (explode ? ProgramKind::LitExplode : ProgramKind::Lit);
+    const ProgramKind kind =
+        view.wireframe ? (explode ? ProgramKind::UnlitExplode : ProgramKind::Unlit)
+        : course_look  ? (explode ? ProgramKind::CourseExplode : ProgramKind::Course)
+                       : (explode ? ProgramKind::LitExplode : ProgramKind::Lit);
     const Result<const Program*> compiled = program(kind);
     if (!compiled) {
         return compiled.error();

@@ -19,7 +19,8 @@ ModelLoad load_models(const Scene& scene) {
             model = geometry::read_model_data(entry.path);
         } catch (const std::bad_alloc&) {
             out.models = std::vector<geometry::ModelData>(scene.models.size());
-            model = Error{entry.path.string(), 0, "out of memory reading the model (see ulimit -v)"};
+            model =
+                Error{entry.path.string(), 0, "out of memory reading the model (see ulimit -v)"};
         }
         if (model) {
             out.models[i] = std::move(model).value();

@@ -170,7 +170,7 @@ struct ViewOptions {
     /// Leave out draws whose bounding sphere is wholly outside the view frustum (conservative:
     /// the picture is the same either way; RenderStats counts what was left out).
     bool culling = true;
-    bool sky = true;        ///< draw the sky (Renderer::set_sky()) behind everything
+    bool sky = true; ///< draw the sky (Renderer::set_sky()) behind everything
     /// Shadows of the lights that cast them (PointLight::shadows, ...); false: none at all, and
     /// no shadow pass runs.
     bool shadows = true;
