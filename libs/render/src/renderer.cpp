@@ -516,9 +516,9 @@ detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
 }
 
 void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions& view) {
-    const detail::Bounds bounds = world_bounds(frame);
+    const detail::Bounds scene_bounds = world_bounds(frame);
     shadows.render(
-        frame, view, bounds,
+        frame, view, scene_bounds,
         [&](const Program& program) {
             static_cast<void>(program); // the world matrices arrive as instance attributes
             std::size_t calls = 0;
