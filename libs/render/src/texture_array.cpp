@@ -68,13 +68,15 @@ Image half_srgb(const Image& src) {
         const std::uint8_t* r0 = src.rgba.data() + static_cast<std::size_t>(2 * y) * row;
         const std::uint8_t* r1 =
             src.rgba.data() + static_cast<std::size_t>(std::min(2 * y + 1, src.height - 1)) * row;
-        std::uint8_t* o = out.rgba.data() + static_cast<std::size_t>(y) * w * 4;
+        std::uint8_t* o =
+            out.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 4;
         for (int x = 0; x < w; ++x) {
             const std::size_t a = static_cast<std::size_t>(2 * x) * 4;
             const std::size_t b = static_cast<std::size_t>(std::min(2 * x + 1, src.width - 1)) * 4;
             for (std::size_t c = 0; c < 3; ++c) {
-                const unsigned sum = t.to_linear[r0[a + c]] + t.to_linear[r0[b + c]] +
-                                     t.to_linear[r1[a + c]] + t.to_linear[r1[b + c]];
+                const auto sum =
+                    static_cast<unsigned>(t.to_linear[r0[a + c]] + t.to_linear[r0[b + c]] +
+                                          t.to_linear[r1[a + c]] + t.to_linear[r1[b + c]]);
                 o[static_cast<std::size_t>(x) * 4 + c] = t.to_srgb[(sum + 2) / 4];
             }
             o[static_cast<std::size_t>(x) * 4 + 3] =
