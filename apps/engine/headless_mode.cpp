@@ -50,6 +50,13 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
     return std::pair{values[0], values[1]};
 }
 
+Result<std::pair<int, int>> picture_size(const Options& options, const scene::Scene& scene) {
+    if (options.size.empty()) {
+        return std::pair{scene.window.width, scene.window.height};
+    }
+    return parse_size(options.size);
+}
+
 namespace {
 
 // About what one pixel of the picture costs while it is rendered: OSMesa's colour (4 bytes) and
@@ -177,17 +184,13 @@ int run_headless(const Options& options) {
         return exit_bad_input;
     }
     const scene::Scene& s = loaded->scene;
-    int width = s.window.width;
-    int height = s.window.height;
-    if (!options.size.empty()) {
-        const auto size = parse_size(options.size);
-        if (!size) {
-            print_error(size.error());
-            return exit_bad_input;
-        }
-        width = size->first;
-        height = size->second;
+    const Result<std::pair<int, int>> size = picture_size(options, s);
+    if (!size) {
+        print_error(size.error());
+        return exit_bad_input;
     }
+    const int width = size->first;
+    const int height = size->second;
     // Every output folder must exist: found now, not after rendering.
     if (Status folders = pattern->check_folders(first, video ? 1 : frames); !folders) {
         print_error(folders.error());

@@ -15,6 +15,7 @@
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
 #include <orrery/render/renderer.hpp>
+#include <orrery/scene/scene.hpp>
 
 namespace CLI {
 class App;
@@ -83,6 +84,9 @@ int run_pick(const Options& options);
 
 /// "WxH" with both in [1, 16384] (--size).
 [[nodiscard]] Result<std::pair<int, int>> parse_size(const std::string& text);
+/// The picture's size: --size when given (parse_size()), else the scene's <window>.
+[[nodiscard]] Result<std::pair<int, int>> picture_size(const Options& options,
+                                                       const scene::Scene& scene);
 
 void add_headless_options(CLI::App& app, Options& options);
 int run_headless(const Options& options);

@@ -74,17 +74,13 @@ int run_pick(const Options& options) {
         return exit_bad_input;
     }
     const scene::Scene& s = loaded->scene;
-    int width = s.window.width;
-    int height = s.window.height;
-    if (!options.size.empty()) {
-        const auto size = parse_size(options.size);
-        if (!size) {
-            print_error(size.error());
-            return exit_bad_input;
-        }
-        width = size->first;
-        height = size->second;
+    const Result<std::pair<int, int>> size = picture_size(options, s);
+    if (!size) {
+        print_error(size.error());
+        return exit_bad_input;
     }
+    const int width = size->first;
+    const int height = size->second;
     const auto [x, y] = *pixel;
     if (x >= width || y >= height) {
         return fail(
