@@ -226,7 +226,7 @@ TEST_CASE("glTF: names are JSON-escaped, UTF-8 kept") {
                                R"(","mesh":0}])") != std::string::npos);
 }
 
-TEST_CASE("glTF: unwritable meshes are refused; write_model leaves nothing behind") {
+TEST_CASE("glTF: unwritable meshes are refused - write_model leaves nothing behind") {
     const fs::path dir = scratch("refused");
     geo::MeshData no_triangles = triangle();
     no_triangles.indices.clear();
@@ -259,7 +259,7 @@ TEST_CASE("glTF: unwritable meshes are refused; write_model leaves nothing behin
     CHECK(std::distance(fs::directory_iterator(dir), {}) == 1);
 }
 
-TEST_CASE("glTF: write_model names the node after the file; read_model refuses glTF clearly") {
+TEST_CASE("glTF: write_model names the node after the file - read_model refuses glTF clearly") {
     const fs::path dir = scratch("write");
     REQUIRE(geo::write_model(triangle(), dir / "My Tri.GLB").ok());
     const std::string bytes = slurp(dir / "My Tri.GLB");

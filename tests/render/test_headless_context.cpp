@@ -56,7 +56,7 @@ TEST_CASE("EGL and OSMesa give the same pixels on llvmpipe") {
     CHECK(egl->at(1, 0) == Image::Pixel{6, 254, 255, 255});
 }
 
-TEST_CASE("contexts of two backends cannot be alive at once; one after the other can") {
+TEST_CASE("contexts of two backends cannot be alive at once - one after the other can") {
     {
         auto egl = HeadlessContext::create(8, 8, GlBackend::Egl);
         if (!egl) {

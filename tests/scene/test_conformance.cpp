@@ -100,7 +100,7 @@ TEST_CASE("conformance: all 17 official scenes parse") {
     }
 }
 
-TEST_CASE("conformance: test_1_5 has two models in one group; test_1_4 keeps far = 3.5") {
+TEST_CASE("conformance: test_1_5 has two models in one group - test_1_4 keeps far = 3.5") {
     if (!have_conformance()) {
         return;
     }

@@ -154,7 +154,7 @@ TEST_CASE(
     CHECK_FALSE(resolve_scene_path("a/..", dir).ok());
 }
 
-TEST_CASE("parse: 90 nested groups parse and evaluate; the tree is stored in pre-order") {
+TEST_CASE("parse: 90 nested groups parse and evaluate - the tree is stored in pre-order") {
     const fs::path dir = folder_with_box("deep");
     std::string body;
     for (int i = 0; i < 90; ++i) {

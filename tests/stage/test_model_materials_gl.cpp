@@ -47,7 +47,7 @@ render::Image draw_model(const std::string& name, const std::string& model_xml) 
 
 } // namespace
 
-TEST_CASE("an OBJ's parts are drawn with their MTL materials and map_Kd; the XML overrides") {
+TEST_CASE("an OBJ's parts are drawn with their MTL materials and map_Kd - the XML overrides") {
     auto context = render::HeadlessContext::create(64, 64);
     REQUIRE_MESSAGE(context.ok(), context.error().describe());
 
