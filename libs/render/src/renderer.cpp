@@ -519,8 +519,8 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
     const detail::Bounds scene_bounds = world_bounds(frame);
     shadows.render(
         frame, view, scene_bounds,
-        [&](const Program& program) {
-            static_cast<void>(program); // the world matrices arrive as instance attributes
+        [&] {
+            // The bound depth program gets the world matrices as the instance attributes.
             std::size_t calls = 0;
             for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end) {
                 glBindVertexArray(mesh.vertex_array());

@@ -131,8 +131,7 @@ void ShadowPass::ensure_capacity(int maps_2d, int maps_cube) {
 }
 
 void ShadowPass::render(const FrameInput& frame, const ViewOptions& view, const Bounds& bounds,
-                        const std::function<std::size_t(const Program&)>& draw_objects,
-                        RenderStats& stats) {
+                        const std::function<std::size_t()>& draw_objects, RenderStats& stats) {
     int wanted_2d = 0;
     int wanted_cube = 0;
     count(frame, view, wanted_2d, wanted_cube);
@@ -175,7 +174,7 @@ void ShadowPass::render(const FrameInput& frame, const ViewOptions& view, const 
         const float one = 1.0f;
         glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &one);
         program.set("u_LightViewProjection", view_projection);
-        stats.shadow_draw_calls += draw_objects(program);
+        stats.shadow_draw_calls += draw_objects();
         ++stats.shadow_maps;
     };
 

@@ -34,11 +34,11 @@ public:
     static void count(const FrameInput& frame, const ViewOptions& view, int& maps_2d,
                       int& maps_cube);
 
-    /// Draws the depth map of every shadowed light of `frame` (with `draw_objects(program)`, which
+    /// Draws the depth map of every shadowed light of `frame` (with `draw_objects()`, which
     /// draws every object once, its world matrix as instance attributes, and returns the draw
     /// calls it made) and fills the uniform block. Leaves the framebuffer binding to the caller.
     void render(const FrameInput& frame, const ViewOptions& view, const Bounds& bounds,
-                const std::function<std::size_t(const Program&)>& draw_objects, RenderStats& stats);
+                const std::function<std::size_t()>& draw_objects, RenderStats& stats);
     /// Binds the block (binding 1) and the two map arrays (units 4 and 5) for the mesh pass.
     void bind() const;
 
