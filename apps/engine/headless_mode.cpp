@@ -88,6 +88,19 @@ void progress(long long done, long long total) {
 
 } // namespace
 
+Result<render::HeadlessContext> open_context(const Options& options, int width, int height) {
+    Result<render::GlBackend> backend =
+        options.gl.empty() ? render::gl_backend_from_environment()
+                           : Result<render::GlBackend>(*render::parse_gl_backend(options.gl));
+    if (!backend) {
+        return backend.error();
+    }
+    if (Status memory = check_picture_memory(width, height); !memory) {
+        return memory.error();
+    }
+    return render::HeadlessContext::create(width, height, *backend);
+}
+
 void add_headless_options(CLI::App& app, Options& options) {
     app.add_flag("--headless", options.headless,
                  "Render off-screen (EGL or OSMesa, see --gl) to PNG: one frame at --time, or "
@@ -102,10 +115,11 @@ void add_headless_options(CLI::App& app, Options& options) {
                    "instead of 0..N-1; frame i is still at time T + i / F and named by its global "
                    "index i, so shards of one sequence never collide (docs/engine.md)")
         ->check(CLI::Range(0LL, 1'000'000'000LL));
-    app.add_option("--gl", options.gl,
-                   "Headless: the OpenGL context: egl (a GPU through EGL, or Mesa's llvmpipe), "
-                   "osmesa (Mesa's CPU renderer) or auto (EGL when it gives a 4.5 core context, "
-                   "else OSMesa). Default: the environment variable ORRERY_GL, else auto")
+    app.add_option(
+           "--gl", options.gl,
+           "Headless and --pick: the OpenGL context: egl (a GPU through EGL, or Mesa's llvmpipe), "
+           "osmesa (Mesa's CPU renderer) or auto (EGL when it gives a 4.5 core context, "
+           "else OSMesa). Default: the environment variable ORRERY_GL, else auto")
         ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
     app.add_option("--size", options.size,
                    "Headless and --pick: image size WIDTHxHEIGHT (default: the scene's <window>, "
@@ -206,19 +220,7 @@ int run_headless(const Options& options) {
         }
     }
 
-    Result<render::GlBackend> backend =
-        options.gl.empty() ? render::gl_backend_from_environment()
-                           : Result<render::GlBackend>(*render::parse_gl_backend(options.gl));
-    if (!backend) {
-        print_error(backend.error());
-        return exit_bad_input;
-    }
-    if (Status memory = check_picture_memory(width, height); !memory) {
-        print_error(memory.error());
-        return exit_bad_input;
-    }
-
-    auto context = render::HeadlessContext::create(width, height, *backend);
+    auto context = open_context(options, width, height);
     if (!context) {
         print_error(context.error());
         return exit_bad_input;

@@ -14,6 +14,7 @@
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
+#include <orrery/render/headless_context.hpp>
 #include <orrery/render/renderer.hpp>
 #include <orrery/scene/scene.hpp>
 
@@ -84,6 +85,10 @@ int run_pick(const Options& options);
 
 /// "WxH" with both in [1, 16384] (--size).
 [[nodiscard]] Result<std::pair<int, int>> parse_size(const std::string& text);
+/// The headless context for a width x height picture: --gl's backend (else ORRERY_GL's), after
+/// checking that such a picture fits in memory (--headless and --pick).
+[[nodiscard]] Result<render::HeadlessContext> open_context(const Options& options, int width,
+                                                           int height);
 /// The picture's size: --size when given (parse_size()), else the scene's <window>.
 [[nodiscard]] Result<std::pair<int, int>> picture_size(const Options& options,
                                                        const scene::Scene& scene);

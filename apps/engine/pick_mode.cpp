@@ -86,7 +86,7 @@ int run_pick(const Options& options) {
         return fail(
             fmt::format("--pick {},{} lies outside the {}x{} picture", x, y, width, height));
     }
-    auto context = render::HeadlessContext::create(width, height);
+    auto context = open_context(options, width, height);
     if (!context) {
         print_error(context.error());
         return exit_bad_input;
