@@ -14,24 +14,18 @@
 #include <orrery/testing/png.hpp>
 #include <orrery/testing/run.hpp>
 
+#include "staged_scenes.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string engine = ORRERY_PROGRAM_ENGINE;
-const fs::path staged = ORRERY_STAGED_CONFORMANCE_DIR;
+const std::string& engine = orrery::test::engine_program;
+const fs::path& staged = orrery::test::staged_scenes;
 const fs::path out_dir = ORRERY_TEST_OUTPUT_DIR;
 
 bool available() {
-    if (engine.empty()) {
-        MESSAGE("skipped: the engine is not part of this build");
-        return false;
-    }
-    if (staged.empty() || !fs::exists(staged / "phase4" / "test_4_1.xml")) {
-        MESSAGE("skipped: no staged conformance scenes (ORRERY_CONFORMANCE_DIR absent)");
-        return false;
-    }
-    return true;
+    return orrery::test::engine_and_staged_scenes();
 }
 
 orrery::testing::RunResult run(const std::string& flags) {
