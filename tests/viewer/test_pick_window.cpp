@@ -32,19 +32,8 @@ using render::Image;
 
 namespace {
 
-const testing::XvfbServer& server() {
-    static const testing::XvfbServer xvfb;
-    return xvfb;
-}
-
 bool display_ready() {
-    if (!server().running()) {
-        MESSAGE("skipped: no X server for the window: " << server().why());
-        return false;
-    }
-    server().make_default();
-    ::setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
-    return true;
+    return testing::in_process_display_ready();
 }
 
 // Where a world point of the window scene (tests/data/window_test.xml: eye (0, 0, 5) looking at

@@ -27,20 +27,8 @@ namespace {
 constexpr int sphere_x = 486;
 constexpr int sphere_y = 240;
 
-// One X server per test process (ctest runs each case in a process of its own).
-const testing::XvfbServer& server() {
-    static const testing::XvfbServer xvfb;
-    return xvfb;
-}
-
 bool display_ready() {
-    if (!server().running()) {
-        MESSAGE("skipped: no X server for the window: " << server().why());
-        return false;
-    }
-    server().make_default();
-    ::setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
-    return true;
+    return testing::in_process_display_ready();
 }
 
 viewer::Viewer open(const viewer::ViewerOptions& options) {

@@ -2,7 +2,10 @@
 // An X server of the test's own (Debian's xvfb), so window tests need no display and never share
 // one: Xvfb picks a free display number itself (-displayfd), so parallel tests cannot collide.
 
+#include <cstdlib>
 #include <string>
+
+#include <doctest/doctest.h>
 
 namespace orrery::testing {
 
@@ -27,5 +30,19 @@ private:
     std::string display_;
     std::string why_;
 };
+
+/// For in-process window tests: one X server for the whole test process (ctest runs each case
+/// in a process of its own), made the default display, with Mesa kept on llvmpipe
+/// (LIBGL_ALWAYS_SOFTWARE). False, with the test's skip message, when it cannot start.
+inline bool in_process_display_ready() {
+    static const XvfbServer server;
+    if (!server.running()) {
+        MESSAGE("skipped: no X server for the window: " << server.why());
+        return false;
+    }
+    server.make_default();
+    ::setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+    return true;
+}
 
 } // namespace orrery::testing
