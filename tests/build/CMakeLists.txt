@@ -46,3 +46,13 @@ target_link_libraries(orrery_header_check PRIVATE orrery::warnings)
 add_test(NAME "build: every public header compiles alone"
     COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target orrery_header_check)
 set_tests_properties("build: every public header compiles alone" PROPERTIES LABELS "cpu;build")
+
+# No doctest test name may hold a ';': doctest_discover_tests passes the names to ctest as a CMake
+# list, which cuts such a name in two, and ctest then runs neither half's case yet reports a pass.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME "build: no test name holds a semicolon"
+        COMMAND Python3::Interpreter ${CMAKE_SOURCE_DIR}/scripts/check-test-names.py
+            ${CMAKE_SOURCE_DIR}/tests)
+    set_tests_properties("build: no test name holds a semicolon" PROPERTIES LABELS "cpu;build")
+endif()
