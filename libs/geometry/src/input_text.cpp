@@ -223,7 +223,12 @@ std::string printable(std::string_view text, std::size_t max_chars, Clip clip) {
 }
 
 std::string quoted(std::string_view text, std::size_t max_chars, Clip clip) {
-    return "'" + printable(text, max_chars, clip) + "'";
+    // Appended rather than "'" + printable(...) + "'": GCC 12's -O3 reports a false -Wrestrict
+    // on operator+(const char*, std::string&&).
+    std::string out = "'";
+    out += printable(text, max_chars, clip);
+    out += '\'';
+    return out;
 }
 
 std::string byte_size_text(std::uint64_t bytes) {
