@@ -5,8 +5,6 @@
 // problem.
 #include "options.hpp"
 
-#include <iostream>
-
 #include <CLI/CLI.hpp>
 
 #include <orrery/stage/loaded_scene.hpp>
@@ -23,9 +21,7 @@ void add_check_options(CLI::App& app, Options& options) {
 
 int run_check(const Options& options) {
     const stage::LoadReport report = stage::load_scene_report(options.scene);
-    for (const Error& w : report.warnings) {
-        std::cerr << w.where() << ": warning: " << w.message << '\n';
-    }
+    print_warnings(report.warnings);
     if (!report.ok()) {
         print_errors(report.errors);
         return exit_bad_input;

@@ -192,7 +192,7 @@ int run_headless(const Options& options) {
         print_error(pattern.error());
         return exit_bad_input;
     }
-    Result<stage::LoadedScene> loaded = stage::load_scene(options.scene);
+    Result<stage::LoadedScene> loaded = load_scene_warned(options);
     if (!loaded) {
         print_error(loaded.error());
         return exit_bad_input;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <new>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -34,6 +35,23 @@ void print_errors(std::span<const Error> errors) {
 int fail(const std::string& message) {
     print_error(Error{"", 0, message});
     return exit_bad_input;
+}
+
+void print_warnings(std::span<const Error> warnings) {
+    for (const Error& w : warnings) {
+        const std::string where = w.where();
+        std::cerr << (where.empty() ? std::string("engine") : where) << ": warning: " << w.message
+                  << '\n';
+    }
+}
+
+Result<stage::LoadedScene> load_scene_warned(const Options& options) {
+    std::vector<Error> warnings;
+    Result<stage::LoadedScene> loaded = stage::load_scene_with_warnings(options.scene, warnings);
+    if (!options.quiet) {
+        print_warnings(warnings);
+    }
+    return loaded;
 }
 
 std::optional<double> parse_cli_number(const std::string& text) {
@@ -120,6 +138,10 @@ int run(int argc, char** argv) {
                    "The instant to evaluate, in seconds (default 0): --inspect's instant, "
                    "--headless's first frame, the window's start time")
         ->check(number_check(-max_time, max_time));
+    app.add_flag("--quiet", options.quiet,
+                 "Do not print the 'file:line: warning: ...' lines about what a model file has "
+                 "that is not drawn (printed once at load by --headless, --pick and the window; "
+                 "--check prints them always)");
     add_check_options(app, options);
     add_inspect_options(app, options);
     add_headless_options(app, options);

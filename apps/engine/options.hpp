@@ -17,6 +17,7 @@
 #include <orrery/render/headless_context.hpp>
 #include <orrery/render/renderer.hpp>
 #include <orrery/scene/scene.hpp>
+#include <orrery/stage/loaded_scene.hpp>
 
 namespace CLI {
 class App;
@@ -32,6 +33,7 @@ struct Options {
     std::filesystem::path scene; ///< the XML scene file (positional)
     std::optional<double> time;  ///< --time T: the instant to evaluate, seconds
     bool check = false;          ///< --check
+    bool quiet = false;          ///< --quiet: no model-file warnings at load
     bool inspect = false;        ///< --inspect
     std::string pick;            ///< --inspect --pick X,Y; empty = not given
     bool headless = false;       ///< --headless
@@ -65,6 +67,12 @@ void print_errors(std::span<const Error> errors);
 void print_error(const Error& error);
 /// An error that belongs to no file, e.g. a bad argument: `engine: error: message`.
 int fail(const std::string& message);
+/// Prints each warning on one line to stderr: `file:line: warning: message` (what a model file
+/// carries that is not drawn: stage::LoadReport::warnings).
+void print_warnings(std::span<const Error> warnings);
+/// stage::load_scene(), printing the load's warnings (print_warnings()) unless --quiet: the
+/// scene loading of --headless, --pick and the window.
+[[nodiscard]] Result<stage::LoadedScene> load_scene_warned(const Options& options);
 
 /// A command-line number under the number rule of every Orrery reader
 /// (geometry::parse_number(): decimal, one optional sign, finite, within the float range), read

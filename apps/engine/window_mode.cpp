@@ -2,6 +2,9 @@
 // keys and the menu.
 #include "options.hpp"
 
+#include <functional>
+#include <span>
+
 #include <CLI/CLI.hpp>
 
 #include <orrery/viewer/viewer.hpp>
@@ -29,7 +32,9 @@ int run_window(const Options& options) {
         .post = options.no_postfx ? std::nullopt : std::optional(options.postfx),
         .look = options.look,
         .frames = options.frames,
-        .screenshot = options.screenshot};
+        .screenshot = options.screenshot,
+        .on_warnings = options.quiet ? std::function<void(std::span<const Error>)>()
+                                     : [](std::span<const Error> w) { print_warnings(w); }};
     auto viewer = viewer::Viewer::open(options.scene, viewer_options);
     if (!viewer) {
         print_error(viewer.error());

@@ -263,7 +263,14 @@ LoadReport load_scene_report(const std::filesystem::path& xml) {
 }
 
 Result<LoadedScene> load_scene(const std::filesystem::path& xml) {
+    std::vector<Error> warnings;
+    return load_scene_with_warnings(xml, warnings);
+}
+
+Result<LoadedScene> load_scene_with_warnings(const std::filesystem::path& xml,
+                                             std::vector<Error>& warnings) {
     LoadReport report = load_scene_report(xml);
+    warnings = std::move(report.warnings);
     if (!report.ok()) {
         return report.errors.front();
     }

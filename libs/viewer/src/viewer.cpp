@@ -12,6 +12,7 @@
 #include <ctime>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -233,7 +234,16 @@ Result<Viewer> Viewer::open(const std::filesystem::path& scene_path, const Viewe
             return valid.error();
         }
     }
-    auto opened = Reloadable<stage::LoadedScene>::open(scene_path, stage::load_scene);
+    // The scene's loader: stage::load_scene, its warnings handed to the caller at every load.
+    const auto load = [warned = options.on_warnings](const std::filesystem::path& path) {
+        std::vector<Error> warnings;
+        Result<stage::LoadedScene> loaded = stage::load_scene_with_warnings(path, warnings);
+        if (warned && !warnings.empty()) {
+            warned(warnings);
+        }
+        return loaded;
+    };
+    auto opened = Reloadable<stage::LoadedScene>::open(scene_path, load);
     if (!opened) {
         return opened.error();
     }

@@ -43,7 +43,7 @@ if(ORRERY_BUILD_GL_TESTS)
     orrery_add_test(engine_gl_tests
         SOURCES test_postfx_flags.cpp test_conformance.cpp test_shards.cpp test_gl_backends.cpp
             test_video.cpp test_hostile_gl.cpp
-            test_stats.cpp test_pick.cpp test_course_video.cpp
+            test_stats.cpp test_pick.cpp test_course_video.cpp test_warnings.cpp
         LIBS orrery::render orrery::stage
         LABELS gl)
     target_compile_definitions(engine_gl_tests PRIVATE ${_engine_defs}

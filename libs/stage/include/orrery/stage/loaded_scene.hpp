@@ -63,6 +63,10 @@ struct LoadReport {
 
 /// As load_scene_report(), failing with the first problem (by line).
 [[nodiscard]] Result<LoadedScene> load_scene(const std::filesystem::path& xml);
+/// As load_scene(), and hands back the report's warnings (replacing `warnings`' contents), so a
+/// program can show them at load (the engine prints them on stderr unless --quiet).
+[[nodiscard]] Result<LoadedScene> load_scene_with_warnings(const std::filesystem::path& xml,
+                                                           std::vector<Error>& warnings);
 
 /// What the renderer would refuse in a scene whose files are read: more than
 /// render::max_lights_per_kind lights of one kind (the error is at the first light over the

@@ -7,8 +7,10 @@
 //   auto done = viewer.run();   // until Esc or the window is closed
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/postfx/settings.hpp>
@@ -34,6 +36,9 @@ struct ViewerOptions {
     int frames = 0;
     /// With `frames`: write the last frame, menu included, to this PNG before stopping.
     std::filesystem::path screenshot;
+    /// Called after each load of the scene (open() and every F5 reload, failed or not) with that
+    /// load's warnings (stage::LoadReport::warnings), when there are any; empty: not called.
+    std::function<void(std::span<const Error>)> on_warnings;
 };
 
 class Viewer {
