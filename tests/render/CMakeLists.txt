@@ -5,7 +5,7 @@ if(ORRERY_BUILD_GL_TESTS)
         SOURCES test_headless_context.cpp test_gl_resources.cpp test_lighting.cpp
                 test_course_look.cpp
                 test_views.cpp test_golden.cpp test_picking.cpp
-                test_sky.cpp test_shadows.cpp
+                test_sky.cpp test_shadows.cpp test_emissive_and_blending.cpp
         LIBS orrery::render orrery::geometry
         LABELS gl
         BACKEND_SUBSET "golden: *") # also under OSMesa: cmake/OrreryTesting.cmake

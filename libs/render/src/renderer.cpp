@@ -36,6 +36,7 @@ namespace {
 // Texture units and buffer binding points fixed by the shaders' layout(binding = N).
 constexpr unsigned unit_materials = 1;
 constexpr unsigned unit_textures = 2;
+constexpr unsigned unit_emissive_textures = 6; // mesh.frag's u_EmissiveTextures
 constexpr unsigned binding_lights = 0;
 
 constexpr std::size_t material_texels = 5; // mesh.frag's layout
@@ -123,6 +124,10 @@ std::string define_max_lights() {
 
 } // namespace
 
+// The two mesh passes of a frame: the opaque and masked draws, then (after the sky) the blended
+// ones, back to front.
+enum class MeshPass { Opaque, Blended };
+
 // The shader programs, compiled at their first use: a frame that shows no wireframe, explode,
 // normals or lines compiles only the lit mesh program.
 enum class ProgramKind {
@@ -158,6 +163,7 @@ struct Renderer::Impl {
     std::vector<std::uint64_t> run_keys;  // per draw: mesh << 32 | texture group
     std::vector<Instance> instance_data;  // per slot of `order`
     std::vector<glm::vec4> material_data; // per slot of `order`
+    std::vector<float> view_depth;        // per draw: sort_blended()'s key
     std::vector<LineVertex> line_data;
     LightBlock light_block{};
     RenderStats stats;
@@ -166,11 +172,17 @@ struct Renderer::Impl {
     [[nodiscard]] Result<const Program*> program(ProgramKind kind);
     [[nodiscard]] Status validate(const FrameInput& frame) const;
     void pack_objects(const FrameInput& frame, const ViewOptions& view);
+    void sort_blended(const FrameInput& frame);
+    [[nodiscard]] std::uint32_t texture_groups(const Material& m) const;
+    [[nodiscard]] bool has_blended() const noexcept {
+        return !order.empty() && (run_keys[order.back()] >> 63) != 0;
+    }
     void pack_lights(const FrameInput& frame);
     void begin_target(const FrameInput& frame, const RenderTarget& target) const;
     template <class DrawRun>
     void for_each_run(const FrameInput& frame, DrawRun&& draw_run) const;
-    [[nodiscard]] Status draw_meshes(const FrameInput& frame, const ViewOptions& view);
+    [[nodiscard]] Status draw_meshes(const FrameInput& frame, const ViewOptions& view,
+                                     MeshPass pass);
     [[nodiscard]] Status draw_normals(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] Status draw_lines(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
@@ -326,10 +338,12 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
                          fmt::format("draw {} names mesh {} but {} are loaded", i, draw.mesh,
                                      meshes.size())};
         }
-        if (draw.material.texture_layer < -1 || draw.material.texture_layer >= textures.size()) {
-            return Error{"", 0,
-                         fmt::format("draw {} names texture layer {} but {} are loaded", i,
-                                     draw.material.texture_layer, textures.size())};
+        for (const int layer : {draw.material.texture_layer, draw.material.emissive_layer}) {
+            if (layer < -1 || layer >= textures.size()) {
+                return Error{"", 0,
+                             fmt::format("draw {} names texture layer {} but {} are loaded", i,
+                                         layer, textures.size())};
+            }
         }
     }
     int maps_2d = 0;
@@ -380,18 +394,16 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
                 continue;
             }
         }
-        const int layer = draw.material.texture_layer;
-        const int group = layer >= 0 ? textures.slot(layer).group : 0;
-        // Blended objects go after all the others (bit 63), then by mesh, then texture array.
+        // Blended objects go after all the others (bit 63), then by mesh, then texture arrays.
         run_keys[i] = (static_cast<std::uint64_t>(blended(draw) ? 1 : 0) << 63) |
-                      (static_cast<std::uint64_t>(draw.mesh) << 32) |
-                      static_cast<std::uint32_t>(group);
+                      (static_cast<std::uint64_t>(draw.mesh) << 32) | texture_groups(draw.material);
         order.push_back(static_cast<std::uint32_t>(i));
     }
     // Sorted by blending, mesh, then texture array (stable: equal keys keep submission order),
     // so each run is one contiguous range of slots: one instanced draw per run.
     std::stable_sort(order.begin(), order.end(),
                      [&](std::uint32_t a, std::uint32_t b) { return run_keys[a] < run_keys[b]; });
+    sort_blended(frame);
     const std::size_t drawn = order.size();
     instance_data.resize(drawn);
     material_data.resize(drawn * material_texels);
@@ -420,12 +432,46 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
         // The object id for picking (DrawItem::id, else the draw index + 1), exact in a float up
         // to 2^24.
         const std::uint32_t id = draw.id != 0 ? draw.id : order[slot] + 1;
-        mt[4] = glm::vec4(static_cast<float>(id), 0.0f, 0.0f, 0.0f);
+        const int emissive_layer =
+            m.emissive_layer >= 0 ? textures.slot(m.emissive_layer).layer : -1;
+        mt[4] = glm::vec4(static_cast<float>(id), static_cast<float>(emissive_layer), 0.0f, 0.0f);
     }
     if (drawn > 0) {
         instances.write(std::as_bytes(std::span(instance_data)));
         materials.update(material_data);
     }
+}
+
+// The blended draws, the tail of `order` (run key bit 63), back to front: by the view-space depth
+// of their bounding sphere's centre, farthest first (stable: equal depths keep the submission
+// order), so that source-over composes them as they are seen. Neighbours with equal run keys
+// still share one instanced draw, which draws its instances in order.
+// The texture arrays a draw samples, as a run key's low 32 bits: the diffuse texture's group in
+// bits 0-15, the emissive texture's in bits 16-31 (0 without one; groups < max_texture_layers
+// < 2^16).
+std::uint32_t Renderer::Impl::texture_groups(const Material& m) const {
+    const auto group = [&](int layer) {
+        return layer >= 0 ? static_cast<std::uint32_t>(textures.slot(layer).group) : 0u;
+    };
+    return group(m.texture_layer) | group(m.emissive_layer) << 16;
+}
+
+void Renderer::Impl::sort_blended(const FrameInput& frame) {
+    const auto first = std::partition_point(
+        order.begin(), order.end(), [&](std::uint32_t i) { return (run_keys[i] >> 63) == 0; });
+    if (order.end() - first < 2) {
+        return;
+    }
+    view_depth.resize(frame.draws.size());
+    for (auto it = first; it != order.end(); ++it) {
+        const DrawItem& draw = frame.draws[*it];
+        const glm::vec3 centre = transform_sphere(bounds[draw.mesh], draw.world).center;
+        // View space looks down -z: the farther, the more negative.
+        view_depth[*it] = (frame.camera.view * glm::vec4(centre, 1.0f)).z;
+    }
+    std::stable_sort(first, order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return view_depth[a] < view_depth[b];
+    });
 }
 
 void Renderer::Impl::pack_lights(const FrameInput& frame) {
@@ -534,7 +580,8 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
         stats);
 }
 
-Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
+Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view,
+                                   MeshPass pass) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
     const bool course_look = view.look == Look::Course;
     const ProgramKind kind =
@@ -564,15 +611,19 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
     shadows.bind();
     bool blending = false;
     for_each_run(frame, [&](const GpuMesh& mesh, int group, std::size_t begin, std::size_t end) {
-        if (!blending && !view.wireframe && blended(frame.draws[order[begin]])) {
-            // The blended runs come last: source-over onto what the opaque ones drew, keeping
-            // the target's alpha, depth tested but not written.
+        if (blended(frame.draws[order[begin]]) != (pass == MeshPass::Blended)) {
+            return;
+        }
+        if (!blending && !view.wireframe && pass == MeshPass::Blended) {
+            // The blended runs, after the opaque ones and the sky: source-over onto what those
+            // drew, keeping the target's alpha, depth tested but not written.
             blending = true;
             glEnable(GL_BLEND);
             glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
             glDepthMask(GL_FALSE);
         }
-        textures.array(group).bind(unit_textures);
+        textures.array(group & 0xFFFF).bind(unit_textures);
+        textures.array(group >> 16).bind(unit_emissive_textures);
         glBindVertexArray(mesh.vertex_array());
         const auto indices = static_cast<GLsizei>(mesh.index_count());
         stats.triangles += (end - begin) * mesh.index_count() / 3;
@@ -696,15 +747,27 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     if (r.timer != nullptr) {
         r.timer->begin(Pass::Scene);
     }
-    Status drawn = r.draw_meshes(frame, view);
+    Status drawn = r.draw_meshes(frame, view, MeshPass::Opaque);
     // Later passes write colour only: the object ids stay the meshes'.
     const bool has_ids = target.color_count() > 1;
+    const GLenum color_only[] = {GL_COLOR_ATTACHMENT0};
+    const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     if (has_ids) {
-        const GLenum color_only[] = {GL_COLOR_ATTACHMENT0};
         glNamedFramebufferDrawBuffers(target.framebuffer(), 1, color_only);
     }
     if (drawn && view.sky) {
         r.sky.draw(frame.camera, target.width(), target.height());
+    }
+    // The blended draws after the sky, which would otherwise cover them where no opaque draw
+    // wrote depth (blended draws write none); they write object ids as the opaque ones do.
+    if (drawn && r.has_blended()) {
+        if (has_ids) {
+            glNamedFramebufferDrawBuffers(target.framebuffer(), 2, both);
+        }
+        drawn = r.draw_meshes(frame, view, MeshPass::Blended);
+        if (has_ids) {
+            glNamedFramebufferDrawBuffers(target.framebuffer(), 1, color_only);
+        }
     }
     if (drawn) {
         drawn = r.draw_normals(frame, view);
@@ -713,7 +776,6 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         drawn = r.draw_lines(frame, view);
     }
     if (has_ids) {
-        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
         glNamedFramebufferDrawBuffers(target.framebuffer(), 2, both);
     }
     if (r.timer != nullptr) {

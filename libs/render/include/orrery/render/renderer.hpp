@@ -91,7 +91,11 @@ struct SpotLight {
 using AlphaMode = geometry::AlphaMode;
 
 /// Blinn-Phong material (linear colours). texture_layer is a layer returned by
-/// Renderer::add_texture() or -1 for none; the texture multiplies the lit colour.
+/// Renderer::add_texture() or -1 for none; the texture multiplies the lit colour. emissive_layer,
+/// the same kind of index, is the emissive texture: with one, the fragment shows
+/// lit * texture + emissive * emissive texture (glTF's emissiveTexture, MTL map_Ke: the base
+/// colour texture does not dim the emission); without one, (lit + emissive) * texture, the
+/// fixed-function rule. Look::Course ignores emissive_layer.
 struct Material {
     glm::vec3 diffuse{0.8f};
     glm::vec3 ambient{0.2f};
@@ -99,9 +103,12 @@ struct Material {
     glm::vec3 emissive{0.0f};
     float shininess = 0.0f; ///< Blinn-Phong exponent, >= 0 (0 = specular everywhere lit)
     int texture_layer = -1;
+    int emissive_layer = -1; ///< an emissive texture (a Renderer::add_texture() index) or -1
     /// Opaque: alpha ignored. Mask: fragments whose alpha is below alpha_cutoff are not drawn.
-    /// Blend: drawn after every opaque and masked draw, over them (source-over, in linear HDR
-    /// colour; depth tested, not written; blended draws are not sorted among themselves).
+    /// Blend: drawn after every opaque and masked draw and the sky, over them (source-over, in
+    /// linear HDR colour; depth tested, not written), back to front among themselves: by the
+    /// view-space depth of their mesh's bounding-sphere centre (a per-object order: overlapping
+    /// triangles of one mesh are drawn in the mesh's order).
     AlphaMode alpha_mode = AlphaMode::Opaque;
     float opacity = 1.0f;      ///< in [0, 1], multiplied by the texture's alpha
     float alpha_cutoff = 0.5f; ///< AlphaMode::Mask, in [0, 1]
