@@ -13,7 +13,8 @@ layout(location = 0) out vec4 o_Color;
 layout(location = 1) out uint o_Object; // FrameInput::draws index + 1 (an R32Ui attachment)
 
 // Per object, 5 texels: (diffuse, shininess), (ambient, texture layer or -1), (specular,
-// opacity), (emissive, alpha rule: -1 opaque, -2 blend, >= 0 the mask's cutoff), (id, 0, 0, 0).
+// opacity), (emissive, alpha rule: -1 opaque, -2 blend, >= 0 the mask's cutoff), (id, emissive
+// texture layer or -1, 0, 0).
 layout(binding = 1) uniform samplerBuffer u_Materials;
 
 uniform uint u_Highlight; // the selected object's id, 0 = none
@@ -40,6 +41,17 @@ void main() { o_Color = vec4(pick_output(u_UnlitColor), 1.0); }
 #endif
 
 layout(binding = 2) uniform sampler2DArray u_Textures;
+layout(binding = 6) uniform sampler2DArray u_EmissiveTextures;
+
+// The emission: the factor alone (added before the texture modulation, which dims it too: the
+// fixed-function rule), or with an emissive texture the factor times it, added after.
+vec3 emission(vec3 factor, float layer, bool after_texture) {
+    if ((layer >= 0.0) != after_texture) {
+        return vec3(0.0);
+    }
+    return layer >= 0.0 ? factor * texture(u_EmissiveTextures, vec3(g_TexCoord, layer)).rgb
+                        : factor;
+}
 
 // Everything in view space; colours linear. std140, mirrored by LightBlock in renderer.cpp.
 struct PointLight {
@@ -149,13 +161,15 @@ void main() {
                  attenuation(light.attenuation, d);
     }
 
-    color += m.emissive;
+    float emissive_layer = texelFetch(u_Materials, base + 4).y;
+    color += emission(m.emissive, emissive_layer, false);
     float alpha = t2.w;
     if (m.layer >= 0.0) {
         vec4 texel = texture(u_Textures, vec3(g_TexCoord, m.layer));
         color *= texel.rgb;
         alpha *= texel.a;
     }
+    color += emission(m.emissive, emissive_layer, true);
     // The alpha rule (renderer.cpp): a mask drops what is below its cutoff, a blend keeps alpha.
     if (t3.w >= 0.0 && alpha < t3.w) {
         discard;
