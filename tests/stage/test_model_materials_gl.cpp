@@ -6,8 +6,11 @@
 // decode, light and encode; +-1 allows for the 8-bit rounding of the two conversions.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
+#include <orrery/render/color.hpp>
 #include <orrery/render/headless_context.hpp>
 #include <orrery/stage/loaded_scene.hpp>
 #include <orrery/stage/offscreen.hpp>
@@ -148,4 +151,115 @@ TEST_CASE("glTF alpha modes: a blended part over an opaque one, a masked part dr
     CHECK(near(image->at(44, 32), Pixel{225, 0, 137, 255}));
     CHECK(image->at(19, 6) == Pixel{0, 0, 0, 255});   // alpha 0.4 < 0.5: not drawn
     CHECK(image->at(45, 6) == Pixel{0, 255, 0, 255}); // alpha 0.6: drawn, opaque
+}
+
+namespace {
+
+// The display byte a linear value shows as after the sRGB resolve.
+int shown(float linear) {
+    return static_cast<int>(std::lround(255.0f * render::linear_to_srgb(linear)));
+}
+
+// Whether `got` is within 1 of the bytes that the linear colour `expected` shows as.
+bool shows(Pixel got, glm::vec3 expected) {
+    const auto close = [](int u, int v) { return std::abs(u - v) <= 1; };
+    INFO("got (" << int(got.r) << ", " << int(got.g) << ", " << int(got.b) << "), expected ("
+                 << shown(expected.r) << ", " << shown(expected.g) << ", " << shown(expected.b)
+                 << ")");
+    return close(got.r, shown(expected.r)) && close(got.g, shown(expected.g)) &&
+           close(got.b, shown(expected.b));
+}
+
+glm::vec3 decoded(Pixel p) {
+    return render::srgb_to_linear(glm::vec3(p.r, p.g, p.b) / 255.0f);
+}
+
+} // namespace
+
+TEST_CASE("an MTL map_Ke as Blender writes it: Ke times the texture, not dimmed by map_Kd") {
+    auto context = render::HeadlessContext::create(64, 64);
+    REQUIRE_MESSAGE(context.ok(), context.error().describe());
+    const auto dir = scratch_dir("mtl_gl_map_ke");
+    // Blender 4's OBJ exporter: map_Kd and map_Ke in a textures folder beside the .obj, Ke the
+    // emission colour (times the strength), Ka 1 (Blender's default, ambient light is 1 here).
+    const Pixel base{255, 0, 0, 255};
+    const Pixel glow{128, 255, 64, 255};
+    write_text(dir / "lamp.obj", "# Blender 4.0.2\n# www.blender.org\nmtllib lamp.mtl\n"
+                                 "o Lamp\nv -3 0 3\nv 3 0 3\nv 3 0 -3\nv -3 0 -3\n"
+                                 "vn -0.0000 1.0000 -0.0000\n"
+                                 "vt 0.000000 0.000000\nvt 1.000000 0.000000\n"
+                                 "vt 1.000000 1.000000\nvt 0.000000 1.000000\n"
+                                 "s 0\nusemtl Lamp\nf 1/1/1 2/2/1 3/3/1 4/4/1\n");
+    write_text(dir / "lamp.mtl", "# Blender 4.0.2 MTL File: 'None'\n# www.blender.org\n\n"
+                                 "newmtl Lamp\nNs 250.000000\nKa 0.000000 0.000000 0.000000\n"
+                                 "Kd 0.000000 0.000000 0.000000\nKs 0.500000 0.500000 0.500000\n"
+                                 "Ke 1.000000 0.500000 1.000000\nNi 1.450000\nd 1.000000\n"
+                                 "illum 2\nmap_Kd textures/base.png\nmap_Ke textures/glow.png\n");
+    std::filesystem::create_directories(dir / "textures");
+    REQUIRE(write_png(flat_image(base), dir / "textures/base.png").ok());
+    REQUIRE(write_png(flat_image(glow), dir / "textures/glow.png").ok());
+    write_text(dir / "scene.xml", lit_scene_text("      <model file=\"lamp.obj\"/>\n"));
+    auto loaded = load_scene(dir / "scene.xml");
+    REQUIRE_MESSAGE(loaded.ok(), loaded.error().describe());
+    REQUIRE(loaded->scene.textures.size() == 2);
+    REQUIRE(loaded->models[0].parts.size() == 1);
+    CHECK(loaded->models[0].parts[0].emissive_texture == 1u);
+    auto image = render_offscreen(*loaded, {.post = std::nullopt}, 64, 64);
+    REQUIRE_MESSAGE(image.ok(), image.error().describe());
+    // Ka = Kd = 0: the lit colour is 0 (times map_Kd), the emission Ke (a display value, decoded
+    // like the XML's colours) times map_Ke's texel, decoded.
+    const glm::vec3 ke = render::srgb_to_linear(glm::vec3(1.0f, 0.5f, 1.0f));
+    CHECK(shows(image->at(32, 32), ke * decoded(glow)));
+    // The fixed-function rule would have given (0 + Ke) * map_Kd: red only.
+    CHECK(image->at(32, 32).g > 100);
+    // A <color> on the <model> replaces the file's material, its emissive texture with it.
+    write_text(dir / "colored.xml",
+               lit_scene_text("      <model file=\"lamp.obj\"><color><ambient R=\"0\" G=\"0\" "
+                              "B=\"0\"/><emissive R=\"0\" G=\"0\" B=\"255\"/></color></model>\n"));
+    auto colored = load_scene(dir / "colored.xml");
+    REQUIRE_MESSAGE(colored.ok(), colored.error().describe());
+    auto recolored = render_offscreen(*colored, {.post = std::nullopt}, 64, 64);
+    REQUIRE_MESSAGE(recolored.ok(), recolored.error().describe());
+    CHECK(recolored->at(32, 32) == Pixel{0, 0, 0, 255}); // (0 + blue) * map_Kd's red
+}
+
+TEST_CASE("a glTF emissiveTexture as Blender writes it, with KHR_materials_emissive_strength") {
+    auto context = render::HeadlessContext::create(64, 64);
+    REQUIRE_MESSAGE(context.ok(), context.error().describe());
+    const auto dir = scratch_dir("gltf_gl_emissive_texture");
+    const Pixel base{0, 0, 255, 255};
+    const Pixel glow{64, 128, 0, 255};
+    REQUIRE(write_png(flat_image(base), dir / "base.png").ok());
+    REQUIRE(write_png(flat_image(glow), dir / "glow.png").ok());
+    // The shape of Blender 4's glTF exporter: the Principled BSDF's extensions (specular, ior:
+    // not read, warned), the emission strength as KHR_materials_emissive_strength, a sampler.
+    orrery::testing::GltfSquare g;
+    g.nodes = R"([{"mesh":0,"name":"Screen","scale":[3,1,3]}])";
+    g.materials = R"([{"emissiveFactor":[1,1,1],"emissiveTexture":{"index":1},"extensions":{)"
+                  R"("KHR_materials_emissive_strength":{"emissiveStrength":2},)"
+                  R"("KHR_materials_specular":{"specularColorFactor":[2,2,2]},)"
+                  R"("KHR_materials_ior":{"ior":1.45}},"name":"Screen","pbrMetallicRoughness":{)"
+                  R"("baseColorTexture":{"index":0},"metallicFactor":0,"roughnessFactor":0.5}}])";
+    g.extra = R"(,"extensionsUsed":["KHR_materials_specular","KHR_materials_ior",)"
+              R"("KHR_materials_emissive_strength"],)"
+              R"("samplers":[{"magFilter":9729,"minFilter":9987}],)"
+              R"("textures":[{"sampler":0,"source":0},{"sampler":0,"source":1}],)"
+              R"("images":[{"mimeType":"image/png","name":"base","uri":"base.png"},)"
+              R"({"mimeType":"image/png","name":"glow","uri":"glow.png"}])";
+    write_text(dir / "screen.gltf", orrery::testing::gltf_square(g));
+    write_text(dir / "scene.xml", lit_scene_text("      <model file=\"screen.gltf\"/>\n"));
+    const LoadReport report = load_scene_report(dir / "scene.xml");
+    REQUIRE(report.ok());
+    // Only the two extensions Orrery does not read are warned about; the emissive texture is
+    // drawn, so not warned.
+    REQUIRE(report.warnings.size() == 2);
+    CHECK(report.warnings[0].message.find("'KHR_materials_specular' is not read") !=
+          std::string::npos);
+    CHECK(report.warnings[1].message.find("'KHR_materials_ior' is not read") != std::string::npos);
+    auto image = render_offscreen(*report.scene, {.post = std::nullopt}, 64, 64);
+    REQUIRE_MESSAGE(image.ok(), image.error().describe());
+    // Under ambient light 1 and no light: ambient (b / 4 = 0.25, times the base colour texture)
+    // plus emissiveFactor x strength x the emissive texel, all linear.
+    const glm::vec3 expected = 0.25f * decoded(base) + 2.0f * decoded(glow);
+    CHECK(shows(image->at(32, 32), expected));
 }

@@ -1,5 +1,6 @@
 // glTF materials and images for the reader (model_gltf_read.cpp): the metallic-roughness to
-// Blinn-Phong rule of docs/formats.md ("glTF"), the base colour texture as a path or as bytes.
+// Blinn-Phong rule of docs/formats.md ("glTF"), the base colour and emissive textures as paths or
+// as bytes.
 #include "gltf_reader.hpp"
 
 #include <algorithm>
@@ -110,8 +111,12 @@ std::uint32_t Reader::material(int index) {
         out.alpha_cutoff = static_cast<float>(g.alphaCutoff);
         out.diffuse_texture =
             texture(pbr.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture");
-        if (g.emissiveTexture.index >= 0) {
-            warn(where + ": emissiveTexture is not drawn (the emissive factor is)");
+        // emissive = emissiveFactor (x strength) x emissiveTexture, as the specification says.
+        out.emissive_texture = texture(g.emissiveTexture, where + ".emissiveTexture");
+        if (g.emissiveTexture.index >= 0 &&
+            g.emissiveTexture.extensions.count("KHR_texture_transform") != 0) {
+            warn(where + ".emissiveTexture: KHR_texture_transform is not applied (Orrery applies "
+                         "the base colour texture's transform to the texture coordinates)");
         }
         out.name = g.name;
         out.defined = true;

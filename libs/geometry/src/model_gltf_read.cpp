@@ -408,6 +408,11 @@ ModelData Reader::read() {
     for (const std::string& e : m_.extensionsUsed) {
         if (e == "KHR_lights_punctual") {
             warn("KHR_lights_punctual lights not read: the scene's <lights> are used");
+        } else if (e != "KHR_mesh_quantization" && e != "KHR_texture_transform" &&
+                   e != "KHR_materials_emissive_strength") {
+            // Blender writes KHR_materials_specular, _ior, _transmission, ... for its
+            // Principled BSDF: the core material is drawn without them.
+            warn("extensionsUsed: " + geometry::quoted(e, 80) + " is not read (ignored)");
         }
     }
     if (!m_.animations.empty() || !m_.skins.empty()) {

@@ -110,10 +110,11 @@ void build(const scene::Frame& frame, const std::span<const LoadedModel>* models
                 item.world = d.world;
                 // Every part of one model is one object for picking: Frame::draws index + 1.
                 item.id = static_cast<std::uint32_t>(i + 1);
-                item.material = d.color_given || !part.material.defined
-                                    ? xml_material(d.material, look)
-                                    : file_material(part.material, look);
+                const bool own_material = !d.color_given && part.material.defined;
+                item.material = own_material ? file_material(part.material, look)
+                                             : xml_material(d.material, look);
                 item.material.texture_layer = layer(d.texture ? d.texture : part.texture);
+                item.material.emissive_layer = own_material ? layer(part.emissive_texture) : -1;
             }
         }
     }

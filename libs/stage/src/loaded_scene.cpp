@@ -187,16 +187,22 @@ Parts split_models(scene::Scene& s, std::vector<geometry::ModelData>& files) {
                     t = t * uv.scale + uv.offset;
                 }
             }
-            // An embedded image's bytes move to the texture table (the part keeps its label).
-            geometry::TextureRef& texture = file.materials[part.material].diffuse_texture;
-            if (!texture.embedded.empty()) {
-                drawn.texture = static_cast<std::uint32_t>(s.textures.size());
-                s.textures.push_back({entry.path, texture.label, entry.line});
-                out.embedded.push_back(
-                    std::make_shared<const std::vector<std::byte>>(std::move(texture.embedded)));
-                texture.embedded.clear();
-                out.texture_origin.push_back(entry.file);
-            } else if (!texture.path.empty()) {
+            // The part's textures as entries of the texture table: an embedded image's bytes
+            // move there (the part keeps its label), a file is one entry however many use it.
+            const auto add_texture =
+                [&](geometry::TextureRef& texture) -> std::optional<std::uint32_t> {
+                if (!texture.embedded.empty()) {
+                    const auto index = static_cast<std::uint32_t>(s.textures.size());
+                    s.textures.push_back({entry.path, texture.label, entry.line});
+                    out.embedded.push_back(std::make_shared<const std::vector<std::byte>>(
+                        std::move(texture.embedded)));
+                    texture.embedded.clear();
+                    out.texture_origin.push_back(entry.file);
+                    return index;
+                }
+                if (texture.path.empty()) {
+                    return std::nullopt;
+                }
                 const std::string key = texture.path.lexically_normal().string();
                 auto [at, added] =
                     by_path.emplace(key, static_cast<std::uint32_t>(s.textures.size()));
@@ -209,8 +215,10 @@ Parts split_models(scene::Scene& s, std::vector<geometry::ModelData>& files) {
                     out.embedded.emplace_back();
                     out.texture_origin.push_back(entry.file);
                 }
-                drawn.texture = at->second;
-            }
+                return at->second;
+            };
+            drawn.texture = add_texture(file.materials[part.material].diffuse_texture);
+            drawn.emissive_texture = add_texture(file.materials[part.material].emissive_texture);
             drawn.material = file.materials[part.material];
             out.models[m].parts.push_back(std::move(drawn));
         }

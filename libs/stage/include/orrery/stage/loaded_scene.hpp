@@ -24,6 +24,10 @@ struct ModelPart {
     /// The file's diffuse texture (MTL map_Kd, glTF baseColorTexture) as an index into
     /// Scene::textures; a <texture> on the <model> replaces it.
     std::optional<std::uint32_t> texture;
+    /// The file's emissive texture (MTL map_Ke, glTF emissiveTexture) as an index into
+    /// Scene::textures: it multiplies the material's emissive colour. Kept with a <texture> on
+    /// the <model>, dropped with a <color> (which replaces the file's material).
+    std::optional<std::uint32_t> emissive_texture;
 };
 
 /// How one Scene::models entry is drawn: one part per material, in the file's order.
