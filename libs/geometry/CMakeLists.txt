@@ -17,7 +17,8 @@ orrery_add_library(geometry SOURCES
     src/model_gltf.cpp
     src/model_parts.cpp
     src/model_gltf_read.cpp
-    src/model_gltf_material.cpp)
+    src/model_gltf_material.cpp
+    src/model_glb_direct.cpp)
 target_link_libraries(orrery_geometry PUBLIC glm::glm)
 # glTF import: Debian's tinygltf (libtinygltf-dev, a shared library), private to geometry.
 find_package(TinyGLTF REQUIRED)

@@ -131,6 +131,8 @@ public:
         : m_(model), path_(std::move(path)), folder_(path_.parent_path()) {}
 
     ModelData read();
+    /// The material material(index) makes, alone (the direct GLB reader's one material).
+    Material material_only(int index) { return materials_[material(index)]; }
 
 private:
     struct Bucket {
@@ -159,5 +161,11 @@ private:
     std::vector<Error> warnings_;
     std::size_t skipped_primitives_ = 0;
 };
+
+/// The direct GLB reader (model_glb_direct.cpp): reads `path` into `out` (reusing its arrays'
+/// capacity) and returns true when the file is in its subset (docs/formats.md, "Fast .glb
+/// loading"); returns false, declining, for anything else, valid or not (`out` is then
+/// unspecified): read_gltf() then reads the file with tinygltf.
+bool read_glb_direct(const std::filesystem::path& path, ModelData& out);
 
 } // namespace orrery::geometry::gltf

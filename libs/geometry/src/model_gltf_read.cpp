@@ -31,6 +31,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+Result<ModelData> read_gltf_tinygltf(const fs::path& path);
+
 constexpr int mode_triangles = 4;
 constexpr int mode_strip = 5;
 constexpr int mode_fan = 6;
@@ -461,6 +463,33 @@ ModelData Reader::read() {
 } // namespace gltf
 
 Result<ModelData> read_gltf(const fs::path& path) {
+    ModelData out;
+    if (Status s = read_gltf_into(path, out); !s) {
+        return s.error();
+    }
+    return out;
+}
+
+Status read_gltf_into(const fs::path& path, ModelData& out, GltfReader reader) {
+    if (reader != GltfReader::Tinygltf && gltf::read_glb_direct(path, out)) {
+        return Ok{};
+    }
+    if (reader == GltfReader::Direct) {
+        return Error{path.string(), 0,
+                     "not in the direct .glb reader's subset (docs/formats.md, \"Fast .glb "
+                     "loading\")"};
+    }
+    Result<ModelData> read = read_gltf_tinygltf(path);
+    if (!read) {
+        return read.error();
+    }
+    out = std::move(read).value();
+    return Ok{};
+}
+
+namespace {
+
+Result<ModelData> read_gltf_tinygltf(const fs::path& path) {
     const std::string file = path.string();
     std::string bytes;
     if (Status s = read_text_file(path, bytes, max_gltf_file_bytes); !s) {
@@ -534,5 +563,7 @@ Result<ModelData> read_gltf(const fs::path& path) {
         return Error{file, 0, bad.message};
     }
 }
+
+} // namespace
 
 } // namespace orrery::geometry

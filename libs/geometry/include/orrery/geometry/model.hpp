@@ -139,6 +139,24 @@ inline constexpr std::uint64_t max_gltf_file_bytes = std::uint64_t{2} << 30;
 /// Errors name the file and the JSON element: `x.gltf: accessors[2]: ...`.
 [[nodiscard]] Result<ModelData> read_gltf(const std::filesystem::path& path);
 
+/// Which reader read_gltf_into() uses.
+enum class GltfReader {
+    /// The direct .glb reader when the file is in its subset (docs/formats.md, "Fast .glb
+    /// loading": one buffer, one triangle primitive with float POSITION and NORMAL, nodes without
+    /// transforms, a material of factors only, no images), else tinygltf. What read_gltf() does.
+    Auto,
+    /// The direct reader only: an Error saying so for a file outside its subset (tests).
+    Direct,
+    /// tinygltf only (tests compare the two).
+    Tinygltf,
+};
+
+/// read_gltf() into `out`, reusing the capacity of its arrays (a repeated read of one size, as in
+/// a benchmark, touches no fresh memory); both readers give the same ModelData. On an Error,
+/// `out` is unspecified.
+[[nodiscard]] Status read_gltf_into(const std::filesystem::path& path, ModelData& out,
+                                    GltfReader reader = GltfReader::Auto);
+
 /// A model file with its materials, by extension: read_obj for .obj, read_gltf for .gltf/.glb,
 /// read_model (one part, the default material) for anything else.
 [[nodiscard]] Result<ModelData> read_model_data(const std::filesystem::path& path);
