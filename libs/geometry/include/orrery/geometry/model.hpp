@@ -132,10 +132,12 @@ inline constexpr std::uint64_t max_gltf_file_bytes = std::uint64_t{2} << 30;
 /// Debian's tinygltf, as one model in the file's own units: every mesh primitive of the default
 /// scene (else of scene 0; else every root node) transformed by its node's world matrix (TRS or
 /// matrix, parents first), triangles only; primitives sharing a material are one part. Materials:
-/// base colour factor and texture -> diffuse, emissive factor -> emissive, metallic-roughness ->
-/// Blinn-Phong by the rule in docs/formats.md ("glTF"), alpha modes kept, linear = true.
-/// External images are TextureRef::path (checked to exist), embedded ones TextureRef::embedded.
-/// Cameras, lights, animations, skins and morph targets are not read (a warning says so).
+/// base colour factor and texture -> diffuse, emissive factor and texture -> emissive,
+/// metallic-roughness -> Blinn-Phong by the rule in docs/formats.md ("glTF"), alpha modes kept,
+/// linear = true. External images are TextureRef::path (checked to exist), embedded ones
+/// TextureRef::embedded. Cameras, lights, animations, skins, morph targets and extensions other
+/// than the three read are not read (a warning says so). A .glb in the direct reader's subset is
+/// read without tinygltf (read_gltf_into(), docs/formats.md "Fast .glb loading").
 /// Errors name the file and the JSON element: `x.gltf: accessors[2]: ...`.
 [[nodiscard]] Result<ModelData> read_gltf(const std::filesystem::path& path);
 
