@@ -31,6 +31,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+Result<ModelData> read_gltf_tinygltf(const fs::path& path);
+
 constexpr int mode_triangles = 4;
 constexpr int mode_strip = 5;
 constexpr int mode_fan = 6;
@@ -408,6 +410,11 @@ ModelData Reader::read() {
     for (const std::string& e : m_.extensionsUsed) {
         if (e == "KHR_lights_punctual") {
             warn("KHR_lights_punctual lights not read: the scene's <lights> are used");
+        } else if (e != "KHR_mesh_quantization" && e != "KHR_texture_transform" &&
+                   e != "KHR_materials_emissive_strength") {
+            // Blender writes KHR_materials_specular, _ior, _transmission, ... for its
+            // Principled BSDF: the core material is drawn without them.
+            warn("extensionsUsed: " + geometry::quoted(e, 80) + " is not read (ignored)");
         }
     }
     if (!m_.animations.empty() || !m_.skins.empty()) {
@@ -456,6 +463,33 @@ ModelData Reader::read() {
 } // namespace gltf
 
 Result<ModelData> read_gltf(const fs::path& path) {
+    ModelData out;
+    if (Status s = read_gltf_into(path, out); !s) {
+        return s.error();
+    }
+    return out;
+}
+
+Status read_gltf_into(const fs::path& path, ModelData& out, GltfReader reader) {
+    if (reader != GltfReader::Tinygltf && gltf::read_glb_direct(path, out)) {
+        return Ok{};
+    }
+    if (reader == GltfReader::Direct) {
+        return Error{path.string(), 0,
+                     "not in the direct .glb reader's subset (docs/formats.md, \"Fast .glb "
+                     "loading\")"};
+    }
+    Result<ModelData> read = read_gltf_tinygltf(path);
+    if (!read) {
+        return read.error();
+    }
+    out = std::move(read).value();
+    return Ok{};
+}
+
+namespace {
+
+Result<ModelData> read_gltf_tinygltf(const fs::path& path) {
     const std::string file = path.string();
     std::string bytes;
     if (Status s = read_text_file(path, bytes, max_gltf_file_bytes); !s) {
@@ -529,5 +563,7 @@ Result<ModelData> read_gltf(const fs::path& path) {
         return Error{file, 0, bad.message};
     }
 }
+
+} // namespace
 
 } // namespace orrery::geometry

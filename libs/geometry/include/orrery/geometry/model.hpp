@@ -132,12 +132,32 @@ inline constexpr std::uint64_t max_gltf_file_bytes = std::uint64_t{2} << 30;
 /// Debian's tinygltf, as one model in the file's own units: every mesh primitive of the default
 /// scene (else of scene 0; else every root node) transformed by its node's world matrix (TRS or
 /// matrix, parents first), triangles only; primitives sharing a material are one part. Materials:
-/// base colour factor and texture -> diffuse, emissive factor -> emissive, metallic-roughness ->
-/// Blinn-Phong by the rule in docs/formats.md ("glTF"), alpha modes kept, linear = true.
-/// External images are TextureRef::path (checked to exist), embedded ones TextureRef::embedded.
-/// Cameras, lights, animations, skins and morph targets are not read (a warning says so).
+/// base colour factor and texture -> diffuse, emissive factor and texture -> emissive,
+/// metallic-roughness -> Blinn-Phong by the rule in docs/formats.md ("glTF"), alpha modes kept,
+/// linear = true. External images are TextureRef::path (checked to exist), embedded ones
+/// TextureRef::embedded. Cameras, lights, animations, skins, morph targets and extensions other
+/// than the three read are not read (a warning says so). A .glb in the direct reader's subset is
+/// read without tinygltf (read_gltf_into(), docs/formats.md "Fast .glb loading").
 /// Errors name the file and the JSON element: `x.gltf: accessors[2]: ...`.
 [[nodiscard]] Result<ModelData> read_gltf(const std::filesystem::path& path);
+
+/// Which reader read_gltf_into() uses.
+enum class GltfReader {
+    /// The direct .glb reader when the file is in its subset (docs/formats.md, "Fast .glb
+    /// loading": one buffer, one triangle primitive with float POSITION and NORMAL, nodes without
+    /// transforms, a material of factors only, no images), else tinygltf. What read_gltf() does.
+    Auto,
+    /// The direct reader only: an Error saying so for a file outside its subset (tests).
+    Direct,
+    /// tinygltf only (tests compare the two).
+    Tinygltf,
+};
+
+/// read_gltf() into `out`, reusing the capacity of its arrays (a repeated read of one size, as in
+/// a benchmark, touches no fresh memory); both readers give the same ModelData. On an Error,
+/// `out` is unspecified.
+[[nodiscard]] Status read_gltf_into(const std::filesystem::path& path, ModelData& out,
+                                    GltfReader reader = GltfReader::Auto);
 
 /// A model file with its materials, by extension: read_obj for .obj, read_gltf for .gltf/.glb,
 /// read_model (one part, the default material) for anything else.

@@ -24,6 +24,10 @@ struct ModelPart {
     /// The file's diffuse texture (MTL map_Kd, glTF baseColorTexture) as an index into
     /// Scene::textures; a <texture> on the <model> replaces it.
     std::optional<std::uint32_t> texture;
+    /// The file's emissive texture (MTL map_Ke, glTF emissiveTexture) as an index into
+    /// Scene::textures: it multiplies the material's emissive colour. Kept with a <texture> on
+    /// the <model>, dropped with a <color> (which replaces the file's material).
+    std::optional<std::uint32_t> emissive_texture;
 };
 
 /// How one Scene::models entry is drawn: one part per material, in the file's order.
@@ -63,6 +67,10 @@ struct LoadReport {
 
 /// As load_scene_report(), failing with the first problem (by line).
 [[nodiscard]] Result<LoadedScene> load_scene(const std::filesystem::path& xml);
+/// As load_scene(), and hands back the report's warnings (replacing `warnings`' contents), so a
+/// program can show them at load (the engine prints them on stderr unless --quiet).
+[[nodiscard]] Result<LoadedScene> load_scene_with_warnings(const std::filesystem::path& xml,
+                                                           std::vector<Error>& warnings);
 
 /// What the renderer would refuse in a scene whose files are read: more than
 /// render::max_lights_per_kind lights of one kind (the error is at the first light over the
