@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/scene/transform.hpp>
@@ -183,4 +184,96 @@ TEST_CASE("align frame: defined fallback when the tangent is parallel to up, ide
     CHECK(near(zero[0], {1, 0, 0}));
     CHECK(near(zero[1], {0, 1, 0}));
     CHECK(near(zero[2], {0, 0, 1}));
+}
+
+namespace {
+
+// The roll of frame b about its X axis from frame a (same X), in degrees.
+double roll_degrees(const glm::mat3& a, const glm::mat3& b) {
+    return glm::degrees(std::atan2(static_cast<double>(glm::dot(glm::cross(a[1], b[1]), a[0])),
+                                   static_cast<double>(glm::dot(a[1], b[1]))));
+}
+
+} // namespace
+
+TEST_CASE("carried align frame: one step is the documented formulas") {
+    for (const glm::vec3 tangent :
+         {glm::vec3{1, 0, 0}, glm::vec3{0.3F, -2, 5}, glm::vec3{-1, 1, 1}}) {
+        for (const glm::vec3 previous : {glm::vec3{0, 1, 0}, glm::normalize(glm::vec3{1, 2, -1})}) {
+            const glm::mat3 b = align_basis_after(tangent, previous);
+            const glm::vec3 x = glm::normalize(tangent);
+            const glm::vec3 z = glm::normalize(glm::cross(x, previous));
+            CHECK(near(b[0], x));
+            CHECK(near(b[2], z));
+            CHECK(near(b[1], glm::normalize(glm::cross(z, x))));
+            CHECK(glm::determinant(b) == doctest::Approx(1.0).epsilon(1e-5));
+        }
+    }
+    // From world +Y it is the fixed-up frame; parallel or zero tangents fall back to it.
+    CHECK(near(align_basis_after({0.3F, -2, 5}, align_reference_up)[1],
+               align_basis({0.3F, -2, 5})[1]));
+    CHECK(align_basis_after({0, 3, 0}, {0, 1, 0}) == align_basis({0, 3, 0}));
+    CHECK(align_basis_after({0, 0, 0}, {0, 1, 0}) == glm::mat3(1.0F));
+}
+
+TEST_CASE("carried align frame: frames per lap") {
+    CHECK(carried_align_frames(10.0, 1.0 / 60.0) == 600);
+    CHECK(carried_align_frames(0.001, 1.0 / 60.0) == 1);
+    CHECK(carried_align_frames(1e9, 1.0 / 60.0) == carried_align_max_frames);
+    CHECK(carried_align_frames(10.0, 0.0) == carried_align_max_frames);
+    CHECK(carried_align_frames(10.0, -1.0) == 1);
+    CHECK(carried_align_frames(10.0, std::nan("")) == 1);
+}
+
+TEST_CASE("carried align frame: replays the frames drawn since the lap's start") {
+    // Step by step, as the course's engine drew: Y_prev from +Y at laps 0, one frame per 1/600.
+    constexpr std::uint32_t frames = 600;
+    glm::vec3 y = align_reference_up;
+    for (std::uint32_t k = 0; k <= 450; ++k) {
+        const double laps = static_cast<double>(k) / frames;
+        const glm::mat3 expected =
+            align_basis_after(catmull_rom_loop(course_loop, laps).derivative, y);
+        y = expected[1];
+        if (k % 50 == 0) {
+            CAPTURE(k);
+            const glm::mat3 b = carried_align_basis(course_loop, laps, frames);
+            CHECK(near(b[1], expected[1], 1e-4F));
+            CHECK(near(b[0], expected[0], 1e-6F));
+            // Each lap replays the same frames.
+            CHECK(near(carried_align_basis(course_loop, laps + 2.0, frames)[1], b[1], 1e-4F));
+        }
+    }
+    // The lap's first frame starts from world +Y: the fixed-up frame.
+    CHECK(near(carried_align_basis(course_loop, 0.0, frames)[1],
+               align_basis(catmull_rom_loop(course_loop, 0.0).derivative)[1]));
+    CHECK(carried_align_basis(course_loop, std::nan(""), frames) ==
+          carried_align_basis(course_loop, 0.0, frames));
+    CHECK_THROWS_AS((void)carried_align_basis(course_loop, 0.5, 0), orrery::PreconditionError);
+    CHECK_THROWS_AS((void)carried_align_basis(std::vector<glm::vec3>(3), 0.5, 60),
+                    orrery::PreconditionError);
+}
+
+TEST_CASE("carried align frame: test_3_1's teapot rolls away from the fixed-up frame") {
+    // The course's rule against align_basis() along test_3_1's loop (10 s a lap), at 60 frames/s:
+    // a few degrees over the first half lap, up to about 68 degrees in the second half, where
+    // the curve climbs to (-4, 10, 0) and comes back (an independent step-by-step computation in
+    // double gave 16.5, 9.2, -23.3, -68.1 and -23.5 degrees at 0.5, 2.5, 5.5, 7.5 and 9.5 s).
+    const auto roll_at = [](double seconds, std::uint32_t frames) {
+        const double laps = seconds / 10.0;
+        return roll_degrees(align_basis(catmull_rom_loop(course_loop, laps).derivative),
+                            carried_align_basis(course_loop, laps, frames));
+    };
+    CHECK(roll_at(0.5, 600) == doctest::Approx(16.5).epsilon(0.02));
+    CHECK(roll_at(2.5, 600) == doctest::Approx(9.2).epsilon(0.03));
+    CHECK(roll_at(5.5, 600) == doctest::Approx(-23.3).epsilon(0.02));
+    CHECK(roll_at(7.5, 600) == doctest::Approx(-68.1).epsilon(0.01));
+    CHECK(roll_at(9.5, 600) == doctest::Approx(-23.5).epsilon(0.02));
+    // The frame rate hardly matters: 30, 60 and 120 frames/s agree within a degree.
+    for (double seconds = 0.25; seconds < 10.0; seconds += 0.5) {
+        CAPTURE(seconds);
+        CHECK(std::abs(roll_at(seconds, 300) - roll_at(seconds, 1200)) < 1.0);
+    }
+    // And the lap closes: just before the lap's end the frame is back within a degree of the
+    // fixed-up one, which the next lap starts from.
+    CHECK(std::abs(roll_at(9.999, 600)) < 1.0);
 }

@@ -193,6 +193,31 @@ TEST_CASE("plan: random animated scenes evaluate as the reference to float round
     CHECK(evaluate(s, 0.0).node_world != evaluate(s, 2.5).node_world);
 }
 
+TEST_CASE("plan: the course's carried align rule evaluates as the reference to float rounding") {
+    // AlignRule::CarriedUp replays up to a lap of frames; both sides replay the same frames, from
+    // tangents that differ by float rounding (Horner against blending), and each replay step
+    // projects Y onto the plane across the new tangent, which does not amplify such differences.
+    const EvaluateOptions options{.align = {.rule = AlignRule::CarriedUp}};
+    Difference worst;
+    for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+        const Scene s = random_scene(seed, 100, true);
+        const EvaluationPlan plan(s);
+        Frame planned;
+        for (double t : {0.0, 0.37, 2.5, 61.0, -13.25}) {
+            CAPTURE(seed);
+            CAPTURE(t);
+            evaluate_into(s, plan, t, planned, options);
+            const Difference d = compare(planned, evaluate(s, t, options));
+            CHECK(d.matrix <= tolerance);
+            worst.matrix = std::max(worst.matrix, d.matrix);
+        }
+    }
+    MESSAGE("largest relative difference: matrices " << worst.matrix);
+    // The rule changes the frames of these scenes (they have aligned curves).
+    const Scene s = random_scene(7, 100, true);
+    CHECK(evaluate(s, 2.5, options).node_world != evaluate(s, 2.5).node_world);
+}
+
 TEST_CASE("plan: a static scene's frame is bit-identical, its nodes all constant") {
     for (std::uint32_t seed = 1; seed <= 20; ++seed) {
         const Scene s = random_scene(seed, 300, false);

@@ -9,6 +9,8 @@
 
 #include <orrery/geometry/result.hpp>
 
+#include "carried_align.hpp"
+
 namespace orrery::scene {
 
 glm::vec3 catmull_rom_point(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2,
@@ -92,6 +94,48 @@ glm::mat3 align_basis(glm::vec3 tangent) noexcept {
     z = z * (1.0F / z_length);
     const glm::vec3 y = glm::cross(z, x);
     return glm::mat3(x, y, z);
+}
+
+glm::mat3 align_basis_after(glm::vec3 tangent, glm::vec3 previous_y) noexcept {
+    const float length = glm::length(tangent);
+    if (!(length > 0.0F) || !std::isfinite(length)) {
+        return align_basis(tangent);
+    }
+    const glm::vec3 x = tangent / length;
+    glm::vec3 z = glm::cross(x, previous_y);
+    const float z_length = glm::length(z);
+    if (!(z_length >= align_parallel_tolerance)) { // also a non-finite previous_y
+        return align_basis(tangent);
+    }
+    z = z / z_length;
+    const glm::vec3 y = glm::normalize(glm::cross(z, x));
+    return glm::mat3(x, y, z);
+}
+
+std::uint32_t carried_align_frames(double period_seconds, double frame_seconds) noexcept {
+    const double frames = std::round(period_seconds / frame_seconds);
+    if (!(frames >= 1.0)) { // also NaN
+        return 1;
+    }
+    if (!(frames <= static_cast<double>(carried_align_max_frames))) {
+        return carried_align_max_frames;
+    }
+    return static_cast<std::uint32_t>(frames);
+}
+
+glm::mat3 carried_align_basis(std::span<const glm::vec3> points, double laps,
+                              std::uint32_t frames_per_lap) {
+    if (points.size() < 4) {
+        throw PreconditionError(fmt::format(
+            "scene::carried_align_basis(): expected at least 4 points, got {}", points.size()));
+    }
+    if (frames_per_lap == 0) {
+        throw PreconditionError(
+            "scene::carried_align_basis(): expected frames_per_lap >= 1, got 0");
+    }
+    return detail::carried_align(
+        [points](double at) { return catmull_rom_loop(points, at).derivative; }, laps,
+        frames_per_lap);
 }
 
 } // namespace orrery::scene

@@ -77,7 +77,7 @@ void evaluate_into(const Scene& scene, double t, Frame& out, const EvaluateOptio
                     out.curves.push_back(path);
                 }
             }
-            m = m * op_matrix(op, t);
+            m = m * op_matrix(op, t, options.align);
         }
         out.node_world[i] = m;
         for (std::uint32_t k = 0; k < node.instance_count; ++k) {

@@ -14,6 +14,8 @@
 #include <orrery/scene/curve.hpp>
 #include <orrery/scene/transform.hpp>
 
+#include "carried_align.hpp"
+
 namespace orrery::scene {
 
 namespace {
@@ -181,6 +183,14 @@ void EvaluationPlan::check(const Scene& scene) const {
     }
 }
 
+glm::mat3 EvaluationPlan::carried_basis(const Step& step, double laps,
+                                        const AlignOptions& align) const {
+    const glm::vec3* segments = segment_coefficients_.data() + step.first_coefficient;
+    return detail::carried_align(
+        [segments, &step](double at) { return loop_at(segments, step.point_count, at).derivative; },
+        laps, carried_align_frames(step.period_seconds, align.frame_seconds));
+}
+
 void EvaluationPlan::evaluate_nodes(const Scene& scene, double t, Frame& out,
                                     const EvaluateOptions& options) const {
     const bool paths = options.curves && options.curve_samples > 0;
@@ -208,9 +218,13 @@ void EvaluationPlan::evaluate_nodes(const Scene& scene, double t, Frame& out,
         } else {
             const CurveSample at = loop_at(segment_coefficients_.data() + step.first_coefficient,
                                            step.point_count, t * step.laps_per_second);
-            m = placement(at.position, step.kind == Step::Kind::AlignedCurve
-                                           ? align_basis(at.derivative)
-                                           : glm::mat3(1.0F));
+            glm::mat3 basis(1.0F);
+            if (step.kind == Step::Kind::AlignedCurve) {
+                basis = options.align.rule == AlignRule::CarriedUp
+                            ? carried_basis(step, t * step.laps_per_second, options.align)
+                            : align_basis(at.derivative);
+            }
+            m = placement(at.position, basis);
         }
         local[k] = step.after == none ? m : times_affine(m, matrices_[step.after]);
     }

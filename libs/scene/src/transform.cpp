@@ -38,9 +38,9 @@ double timed_rotation_degrees(double period_seconds, double t) {
     return 360.0 * fraction;
 }
 
-glm::mat4 op_matrix(const TransformOp& op, double t) {
+glm::mat4 op_matrix(const TransformOp& op, double t, const AlignOptions& align) {
     return std::visit(
-        [t](const auto& o) -> glm::mat4 {
+        [t, &align](const auto& o) -> glm::mat4 {
             using T = std::decay_t<decltype(o)>;
             if constexpr (std::is_same_v<T, Translate>) {
                 return translation_matrix(o.offset);
@@ -51,10 +51,16 @@ glm::mat4 op_matrix(const TransformOp& op, double t) {
             } else if constexpr (std::is_same_v<T, TimedRotate>) {
                 return rotation_matrix(timed_rotation_degrees(o.period_seconds, t), o.axis);
             } else {
-                const CurveSample s = catmull_rom_loop(o.points, t / o.period_seconds);
+                const double laps = t / o.period_seconds;
+                const CurveSample s = catmull_rom_loop(o.points, laps);
                 glm::mat4 m = translation_matrix(s.position);
                 if (o.align) {
-                    const glm::mat3 basis = align_basis(s.derivative);
+                    const glm::mat3 basis =
+                        align.rule == AlignRule::CarriedUp
+                            ? carried_align_basis(
+                                  o.points, laps,
+                                  carried_align_frames(o.period_seconds, align.frame_seconds))
+                            : align_basis(s.derivative);
                     m = m * glm::mat4(basis);
                 }
                 return m;

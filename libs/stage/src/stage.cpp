@@ -88,8 +88,12 @@ Status Stage::draw(const FrameRequest& request, unsigned destination) {
     const scene::Scene& scene = s.scene->scene;
     const render::ViewOptions view = request.view.value_or(default_view(scene));
     const float aspect = static_cast<float>(width()) / static_cast<float>(height());
+    // The course look animates `align` as the course's engine did (curve.hpp, AlignRule).
+    const scene::AlignOptions align{.rule = view.look == render::Look::Course
+                                                ? scene::AlignRule::CarriedUp
+                                                : scene::AlignRule::FixedUp};
     scene::evaluate_into(scene, s.plan, request.time, s.frame,
-                         {.curves = view.paths, .aspect = aspect});
+                         {.curves = view.paths, .aspect = aspect, .align = align});
     if (request.camera) {
         s.frame.camera = scene::camera_frame(*request.camera, aspect);
     }

@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <orrery/scene/curve.hpp>
 #include <orrery/scene/scene.hpp>
 
 namespace orrery::scene {
@@ -65,6 +66,8 @@ struct EvaluateOptions {
     /// width / height for the projection; 0 = the scene's <window> (set it when rendering to a
     /// target of another shape, e.g. `--size` or a resized window)
     float aspect = 0.0F;
+    /// How `align` orients objects along their curves (the course look: AlignRule::CarriedUp).
+    AlignOptions align{};
 };
 
 /// The scene at time t (seconds; any finite value, negative runs the animation backwards; a

@@ -55,6 +55,10 @@ private:
     void check(const Scene& scene) const;
     void evaluate_nodes(const Scene& scene, double t, Frame& out,
                         const EvaluateOptions& options) const;
+    struct Step;
+    /// AlignRule::CarriedUp's frame for an aligned curve step (carried_align_basis()).
+    [[nodiscard]] glm::mat3 carried_basis(const Step& step, double laps,
+                                          const AlignOptions& align) const;
 
     static constexpr std::uint32_t none = 0xFFFFFFFFU;
 

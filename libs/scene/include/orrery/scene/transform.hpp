@@ -10,6 +10,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <orrery/scene/curve.hpp>
+
 namespace orrery::scene {
 
 /// `<translate x y z/>`: a constant offset.
@@ -42,7 +44,8 @@ struct TimedRotate {
 
 /// `<translate time align> <point/>×N </translate>`: a closed Catmull-Rom loop through the N ≥ 4
 /// points, traversed once every `period_seconds` (> 0). With `align`, the object's X axis follows
-/// the curve's tangent (see align_basis() in curve.hpp for the frame).
+/// the curve's tangent (align_basis() or carried_align_basis() in curve.hpp, as
+/// AlignOptions choose).
 struct CurveTranslate {
     double period_seconds = 1.0;
     bool align = false;
@@ -68,8 +71,9 @@ using TransformOp = std::variant<Translate, Rotate, Scale, TimedRotate, CurveTra
 /// period_seconds > 0.
 [[nodiscard]] double timed_rotation_degrees(double period_seconds, double t);
 
-/// The matrix of one operation at time t (static operations ignore t).
-[[nodiscard]] glm::mat4 op_matrix(const TransformOp& op, double t);
+/// The matrix of one operation at time t (static operations ignore t); an aligned curve is
+/// oriented by `align`'s rule.
+[[nodiscard]] glm::mat4 op_matrix(const TransformOp& op, double t, const AlignOptions& align = {});
 
 /// The matrix of a `<transform>` at time t: M = T1·T2·…·Tn in document order, so the last listed
 /// operation acts on the vertices first (the course's OpenGL call order). Identity when empty.
