@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
         "Exit status: 0 when --min-f and --max-colour hold (or none is given), 1 when they do not, "
         "2 on bad input.",
         "orrery-compare"};
+    app.set_version_flag("--version", "orrery-compare (Orrery) " ORRERY_VERSION,
+                         "Print the version (orrery-compare (Orrery) X.Y.Z) and exit");
     app.add_option("ours", ours_path, "Our picture (PNG, JPEG, ...)")->required();
     app.add_option("theirs", theirs_path,
                    "The reference picture: the same size as ours, or a window capture with "

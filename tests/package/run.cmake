@@ -3,7 +3,7 @@
 #       runs `cpack -G DEB` in the build tree (CPACK_PACKAGE_DIRECTORY: <build>/package);
 #   cmake -DSTEP=check -DBUILD=... -DVERSION=... -DWORK=<folder> -P run.cmake
 #       checks the .deb's fields and contents, unpacks it with dpkg-deb -x and runs the unpacked
-#       engine --version, generator and a headless render from there.
+#       engine --version, generator, a headless render and orrery-compare from there.
 # Either step skips (prints "SKIP:" for ctest's SKIP_REGULAR_EXPRESSION) when a tool is missing
 # or, for check, when the package was not built.
 cmake_minimum_required(VERSION 3.25)
@@ -64,13 +64,14 @@ endforeach()
 run("dpkg-deb --contents" contents dpkg-deb --contents "${deb}")
 foreach(expected IN ITEMS
         "./usr/bin/engine" "./usr/bin/generator" "./usr/bin/orrery-glinfo"
+        "./usr/bin/orrery-compare"
         "/liborrery_geometry.a" "/liborrery_stage.a" "/liborrery_glad.a"
         "./usr/include/orrery/geometry/primitives.hpp"
         "./usr/include/orrery/render/headless_context.hpp"
         "/cmake/orrery/orreryConfig.cmake" "/cmake/orrery/orreryConfigVersion.cmake"
         "/cmake/orrery/orrery-render-targets.cmake"
         "./usr/share/man/man1/engine.1.gz" "./usr/share/man/man1/generator.1.gz"
-        "./usr/share/man/man1/orrery-glinfo.1.gz")
+        "./usr/share/man/man1/orrery-glinfo.1.gz" "./usr/share/man/man1/orrery-compare.1.gz")
     string(FIND "${contents}" "${expected}" at)
     if(at EQUAL -1)
         message(FATAL_ERROR "package: ${deb_name} has no ${expected}:\n${contents}")
@@ -106,4 +107,11 @@ file(SIZE "${WORK}/sphere.png" size)
 if(NOT signature STREQUAL "89504e470d0a1a0a" OR size LESS 200)
     message(FATAL_ERROR "package: the unpacked engine wrote no PNG (${size} bytes)")
 endif()
-message(STATUS "package: ${deb_name}: fields, contents, engine --version and a headless render ok")
+# orrery-compare from the package: the render against itself is a perfect match (exit 0).
+run("orrery-compare" compared "${root}/usr/bin/orrery-compare" "${WORK}/sphere.png"
+    "${WORK}/sphere.png" --min-f 1 --max-colour 0)
+if(NOT compared MATCHES "^F 1.000 ")
+    message(FATAL_ERROR "package: the unpacked orrery-compare says '${compared}'")
+endif()
+message(STATUS "package: ${deb_name}: fields, contents, engine --version, a headless render and "
+               "orrery-compare ok")

@@ -2,7 +2,7 @@
 # `cpack -G DEB` in this build tree (a fixture), then the .deb's fields and contents checked and
 # its unpacked programs run (tests/package/run.cmake). Both skip, saying why, without cpack or
 # dpkg-deb. The package of record is made from the release preset (docs/install.md).
-if(NOT TARGET engine OR NOT TARGET generator OR NOT TARGET orrery-glinfo)
+if(NOT TARGET engine OR NOT TARGET generator OR NOT TARGET orrery-glinfo OR NOT TARGET orrery-compare)
     return()
 endif()
 set(_package_script "${CMAKE_SOURCE_DIR}/tests/package/run.cmake")
