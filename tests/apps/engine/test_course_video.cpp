@@ -5,9 +5,9 @@
 // found here by stage::find_client_area() on the first frame (docs/CONFORMANCE.md gives it). The
 // scene clock of the recording started ORRERY_VIDEO_OFFSET seconds before the video's first
 // frame (found once by the search case below, and documented). Every 8th frame (24 frames, the
-// whole video) is compared with `engine --headless` at the matching time, drawn as the course
-// draws phase 3 (white wireframe, axes, the curve) at the client area's size: F >= 0.90 for the
-// frames where the teapot's orientation agrees (see min_f below).
+// whole video: it is 6.3 s long, not the 30 s period of the scene) is compared with
+// `engine --headless --look course` at the matching time, drawn as the course draws phase 3
+// (white wireframe, axes, the curve) at the client area's size: F >= 0.90 for every frame.
 // ffmpeg (a test dependency, scripts/deps.txt) decodes only the frames compared. Skips, saying
 // why, without the video, ffmpeg, the engine or the staged scenes.
 
@@ -45,12 +45,11 @@ constexpr int stride = 8;     // every 8th frame: 0, 8, ..., 184
 constexpr int compared = 24;  // spread over the whole video (189 frames)
 constexpr int client_w = 937; // the maximised window's client area in the video
 constexpr int client_h = 534;
-// F >= 0.90 where the teapot's orientation agrees (the first 3 s of the video); after that the
-// course's align frame turns the teapot differently from ours (docs/CONFORMANCE.md, "The
-// video"), which costs up to a third of its outline: F >= 0.65 there.
+// Every compared frame: F >= 0.90 (the issue's bound; measured 0.92-0.995, docs/CONFORMANCE.md).
+// The course look orients the teapot by the course's carried align rule (scene::AlignRule::
+// CarriedUp); with the fixed-up frame of the modern look, the frames after 25.5 s of scene time
+// fell to F 0.69-0.90.
 constexpr double min_f = 0.90;
-constexpr int aligned_frames = 90; // frames 0-89
-constexpr double min_f_after = 0.65;
 
 // The recording's own losses, applied to both pictures so that the comparison measures the
 // drawing, not the video codec: the screen was recorded at twice the video's size (1-px lines
@@ -140,7 +139,7 @@ std::vector<Image> render(const fs::path& dir, double start, int step, int count
     const std::string fps = seconds(static_cast<double>(video_fps) / step);
     const RunResult run = run_program(
         {engine, (staged / "phase3" / "test_3_1.xml").string(), "--headless", "--size",
-         std::to_string(2 * client_w) + "x" + std::to_string(2 * client_h), "--no-postfx",
+         std::to_string(2 * client_w) + "x" + std::to_string(2 * client_h), "--look", "course",
          "--wireframe", "--axes", "--curves", "--time", seconds(start), "--fps", fps, "--frames",
          std::to_string(count), "-o", (dir / "ours_%02d.png").string()});
     REQUIRE_MESSAGE(run.status == 0, "engine failed: " << run.err);
@@ -187,12 +186,11 @@ TEST_CASE("video: test_3_1 follows the course's video frame by frame") {
              << offset + static_cast<double>(frame) / video_fps << " s): F " << c.f
              << " (precision " << c.precision << ", recall " << c.recall << ")";
         MESSAGE(line.str());
-        const double bound = frame < aligned_frames ? min_f : min_f_after;
-        if (c.f < bound) {
+        if (c.f < min_f) {
             (void)write_png(stage::difference_picture(ours[k], theirs[k], *client),
                             dir / ("frame_" + std::to_string(frame) + ".diff.png"));
         }
-        CHECK(c.f >= bound);
+        CHECK(c.f >= min_f);
     }
 }
 
