@@ -1,8 +1,9 @@
 #version 450 core
 // The course look's fragments: the interpolated per-vertex colour (course.vert), modulated by
 // the texture as GL_MODULATE does, written as it is: display values in [0, 1], no tone mapping
-// and no encoding (the stage presents them with a plain copy). The texture array stores sRGB, so
-// a sample comes back linear and is re-encoded to the file's value first.
+// and no encoding (the stage presents them with a plain copy). The course look's texture arrays
+// are GL_RGBA8 (TexelEncoding::Raw): the file's values, filtered and mipmapped as they are, as
+// the course's engine sampled them.
 
 layout(location = 1) in vec4 g_Color;
 layout(location = 2) in vec2 g_TexCoord;
@@ -18,14 +19,10 @@ uniform float u_HighlightStrength;
 
 layout(binding = 2) uniform sampler2DArray u_Textures;
 
-vec3 srgb_encode(vec3 c) {
-    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-}
-
 void main() {
     vec3 color = g_Color.rgb;
     if (g_Layer >= 0.0) {
-        color *= srgb_encode(clamp(texture(u_Textures, vec3(g_TexCoord, g_Layer)).rgb, 0.0, 1.0));
+        color *= texture(u_Textures, vec3(g_TexCoord, g_Layer)).rgb;
     }
     color = clamp(color, 0.0, 1.0);
     o_Object = g_Id;

@@ -572,7 +572,8 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
             glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
             glDepthMask(GL_FALSE);
         }
-        textures.array(group).bind(unit_textures);
+        textures.array(group, course_look ? TexelEncoding::Raw : TexelEncoding::Srgb)
+            .bind(unit_textures);
         glBindVertexArray(mesh.vertex_array());
         const auto indices = static_cast<GLsizei>(mesh.index_count());
         stats.triangles += (end - begin) * mesh.index_count() / 3;
@@ -679,6 +680,9 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         return valid;
     }
     r.textures.build();
+    if (view.look == Look::Course) {
+        r.textures.build(TexelEncoding::Raw); // the course look samples the file's values
+    }
     r.stats = RenderStats{.objects = frame.draws.size()};
     // Shadow casters outside the view still cast into it: with a shadowed light, nothing is
     // culled.

@@ -31,6 +31,21 @@ Image resize_srgb(const Image& image, int width, int height) {
     return out;
 }
 
+Image resize_raw(const Image& image, int width, int height) {
+    if (width < 1 || height < 1 || image.width < 1 || image.height < 1) {
+        throw PreconditionError(
+            fmt::format("render::resize_raw(): expected sizes >= 1, got {}x{} -> {}x{}",
+                        image.width, image.height, width, height));
+    }
+    if (image.width == width && image.height == height) {
+        return image;
+    }
+    Image out(width, height);
+    stbir_resize_uint8(image.rgba.data(), image.width, image.height, 0, out.rgba.data(), width,
+                       height, 0, 4);
+    return out;
+}
+
 namespace {
 
 // sRGB <-> linear through tables: 8-bit sRGB to 16-bit linear, and 16-bit linear back to 8-bit
@@ -86,6 +101,45 @@ Image half_srgb(const Image& src) {
     return out;
 }
 
+// The 2 x 2 average of the stored values (half_srgb()'s layout, without the sRGB tables).
+Image half_raw(const Image& src) {
+    const int w = std::max(1, src.width / 2);
+    const int h = std::max(1, src.height / 2);
+    Image out(w, h);
+    const auto row = static_cast<std::size_t>(src.width) * 4;
+    for (int y = 0; y < h; ++y) {
+        const std::uint8_t* r0 = src.rgba.data() + static_cast<std::size_t>(2 * y) * row;
+        const std::uint8_t* r1 =
+            src.rgba.data() + static_cast<std::size_t>(std::min(2 * y + 1, src.height - 1)) * row;
+        std::uint8_t* o =
+            out.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 4;
+        for (int x = 0; x < w; ++x) {
+            const std::size_t a = static_cast<std::size_t>(2 * x) * 4;
+            const std::size_t b = static_cast<std::size_t>(std::min(2 * x + 1, src.width - 1)) * 4;
+            for (std::size_t c = 0; c < 4; ++c) {
+                o[static_cast<std::size_t>(x) * 4 + c] = static_cast<std::uint8_t>(
+                    (r0[a + c] + r0[b + c] + r1[a + c] + r1[b + c] + 2) / 4);
+            }
+        }
+    }
+    return out;
+}
+
+std::vector<Image> mip_chain(Image level0, const char* name, Image (*half)(const Image&)) {
+    if (level0.width < 1 || level0.height < 1) {
+        throw PreconditionError(fmt::format("render::{}(): expected a non-empty image, got {}x{}",
+                                            name, level0.width, level0.height));
+    }
+    const int levels = mip_level_count(level0.width, level0.height);
+    std::vector<Image> chain;
+    chain.reserve(static_cast<std::size_t>(levels));
+    chain.push_back(std::move(level0));
+    for (int i = 1; i < levels; ++i) {
+        chain.push_back(half(chain.back()));
+    }
+    return chain;
+}
+
 } // namespace
 
 int mip_level_count(int width, int height) noexcept {
@@ -93,22 +147,15 @@ int mip_level_count(int width, int height) noexcept {
 }
 
 std::vector<Image> mip_chain_srgb(Image level0) {
-    if (level0.width < 1 || level0.height < 1) {
-        throw PreconditionError(
-            fmt::format("render::mip_chain_srgb(): expected a non-empty image, got {}x{}",
-                        level0.width, level0.height));
-    }
-    const int levels = mip_level_count(level0.width, level0.height);
-    std::vector<Image> chain;
-    chain.reserve(static_cast<std::size_t>(levels));
-    chain.push_back(std::move(level0));
-    for (int i = 1; i < levels; ++i) {
-        chain.push_back(half_srgb(chain.back()));
-    }
-    return chain;
+    return mip_chain(std::move(level0), "mip_chain_srgb", half_srgb);
 }
 
-TextureArray TextureArray::create(int width, int height, int layers, std::string_view label) {
+std::vector<Image> mip_chain_raw(Image level0) {
+    return mip_chain(std::move(level0), "mip_chain_raw", half_raw);
+}
+
+TextureArray TextureArray::create(int width, int height, int layers, std::string_view label,
+                                  TexelEncoding encoding) {
     GLint max_size = 0;
     GLint max_layers = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
@@ -123,9 +170,11 @@ TextureArray TextureArray::create(int width, int height, int layers, std::string
     array.width_ = width;
     array.height_ = height;
     array.layers_ = layers;
+    array.encoding_ = encoding;
     array.texture_ = GlTexture::create(label, GL_TEXTURE_2D_ARRAY);
-    glTextureStorage3D(array.texture_.id(), mip_level_count(width, height), GL_SRGB8_ALPHA8, width,
-                       height, layers);
+    glTextureStorage3D(array.texture_.id(), mip_level_count(width, height),
+                       encoding == TexelEncoding::Raw ? GL_RGBA8 : GL_SRGB8_ALPHA8, width, height,
+                       layers);
     glTextureParameteri(array.texture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(array.texture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(array.texture_.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -138,7 +187,8 @@ void TextureArray::upload(int layer, const Image& image) {
         throw PreconditionError(fmt::format(
             "render::TextureArray::upload(): layer {} outside [0, {})", layer, layers_));
     }
-    const Image sized = resize_srgb(image, width_, height_);
+    const Image sized = encoding_ == TexelEncoding::Raw ? resize_raw(image, width_, height_)
+                                                        : resize_srgb(image, width_, height_);
     // GL's first row is the bottom one.
     const auto row = static_cast<std::size_t>(width_) * 4;
     std::vector<std::uint8_t> flipped(sized.rgba.size());

@@ -1,7 +1,9 @@
 #pragma once
 // The renderer's textures: the images as given, grouped by the size they keep (an image keeps its
 // own size up to RendererOptions::texture_size a side), one TextureArray per size. Resizing and
-// the CPU mip chains run in parallel, once, when the arrays are (re)built.
+// the CPU mip chains run in parallel, once, when the arrays are (re)built. The sRGB arrays are
+// built for every frame; the raw ones (TexelEncoding::Raw, the course look's) only when a frame
+// asks for them.
 
 #include <vector>
 
@@ -24,16 +26,19 @@ public:
     int add(const Image& image);
     [[nodiscard]] int size() const noexcept { return static_cast<int>(sources_.size()); }
 
-    /// Makes the arrays when images were added since the last call (else does nothing).
-    void build();
+    /// Makes the arrays of `encoding` when images were added since they were last made (else
+    /// does nothing). The slots are the same for both encodings.
+    void build(TexelEncoding encoding = TexelEncoding::Srgb);
 
     [[nodiscard]] const TextureSlot& slot(int texture) const {
         return slots_[static_cast<std::size_t>(texture)];
     }
     /// Group count (>= 1 after build(): an empty set has one 1x1 white layer).
-    [[nodiscard]] int group_count() const noexcept { return static_cast<int>(arrays_.size()); }
-    [[nodiscard]] const TextureArray& array(int group) const {
-        return arrays_[static_cast<std::size_t>(group)];
+    [[nodiscard]] int group_count() const noexcept { return static_cast<int>(srgb_.arrays.size()); }
+    /// Precondition: build(encoding) was called since the last add().
+    [[nodiscard]] const TextureArray& array(int group,
+                                            TexelEncoding encoding = TexelEncoding::Srgb) const {
+        return variant(encoding).arrays[static_cast<std::size_t>(group)];
     }
 
     /// The size `image` keeps: its own, scaled down (aspect kept, each side >= 1) so that neither
@@ -41,11 +46,21 @@ public:
     [[nodiscard]] static std::pair<int, int> kept_size(int width, int height, int max_side);
 
 private:
+    struct Variant {
+        bool dirty = true;
+        std::vector<TextureArray> arrays;
+    };
+    [[nodiscard]] const Variant& variant(TexelEncoding encoding) const {
+        return encoding == TexelEncoding::Raw ? raw_ : srgb_;
+    }
+
     int max_side_;
-    bool dirty_ = true;
     std::vector<Image> sources_;
     std::vector<TextureSlot> slots_;
-    std::vector<TextureArray> arrays_;
+    std::vector<std::pair<int, int>> group_sizes_;
+    std::vector<int> group_layers_;
+    Variant srgb_;
+    Variant raw_;
 };
 
 } // namespace orrery::render::detail
