@@ -359,6 +359,9 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
 }
 
 void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& view) {
+    // The course look draws from its own arrays (TexelEncoding::Raw), laid out by their sizes.
+    const TexelEncoding encoding =
+        view.look == Look::Course ? TexelEncoding::Raw : TexelEncoding::Srgb;
     const glm::mat4& view_matrix = frame.camera.view;
     const std::size_t count = frame.draws.size();
     // Culling: a draw whose bounding sphere (grown by the explode offset, which moves triangles
@@ -381,7 +384,7 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
             }
         }
         const int layer = draw.material.texture_layer;
-        const int group = layer >= 0 ? textures.slot(layer).group : 0;
+        const int group = layer >= 0 ? textures.slot(layer, encoding).group : 0;
         // Blended objects go after all the others (bit 63), then by mesh, then texture array.
         run_keys[i] = (static_cast<std::uint64_t>(blended(draw) ? 1 : 0) << 63) |
                       (static_cast<std::uint64_t>(draw.mesh) << 32) |
@@ -407,7 +410,8 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
         }
         instance.object = static_cast<std::int32_t>(slot);
         const Material& m = draw.material;
-        const int layer = m.texture_layer >= 0 ? textures.slot(m.texture_layer).layer : -1;
+        const int layer =
+            m.texture_layer >= 0 ? textures.slot(m.texture_layer, encoding).layer : -1;
         glm::vec4* mt = &material_data[slot * material_texels];
         mt[0] = rgb(m.diffuse, m.shininess);
         mt[1] = rgb(m.ambient, static_cast<float>(layer));

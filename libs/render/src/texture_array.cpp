@@ -101,30 +101,6 @@ Image half_srgb(const Image& src) {
     return out;
 }
 
-// The 2 x 2 average of the stored values (half_srgb()'s layout, without the sRGB tables).
-Image half_raw(const Image& src) {
-    const int w = std::max(1, src.width / 2);
-    const int h = std::max(1, src.height / 2);
-    Image out(w, h);
-    const auto row = static_cast<std::size_t>(src.width) * 4;
-    for (int y = 0; y < h; ++y) {
-        const std::uint8_t* r0 = src.rgba.data() + static_cast<std::size_t>(2 * y) * row;
-        const std::uint8_t* r1 =
-            src.rgba.data() + static_cast<std::size_t>(std::min(2 * y + 1, src.height - 1)) * row;
-        std::uint8_t* o =
-            out.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 4;
-        for (int x = 0; x < w; ++x) {
-            const std::size_t a = static_cast<std::size_t>(2 * x) * 4;
-            const std::size_t b = static_cast<std::size_t>(std::min(2 * x + 1, src.width - 1)) * 4;
-            for (std::size_t c = 0; c < 4; ++c) {
-                o[static_cast<std::size_t>(x) * 4 + c] = static_cast<std::uint8_t>(
-                    (r0[a + c] + r0[b + c] + r1[a + c] + r1[b + c] + 2) / 4);
-            }
-        }
-    }
-    return out;
-}
-
 std::vector<Image> mip_chain(Image level0, const char* name, Image (*half)(const Image&)) {
     if (level0.width < 1 || level0.height < 1) {
         throw PreconditionError(fmt::format("render::{}(): expected a non-empty image, got {}x{}",
@@ -150,10 +126,6 @@ std::vector<Image> mip_chain_srgb(Image level0) {
     return mip_chain(std::move(level0), "mip_chain_srgb", half_srgb);
 }
 
-std::vector<Image> mip_chain_raw(Image level0) {
-    return mip_chain(std::move(level0), "mip_chain_raw", half_raw);
-}
-
 TextureArray TextureArray::create(int width, int height, int layers, std::string_view label,
                                   TexelEncoding encoding) {
     GLint max_size = 0;
@@ -171,11 +143,13 @@ TextureArray TextureArray::create(int width, int height, int layers, std::string
     array.height_ = height;
     array.layers_ = layers;
     array.encoding_ = encoding;
+    const bool raw = encoding == TexelEncoding::Raw;
+    array.levels_ = raw ? 1 : mip_level_count(width, height);
     array.texture_ = GlTexture::create(label, GL_TEXTURE_2D_ARRAY);
-    glTextureStorage3D(array.texture_.id(), mip_level_count(width, height),
-                       encoding == TexelEncoding::Raw ? GL_RGBA8 : GL_SRGB8_ALPHA8, width, height,
-                       layers);
-    glTextureParameteri(array.texture_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureStorage3D(array.texture_.id(), array.levels_, raw ? GL_RGBA8 : GL_SRGB8_ALPHA8, width,
+                       height, layers);
+    glTextureParameteri(array.texture_.id(), GL_TEXTURE_MIN_FILTER,
+                        raw ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(array.texture_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(array.texture_.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(array.texture_.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -199,7 +173,9 @@ void TextureArray::upload(int layer, const Image& image) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage3D(texture_.id(), 0, 0, 0, layer, width_, height_, 1, GL_RGBA,
                         GL_UNSIGNED_BYTE, flipped.data());
-    glGenerateTextureMipmap(texture_.id());
+    if (levels_ > 1) {
+        glGenerateTextureMipmap(texture_.id());
+    }
 }
 
 void TextureArray::upload_chain(int layer, std::span<const Image> chain) {
@@ -207,10 +183,10 @@ void TextureArray::upload_chain(int layer, std::span<const Image> chain) {
         throw PreconditionError(fmt::format(
             "render::TextureArray::upload_chain(): layer {} outside [0, {})", layer, layers_));
     }
-    if (static_cast<int>(chain.size()) != mip_level_count(width_, height_)) {
+    if (static_cast<int>(chain.size()) != levels_) {
         throw PreconditionError(
-            fmt::format("render::TextureArray::upload_chain(): expected {} levels, got {}",
-                        mip_level_count(width_, height_), chain.size()));
+            fmt::format("render::TextureArray::upload_chain(): expected {} levels, got {}", levels_,
+                        chain.size()));
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     std::vector<std::uint8_t> flipped;

@@ -1,5 +1,7 @@
 #include "texture_set.hpp"
 
+#include <glad/gl.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -37,6 +39,14 @@ void TextureSet::build(TexelEncoding encoding) {
     v.dirty = false;
     v.arrays.clear();
     const bool raw = encoding == TexelEncoding::Raw;
+    // The course look's textures keep their own size, as the course's glTexImage2D did (up to
+    // what GL can hold); the modern look's are limited to max_side_.
+    int max_side = max_side_;
+    if (raw) {
+        GLint gl_max = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &gl_max);
+        max_side = std::max(1, static_cast<int>(gl_max));
+    }
     const char* kind = raw ? "raw " : "";
     if (sources_.empty()) {
         Image white(1, 1);
@@ -46,30 +56,33 @@ void TextureSet::build(TexelEncoding encoding) {
         v.arrays.back().upload_chain(0, std::span(&white, 1));
         return;
     }
-    // Groups in order of first appearance, so the layout does not depend on sizes' order. Both
-    // encodings lay out the same groups.
+    // Groups in order of first appearance, so the layout does not depend on sizes' order.
     std::map<std::pair<int, int>, int> group_of_size;
-    group_sizes_.clear();
-    group_layers_.clear();
-    slots_.assign(sources_.size(), {});
+    std::vector<std::pair<int, int>> group_sizes;
+    std::vector<int> group_layers;
+    std::vector<TextureSlot>& slots = v.slots;
+    slots.assign(sources_.size(), {});
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        const auto size = kept_size(sources_[i].width, sources_[i].height, max_side_);
+        const auto size = kept_size(sources_[i].width, sources_[i].height, max_side);
         const auto [it, added] =
-            group_of_size.try_emplace(size, static_cast<int>(group_sizes_.size()));
+            group_of_size.try_emplace(size, static_cast<int>(group_sizes.size()));
         if (added) {
-            group_sizes_.push_back(size);
-            group_layers_.push_back(0);
+            group_sizes.push_back(size);
+            group_layers.push_back(0);
         }
-        slots_[i] = {it->second, group_layers_[static_cast<std::size_t>(it->second)]++};
+        slots[i] = {it->second, group_layers[static_cast<std::size_t>(it->second)]++};
     }
     // Resize and mip chains on every core; the GL uploads below stay on this thread.
     std::vector<std::vector<Image>> chains(sources_.size());
     std::atomic<std::size_t> next{0};
     const auto work = [&] {
         for (std::size_t i = next++; i < sources_.size(); i = next++) {
-            const auto [w, h] = group_sizes_[static_cast<std::size_t>(slots_[i].group)];
-            chains[i] = raw ? mip_chain_raw(resize_raw(sources_[i], w, h))
-                            : mip_chain_srgb(resize_srgb(sources_[i], w, h));
+            const auto [w, h] = group_sizes[static_cast<std::size_t>(slots[i].group)];
+            if (raw) {
+                chains[i].push_back(resize_raw(sources_[i], w, h)); // level 0 alone
+            } else {
+                chains[i] = mip_chain_srgb(resize_srgb(sources_[i], w, h));
+            }
         }
     };
     const std::size_t threads =
@@ -81,14 +94,13 @@ void TextureSet::build(TexelEncoding encoding) {
         }
         work();
     }
-    for (std::size_t g = 0; g < group_sizes_.size(); ++g) {
-        const auto [w, h] = group_sizes_[g];
+    for (std::size_t g = 0; g < group_sizes.size(); ++g) {
+        const auto [w, h] = group_sizes[g];
         v.arrays.push_back(TextureArray::create(
-            w, h, group_layers_[g], fmt::format("scene textures {}{}x{}", kind, w, h), encoding));
+            w, h, group_layers[g], fmt::format("scene textures {}{}x{}", kind, w, h), encoding));
     }
     for (std::size_t i = 0; i < sources_.size(); ++i) {
-        v.arrays[static_cast<std::size_t>(slots_[i].group)].upload_chain(slots_[i].layer,
-                                                                         chains[i]);
+        v.arrays[static_cast<std::size_t>(slots[i].group)].upload_chain(slots[i].layer, chains[i]);
     }
 }
 

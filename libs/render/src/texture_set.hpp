@@ -2,8 +2,8 @@
 // The renderer's textures: the images as given, grouped by the size they keep (an image keeps its
 // own size up to RendererOptions::texture_size a side), one TextureArray per size. Resizing and
 // the CPU mip chains run in parallel, once, when the arrays are (re)built. The sRGB arrays are
-// built for every frame; the raw ones (TexelEncoding::Raw, the course look's) only when a frame
-// asks for them.
+// built for every frame; the raw ones (TexelEncoding::Raw, the course look's: each image at its
+// own size up to GL_MAX_TEXTURE_SIZE, level 0 only) only when a frame asks for them.
 
 #include <vector>
 
@@ -27,14 +27,18 @@ public:
     [[nodiscard]] int size() const noexcept { return static_cast<int>(sources_.size()); }
 
     /// Makes the arrays of `encoding` when images were added since they were last made (else
-    /// does nothing). The slots are the same for both encodings.
+    /// does nothing). Each encoding has its own slots (the course look's keep larger sizes).
     void build(TexelEncoding encoding = TexelEncoding::Srgb);
 
-    [[nodiscard]] const TextureSlot& slot(int texture) const {
-        return slots_[static_cast<std::size_t>(texture)];
+    /// Precondition: build(encoding) was called since the last add().
+    [[nodiscard]] const TextureSlot& slot(int texture,
+                                          TexelEncoding encoding = TexelEncoding::Srgb) const {
+        return variant(encoding).slots[static_cast<std::size_t>(texture)];
     }
     /// Group count (>= 1 after build(): an empty set has one 1x1 white layer).
-    [[nodiscard]] int group_count() const noexcept { return static_cast<int>(srgb_.arrays.size()); }
+    [[nodiscard]] int group_count(TexelEncoding encoding = TexelEncoding::Srgb) const noexcept {
+        return static_cast<int>(variant(encoding).arrays.size());
+    }
     /// Precondition: build(encoding) was called since the last add().
     [[nodiscard]] const TextureArray& array(int group,
                                             TexelEncoding encoding = TexelEncoding::Srgb) const {
@@ -48,6 +52,7 @@ public:
 private:
     struct Variant {
         bool dirty = true;
+        std::vector<TextureSlot> slots;
         std::vector<TextureArray> arrays;
     };
     [[nodiscard]] const Variant& variant(TexelEncoding encoding) const {
@@ -56,9 +61,6 @@ private:
 
     int max_side_;
     std::vector<Image> sources_;
-    std::vector<TextureSlot> slots_;
-    std::vector<std::pair<int, int>> group_sizes_;
-    std::vector<int> group_layers_;
     Variant srgb_;
     Variant raw_;
 };

@@ -16,9 +16,10 @@
 
 namespace orrery::render {
 
-/// How an array stores its texels. Srgb: GL_SRGB8_ALPHA8, sampled (and mipmapped, filtered) as
-/// linear colour, for the modern look. Raw: GL_RGBA8, the file's values sampled, averaged and
-/// filtered as they are, as the course's fixed-function engine did (the course look).
+/// How an array stores and samples its texels. Srgb: GL_SRGB8_ALPHA8 with a full mip chain,
+/// sampled as linear colour, trilinear (the modern look). Raw: GL_RGBA8, level 0 only, sampled
+/// with GL_LINEAR (no mipmaps): the file's values, filtered as they are, as the course's
+/// fixed-function engine sampled them (the course look; docs/CONFORMANCE.md, note (e)).
 enum class TexelEncoding : std::uint8_t { Srgb, Raw };
 
 /// Resizes `image` to width x height with sRGB-correct filtering (stbir_resize_uint8_srgb; alpha
@@ -36,28 +37,26 @@ enum class TexelEncoding : std::uint8_t { Srgb, Raw };
 /// the missing one) in linear light (sRGB decoded, averaged, encoded; alpha averaged as is).
 /// Rows top to bottom, as `level0`. Precondition: a non-empty image.
 [[nodiscard]] std::vector<Image> mip_chain_srgb(Image level0);
-/// As mip_chain_srgb(), averaging the stored values as they are (what glGenerateMipmap does for
-/// a GL_RGBA8 texture).
-[[nodiscard]] std::vector<Image> mip_chain_raw(Image level0);
 
 class TextureArray {
 public:
     TextureArray() = default;
-    /// Allocates `layers` layers of width x height with a full mip chain. Precondition: sizes in
-    /// [1, GL_MAX_TEXTURE_SIZE], layers in [1, GL_MAX_ARRAY_TEXTURE_LAYERS].
+    /// Allocates `layers` layers of width x height with a full mip chain (Srgb) or level 0 alone
+    /// (Raw). Precondition: sizes in [1, GL_MAX_TEXTURE_SIZE], layers in
+    /// [1, GL_MAX_ARRAY_TEXTURE_LAYERS].
     [[nodiscard]] static TextureArray create(int width, int height, int layers,
                                              std::string_view label = "texture array",
                                              TexelEncoding encoding = TexelEncoding::Srgb);
 
-    /// Uploads `image` (resized to the array's size when it differs) into `layer` and rebuilds
-    /// the mipmaps of the whole array with glGenerateTextureMipmap (slow under llvmpipe: use
-    /// upload_chain() for many layers). Image rows are top to bottom; the upload flips them so
+    /// Uploads `image` (resized to the array's size when it differs) into `layer` and, for Srgb,
+    /// rebuilds the mipmaps of the whole array with glGenerateTextureMipmap (slow under llvmpipe:
+    /// use upload_chain() for many layers). Image rows are top to bottom; the upload flips them so
     /// UV (0,0) is the image's bottom-left corner, as in the course's model files.
     void upload(int layer, const Image& image);
 
-    /// Uploads a mip chain made by mip_chain_srgb() (mip_chain_raw() for a Raw array) into `layer`,
-    /// flipped as upload() does. Precondition: chain[i] is the size of the array's level i, for
-    /// every level.
+    /// Uploads a mip chain made by mip_chain_srgb() into `layer` (for a Raw array: level 0
+    /// alone), flipped as upload() does. Precondition: chain[i] is the size of the array's level
+    /// i, for every level (levels()).
     void upload_chain(int layer, std::span<const Image> chain);
 
     /// Binds the array to texture unit `unit`.
@@ -68,12 +67,14 @@ public:
     [[nodiscard]] int layers() const noexcept { return layers_; }
     [[nodiscard]] unsigned id() const noexcept { return texture_.id(); }
     [[nodiscard]] TexelEncoding encoding() const noexcept { return encoding_; }
+    [[nodiscard]] int levels() const noexcept { return levels_; }
 
 private:
     GlTexture texture_;
     int width_ = 0;
     int height_ = 0;
     int layers_ = 0;
+    int levels_ = 0;
     TexelEncoding encoding_ = TexelEncoding::Srgb;
 };
 
