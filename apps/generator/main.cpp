@@ -9,11 +9,14 @@
 #include <exception>
 #include <functional>
 #include <new>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <orrery/geometry/bezier.hpp>
+#include <orrery/geometry/course_uv.hpp>
 #include <orrery/geometry/input_text.hpp>
 #include <orrery/geometry/model_file.hpp>
 #include <orrery/geometry/primitives.hpp>
@@ -76,7 +79,7 @@ const std::vector<Command>& commands() {
 }
 
 void print_usage(std::FILE* to) {
-    std::fputs("usage: generator PRIMITIVE ARGS... OUT [--tangents]\n"
+    std::fputs("usage: generator PRIMITIVE ARGS... OUT [--tangents] [--uv MAPPING]\n"
                "       generator PRIMITIVE --help\n\n"
                "Tessellates a primitive into a model file, in the format its extension names:\n"
                "  .obj   Wavefront OBJ\n"
@@ -98,6 +101,11 @@ void print_usage(std::FILE* to) {
     std::fputs(
         "\noptions:\n  --tangents  also store per-vertex tangents (xyz + handedness) in .3d and\n"
         "              glTF files (OBJ has no tangents)\n"
+        "  --uv MAPPING  texture coordinates: orrery (the default), course (as the course's\n"
+        "              2022/23-2024/25 generator wrote them: the plane's rows of cells show the\n"
+        "              texture's bands in reverse order, patches (1-u, 1-v)) or course-2021 (the\n"
+        "              plane's every cell the whole texture, patches (1-u, 1-v)); the other\n"
+        "              primitives map as the course's already (docs/CONFORMANCE.md)\n"
         "  -h, --help  this text; `generator PRIMITIVE --help` for one primitive\n"
         "  --version   print the version (generator (Orrery) X.Y.Z) and exit\n\n"
         "examples: generator sphere 1 10 10 sphere_1_10_10.3d\n"
@@ -111,9 +119,9 @@ void print_command_help(const Command& c) {
         line += " ";
         line += p;
     }
-    std::printf(
-        "%s [--tangents]\n\n%s\n\n%s  OUT  model file to write (.3d, .obj, .glb or .gltf)\n",
-        line.c_str(), std::string(c.summary).c_str(), std::string(c.details).c_str());
+    std::printf("%s [--tangents] [--uv MAPPING]\n\n%s\n\n%s  OUT  model file to write (.3d, .obj, "
+                ".glb or .gltf)\n",
+                line.c_str(), std::string(c.summary).c_str(), std::string(c.details).c_str());
 }
 
 struct UsageError {
@@ -187,9 +195,25 @@ int run(int argc, char** argv) {
     std::vector<std::string_view> args;
     bool tangents = false;
     bool help = false;
+    std::optional<geo::CourseUv> course_uv;
     for (int i = 1; i < argc; ++i) {
         const std::string_view a = argv[i];
-        if (a == "--help" || a == "-h") {
+        if (a == "--uv") {
+            if (i + 1 >= argc) {
+                throw UsageError{"--uv needs a value: orrery, course or course-2021"};
+            }
+            const std::string_view value = argv[++i];
+            if (value == "course") {
+                course_uv = geo::CourseUv::Course2023;
+            } else if (value == "course-2021") {
+                course_uv = geo::CourseUv::Course2021;
+            } else if (value == "orrery") {
+                course_uv.reset();
+            } else {
+                throw UsageError{"--uv: expected orrery, course or course-2021, got " +
+                                 geo::quoted(value)};
+            }
+        } else if (a == "--help" || a == "-h") {
             help = true;
         } else if (a == "--version") {
             std::puts("generator (Orrery) " ORRERY_VERSION);
@@ -246,6 +270,9 @@ int run(int argc, char** argv) {
     if (out_path.empty()) {
         throw UsageError{"OUT must not be empty"};
     }
+    if (course_uv && tangents) {
+        throw UsageError{"--uv course cannot be combined with --tangents"};
+    }
     const geo::Tangents t = tangents ? geo::Tangents::Yes : geo::Tangents::No;
     // glTF is binary and smaller than .3d text: the .3d estimate bounds it.
     const bool obj = geo::model_format(out_path) == geo::ModelFormat::Obj;
@@ -255,6 +282,9 @@ int run(int argc, char** argv) {
         const std::uint32_t d = count_arg(param(1), arg(1), 1);
         check_size(name == "plane" ? geo::plane_sizes(d) : geo::box_sizes(d), tangents, obj);
         mesh = name == "plane" ? geo::plane(length, d, t) : geo::box(length, d, t);
+        if (course_uv && name == "plane") {
+            mesh = geo::course_plane_uvs(mesh, d, *course_uv);
+        }
     } else if (name == "sphere") {
         const float radius = size_arg(param(0), arg(0));
         const std::uint32_t s = count_arg(param(1), arg(1), 3);
@@ -289,6 +319,9 @@ int run(int argc, char** argv) {
         }
         check_size(geo::bezier_sizes(set->patches.size(), level), tangents, obj);
         mesh = geo::tessellate(*set, level, t);
+        if (course_uv) {
+            mesh = geo::course_patch_uvs(std::move(mesh), *course_uv);
+        }
     }
     if (orrery::Status s = geo::write_model(mesh, out_path); !s) {
         throw UsageError{s.error().describe()};

@@ -10,6 +10,7 @@ orrery_add_library(geometry SOURCES
     src/round.cpp
     src/bezier.cpp
     src/bezier_surface.cpp
+    src/course_uv.cpp
     src/model_3d.cpp
     src/polygon.cpp
     src/model_obj.cpp
