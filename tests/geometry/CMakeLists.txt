@@ -1,6 +1,7 @@
 orrery_add_test(geometry_tests
     SOURCES mesh_checks.cpp test_primitives.cpp test_bezier.cpp test_model_file.cpp
             test_teapot.cpp test_gltf.cpp test_obj.cpp test_regressions.cpp test_gltf_import.cpp
+            test_course_uv.cpp
     LIBS orrery::geometry
     LABELS cpu)
 # gltfpack (Debian: gltfpack) writes the quantized glTF the import test reads; without it that

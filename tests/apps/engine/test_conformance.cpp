@@ -164,14 +164,16 @@ CONFORMANCE_CASE("phase4", "test_4_4.xml", "4_4.png", "--no-postfx --axes", 0.94
 CONFORMANCE_CASE("phase4", "test_4_5.xml", "4_5.png", "--axes", 0.89, 40)
 CONFORMANCE_CASE("phase4", "test_4_6.xml", "4_6.png", "--no-postfx --axes", 0.97, 26)
 
-// The course look (--look course): F >= 0.97 and colour <= 6 for the untextured scenes, which it
-// reproduces to within rounding (measured: colour 0.0-0.6). The textured ones (4_6, 4_7) stay
-// above 6: the mean colour matches, the texel-level detail does not (texture filtering and
-// mipmaps differ from the course's GPU; docs/CONFORMANCE.md, note (e)); their bounds sit a little
-// above what is measured.
+// The course look (--look course): F >= 0.97 and colour <= 6 for every phase-4 scene and 4_7, the
+// issue's bounds. Drawn from phase4-course/ (cmake/OrreryConformance.cmake): the same scenes with
+// the plane and the teapot made with the course's texture coordinates (`generator --uv course`,
+// 4_7's plane `--uv course-2021`; docs/CONFORMANCE.md, note (e)). Measured: colour 0.0-0.6 for the
+// untextured scenes, 2.3 (4_6) and 2.1 (4_7); what is left there is the aliasing of the teapot's
+// unfiltered texture, which a sub-pixel difference moves.
 #define COURSE_CASE(xml, reference, size, max_colour)                                              \
     TEST_CASE("conformance (course look): " xml) {                                                 \
-        run_case({"phase4", xml, reference, "--look course --axes", 0.97, max_colour, size});      \
+        run_case(                                                                                  \
+            {"phase4-course", xml, reference, "--look course --axes", 0.97, max_colour, size});    \
     }
 
 COURSE_CASE("test_4_1.xml", "4_1.png", 512, 6.0)
@@ -179,10 +181,10 @@ COURSE_CASE("test_4_2.xml", "4_2.png", 512, 6.0)
 COURSE_CASE("test_4_3.xml", "4_3.png", 512, 6.0)
 COURSE_CASE("test_4_4.xml", "4_4.png", 512, 6.0)
 COURSE_CASE("test_4_5.xml", "4_5.png", 512, 6.0)
-COURSE_CASE("test_4_6.xml", "4_6.png", 512, 18.0)
+COURSE_CASE("test_4_6.xml", "4_6.png", 512, 6.0)
 // 4_7.png has no XML in this set: test_4_7.xml is test_4_6.xml at 800x800 with the finer cone
-// and sphere MANIFEST.md names (staged by cmake/OrreryConformance.cmake).
-COURSE_CASE("test_4_7.xml", "4_7.png", 800, 22.0)
+// and sphere MANIFEST.md names and the 2021/22 generator's plane (cmake/OrreryConformance.cmake).
+COURSE_CASE("test_4_7.xml", "4_7.png", 800, 6.0)
 
 // Not a check: ORRERY_CONFORMANCE_SEARCH=1 scans test_3_1 over one 30 s period (lcm of the 3 s
 // rotation and the 10 s path) and prints the best-matching times (how ORRERY_TEST_3_1_TIME was
