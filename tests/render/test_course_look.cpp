@@ -189,6 +189,38 @@ TEST_CASE("course look: directional light unattenuated, display colours, texture
     check_rgb(gl.hdr_at(clamped, 8, 8), glm::vec3(1.0f), "clamped");
 }
 
+TEST_CASE("course look: textures are sampled from level 0 with GL_LINEAR, no mipmaps") {
+    // A one-texel checker three times finer than the 16-pixel picture: the course's engine
+    // sampled level 0 (GL_LINEAR minification), so single texels show and neighbouring pixels
+    // differ by up to the full contrast; mipmapped (the modern look) the checker averages out.
+    GlFixture gl(16);
+    const MeshId plane = gl.renderer.add_mesh(xz_plane(1), "plane");
+    Image checker(48, 48);
+    for (int y = 0; y < 48; ++y) {
+        for (int x = 0; x < 48; ++x) {
+            const std::uint8_t v = (x + y) % 2 == 0 ? 0 : 255;
+            checker.set(x, y, {v, v, v, 255});
+        }
+    }
+    Material material;
+    material.emissive = glm::vec3(1.0f); // lit colour 1: the fragment is the texel
+    material.texture_layer = gl.renderer.add_texture(checker, "checker");
+    const FrameInput frame = plane_frame(plane, material);
+    const auto spread = [&](const ViewOptions& view) {
+        const auto pixels = gl.render_hdr(frame, view);
+        float lo = 1.0f, hi = 0.0f;
+        for (int y = 4; y < 12; ++y) {
+            for (int x = 4; x < 12; ++x) {
+                lo = std::min(lo, gl.hdr_at(pixels, x, y).r);
+                hi = std::max(hi, gl.hdr_at(pixels, x, y).r);
+            }
+        }
+        return hi - lo;
+    };
+    CHECK(spread(course_view) > 0.5f);
+    CHECK(spread(ViewOptions{}) < 0.2f);
+}
+
 TEST_CASE("course look: wireframes, axes and the explode view draw as in the modern look") {
     GlFixture gl(48);
     const MeshId box = gl.renderer.add_mesh(cube(), "cube");
