@@ -59,6 +59,18 @@ good torus.3d "orrery-3d 1" torus 0.5 1.5 8 6 torus.3d
 good torus.obj "# orrery geometry: 63 vertices, 96 triangles" torus 0.5 1.5 8 6 torus.obj
 good tangents.3d "orrery-3d 1" sphere 1 4 3 tangents.3d --tangents
 grep -q '^layout position normal uv tangent$' tangents.3d || fail "--tangents did not store tangents"
+# --uv course: the plane's cells get their own corners (4 d^2 vertices), the rest as without it.
+good plane_course.3d "orrery-3d 1" plane 2 3 plane_course.3d --uv course
+grep -q '^vertices 36$' plane_course.3d || fail "plane 2 3 --uv course should have 36 vertices"
+good plane_2021.3d "orrery-3d 1" plane 2 3 plane_2021.3d --uv course-2021
+grep -q '^vertices 36$' plane_2021.3d || fail "plane 2 3 --uv course-2021 should have 36 vertices"
+good box_uv.3d "orrery-3d 1" box 2 3 box_uv.3d --uv course
+cmp -s box_uv.3d box_2_3.3d || fail "box --uv course should be the box without it"
+good plane_orrery.3d "orrery-3d 1" plane 2 3 plane_orrery.3d --uv orrery
+cmp -s plane_orrery.3d plane_2_3.3d || fail "--uv orrery should be the default mapping"
+bad uv.3d "--uv: expected orrery, course or course-2021" plane 2 3 uv.3d --uv blender
+bad uv.3d "--uv needs a value" plane 2 3 uv.3d --uv
+bad uv.3d "cannot be combined with --tangents" plane 2 3 uv.3d --uv course --tangents
 grep -q '^vertices 119$' sphere_1_10_10.3d || fail "sphere 1 10 10 should have 119 vertices"
 grep -q '^triangles 180$' sphere_1_10_10.3d || fail "sphere 1 10 10 should have 180 triangles"
 
