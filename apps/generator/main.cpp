@@ -9,7 +9,6 @@
 #include <exception>
 #include <functional>
 #include <new>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -195,7 +194,10 @@ int run(int argc, char** argv) {
     std::vector<std::string_view> args;
     bool tangents = false;
     bool help = false;
-    std::optional<geo::CourseUv> course_uv;
+    // --uv: Orrery's mapping unless `course` is set (no std::optional: GCC 12 takes its enum for
+    // maybe-uninitialized under -O2 -Werror).
+    bool course = false;
+    geo::CourseUv course_uv = geo::CourseUv::Course2023;
     for (int i = 1; i < argc; ++i) {
         const std::string_view a = argv[i];
         if (a == "--uv") {
@@ -203,12 +205,12 @@ int run(int argc, char** argv) {
                 throw UsageError{"--uv needs a value: orrery, course or course-2021"};
             }
             const std::string_view value = argv[++i];
-            if (value == "course") {
-                course_uv = geo::CourseUv::Course2023;
-            } else if (value == "course-2021") {
-                course_uv = geo::CourseUv::Course2021;
+            if (value == "course" || value == "course-2021") {
+                course = true;
+                course_uv =
+                    value == "course" ? geo::CourseUv::Course2023 : geo::CourseUv::Course2021;
             } else if (value == "orrery") {
-                course_uv.reset();
+                course = false;
             } else {
                 throw UsageError{"--uv: expected orrery, course or course-2021, got " +
                                  geo::quoted(value)};
@@ -270,7 +272,7 @@ int run(int argc, char** argv) {
     if (out_path.empty()) {
         throw UsageError{"OUT must not be empty"};
     }
-    if (course_uv && tangents) {
+    if (course && tangents) {
         throw UsageError{"--uv course cannot be combined with --tangents"};
     }
     const geo::Tangents t = tangents ? geo::Tangents::Yes : geo::Tangents::No;
@@ -282,8 +284,8 @@ int run(int argc, char** argv) {
         const std::uint32_t d = count_arg(param(1), arg(1), 1);
         check_size(name == "plane" ? geo::plane_sizes(d) : geo::box_sizes(d), tangents, obj);
         mesh = name == "plane" ? geo::plane(length, d, t) : geo::box(length, d, t);
-        if (course_uv && name == "plane") {
-            mesh = geo::course_plane_uvs(mesh, d, *course_uv);
+        if (course && name == "plane") {
+            mesh = geo::course_plane_uvs(mesh, d, course_uv);
         }
     } else if (name == "sphere") {
         const float radius = size_arg(param(0), arg(0));
@@ -319,8 +321,8 @@ int run(int argc, char** argv) {
         }
         check_size(geo::bezier_sizes(set->patches.size(), level), tangents, obj);
         mesh = geo::tessellate(*set, level, t);
-        if (course_uv) {
-            mesh = geo::course_patch_uvs(std::move(mesh), *course_uv);
+        if (course) {
+            mesh = geo::course_patch_uvs(std::move(mesh), course_uv);
         }
     }
     if (orrery::Status s = geo::write_model(mesh, out_path); !s) {
