@@ -359,7 +359,7 @@ TEST_CASE("engine --check: every staged official scene passes") {
         return;
     }
     int count = 0;
-    for (const char* phase : {"phase1", "phase2", "phase3", "phase4"}) {
+    for (const char* phase : {"phase1", "phase2", "phase3", "phase4", "phase4-course"}) {
         for (const auto& entry : fs::directory_iterator(staged / phase)) {
             if (entry.path().extension() != ".xml") {
                 continue;
@@ -372,8 +372,9 @@ TEST_CASE("engine --check: every staged official scene passes") {
         }
     }
     // The course's 17 scenes plus test_4_7.xml, which cmake/OrreryConformance.cmake stages for
-    // 4_7.png (test_4_6 with finer meshes at 800x800).
-    CHECK(count == 18);
+    // 4_7.png (test_4_6 with finer meshes at 800x800), and phase 4 again in phase4-course/ (the
+    // course's texture mapping: 4_1-4_6 and 4_7).
+    CHECK(count == 25);
 }
 
 TEST_CASE("engine --inspect: valid JSON with the documented fields and the frame at --time") {
