@@ -142,7 +142,8 @@ void add_headless_options(CLI::App& app, Options& options) {
            },
            "Headless, and the window's start (its menu switches it): modern (per-fragment "
            "lighting in linear light, sRGB output, post-processing; the default) or course (the "
-           "course's fixed-function OpenGL: lit per vertex, colours as the file gives them, no "
+           "course's fixed-function OpenGL: lit per vertex, colours and texels as the file gives "
+           "them, textures unmipmapped, `align` by the course's carried rule, no "
            "post-processing; docs/CONFORMANCE.md)")
         ->check(CLI::IsMember({"modern", "course"}));
     app.add_flag("--wireframe", options.wireframe,
