@@ -173,7 +173,7 @@ struct Renderer::Impl {
     [[nodiscard]] Status validate(const FrameInput& frame) const;
     void pack_objects(const FrameInput& frame, const ViewOptions& view);
     void sort_blended(const FrameInput& frame);
-    [[nodiscard]] std::uint32_t texture_groups(const Material& m) const;
+    [[nodiscard]] std::uint32_t texture_groups(const Material& m, TexelEncoding encoding) const;
     [[nodiscard]] bool has_blended() const noexcept {
         return !order.empty() && (run_keys[order.back()] >> 63) != 0;
     }
@@ -373,6 +373,9 @@ Status Renderer::Impl::validate(const FrameInput& frame) const {
 }
 
 void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& view) {
+    // The course look draws from its own arrays (TexelEncoding::Raw), laid out by their sizes.
+    const TexelEncoding encoding =
+        view.look == Look::Course ? TexelEncoding::Raw : TexelEncoding::Srgb;
     const glm::mat4& view_matrix = frame.camera.view;
     const std::size_t count = frame.draws.size();
     // Culling: a draw whose bounding sphere (grown by the explode offset, which moves triangles
@@ -396,7 +399,8 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
         }
         // Blended objects go after all the others (bit 63), then by mesh, then texture arrays.
         run_keys[i] = (static_cast<std::uint64_t>(blended(draw) ? 1 : 0) << 63) |
-                      (static_cast<std::uint64_t>(draw.mesh) << 32) | texture_groups(draw.material);
+                      (static_cast<std::uint64_t>(draw.mesh) << 32) |
+                      texture_groups(draw.material, encoding);
         order.push_back(static_cast<std::uint32_t>(i));
     }
     // Sorted by blending, mesh, then texture array (stable: equal keys keep submission order),
@@ -419,7 +423,8 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
         }
         instance.object = static_cast<std::int32_t>(slot);
         const Material& m = draw.material;
-        const int layer = m.texture_layer >= 0 ? textures.slot(m.texture_layer).layer : -1;
+        const int layer =
+            m.texture_layer >= 0 ? textures.slot(m.texture_layer, encoding).layer : -1;
         glm::vec4* mt = &material_data[slot * material_texels];
         mt[0] = rgb(m.diffuse, m.shininess);
         mt[1] = rgb(m.ambient, static_cast<float>(layer));
@@ -449,11 +454,13 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
 // The texture arrays a draw samples, as a run key's low 32 bits: the diffuse texture's group in
 // bits 0-15, the emissive texture's in bits 16-31 (0 without one; groups < max_texture_layers
 // < 2^16).
-std::uint32_t Renderer::Impl::texture_groups(const Material& m) const {
-    const auto group = [&](int layer) {
-        return layer >= 0 ? static_cast<std::uint32_t>(textures.slot(layer).group) : 0u;
+// The run key's texture part: the base colour's array (in the look's encoding) in the low 16 bits,
+// the emissive texture's (always sRGB) in the high ones.
+std::uint32_t Renderer::Impl::texture_groups(const Material& m, TexelEncoding encoding) const {
+    const auto group = [&](int layer, TexelEncoding e) {
+        return layer >= 0 ? static_cast<std::uint32_t>(textures.slot(layer, e).group) : 0u;
     };
-    return group(m.texture_layer) | group(m.emissive_layer) << 16;
+    return group(m.texture_layer, encoding) | group(m.emissive_layer, TexelEncoding::Srgb) << 16;
 }
 
 void Renderer::Impl::sort_blended(const FrameInput& frame) {
@@ -622,7 +629,10 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
             glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
             glDepthMask(GL_FALSE);
         }
-        textures.array(group & 0xFFFF).bind(unit_textures);
+        // The base colour in the look's encoding; emissive textures are always sRGB (the course
+        // look does not sample them).
+        textures.array(group & 0xFFFF, course_look ? TexelEncoding::Raw : TexelEncoding::Srgb)
+            .bind(unit_textures);
         textures.array(group >> 16).bind(unit_emissive_textures);
         glBindVertexArray(mesh.vertex_array());
         const auto indices = static_cast<GLsizei>(mesh.index_count());
@@ -730,6 +740,9 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         return valid;
     }
     r.textures.build();
+    if (view.look == Look::Course) {
+        r.textures.build(TexelEncoding::Raw); // the course look samples the file's values
+    }
     r.stats = RenderStats{.objects = frame.draws.size()};
     // Shadow casters outside the view still cast into it: with a shadowed light, nothing is
     // culled.
