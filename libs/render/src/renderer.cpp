@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -101,14 +102,6 @@ struct LineVertex {
     glm::vec3 color;
 };
 
-// Whether the frame draws any shadow map (ShadowPass::count).
-bool casts_shadows(const FrameInput& frame, const ViewOptions& view) {
-    int maps_2d = 0;
-    int maps_cube = 0;
-    detail::ShadowPass::count(frame, view, maps_2d, maps_cube);
-    return maps_2d + maps_cube > 0;
-}
-
 bool blended(const DrawItem& draw) {
     return draw.material.alpha_mode == AlphaMode::Blend;
 }
@@ -159,7 +152,21 @@ struct Renderer::Impl {
     std::vector<Instance> instance_data;  // per slot of `order`
     std::vector<glm::vec4> material_data; // per slot of `order`
     std::vector<LineVertex> line_data;
+    std::vector<BoundingSphere> spheres; // per draw, world space
     LightBlock light_block{};
+    // The shadow pass's casters: per depth map (ShadowPass::View), the draws whose bounding
+    // sphere touches that map's frustum, as runs of one mesh over shadow_instance_data.
+    struct ShadowRun {
+        MeshId mesh = 0;
+        std::uint32_t begin = 0, end = 0;
+        bool operator==(const ShadowRun&) const = default;
+    };
+    Buffer shadow_instances;
+    std::vector<Instance> shadow_instance_data, previous_shadow_instance_data;
+    std::vector<ShadowRun> shadow_runs, previous_shadow_runs;
+    std::vector<std::uint32_t> view_runs; // per map: its first run; one past the last at the end
+    std::vector<detail::ShadowPass::View> previous_shadow_views;
+    std::vector<std::uint64_t> caster_keys; // mesh << 32 | draw index, one map's casters
     RenderStats stats;
     PassTimer* timer = nullptr;
 
@@ -173,7 +180,11 @@ struct Renderer::Impl {
     [[nodiscard]] Status draw_meshes(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] Status draw_normals(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] Status draw_lines(const FrameInput& frame, const ViewOptions& view);
+    void compute_spheres(const FrameInput& frame);
     [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
+    void pack_shadow_casters(const FrameInput& frame,
+                             std::span<const detail::ShadowPass::View> maps);
+    [[nodiscard]] bool shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps);
     void draw_shadow_maps(const FrameInput& frame, const ViewOptions& view);
 };
 
@@ -242,6 +253,7 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
     }
     impl->shadows = std::move(*shadows);
     impl->instances = Buffer::create("object instances");
+    impl->shadow_instances = Buffer::create("shadow casters");
     impl->materials = TextureBuffer::create("object materials");
     impl->lights = Buffer::create("lights");
     impl->lights.set_data(std::as_bytes(std::span(&impl->light_block, 1)), true);
@@ -372,7 +384,7 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
     for (std::size_t i = 0; i < count; ++i) {
         const DrawItem& draw = frame.draws[i];
         if (view.culling) {
-            BoundingSphere sphere = transform_sphere(bounds[draw.mesh], draw.world);
+            BoundingSphere sphere = spheres[i];
             sphere.radius += grow;
             if (frustum.outside(sphere)) {
                 ++stats.objects_culled;
@@ -500,12 +512,18 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
     }
 }
 
+void Renderer::Impl::compute_spheres(const FrameInput& frame) {
+    spheres.resize(frame.draws.size());
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        spheres[i] = transform_sphere(bounds[frame.draws[i].mesh], frame.draws[i].world);
+    }
+}
+
 detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
     // The box around every draw's bounding sphere, then the sphere around that box.
     glm::vec3 lo(std::numeric_limits<float>::max());
     glm::vec3 hi(std::numeric_limits<float>::lowest());
-    for (const DrawItem& draw : frame.draws) {
-        const BoundingSphere world = transform_sphere(bounds[draw.mesh], draw.world);
+    for (const BoundingSphere& world : spheres) {
         lo = glm::min(lo, world.center - world.radius);
         hi = glm::max(hi, world.center + world.radius);
     }
@@ -515,23 +533,103 @@ detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
     return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
 }
 
+void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
+                                         std::span<const detail::ShadowPass::View> maps) {
+    // Each map draws only the casters whose bounding sphere touches its frustum (conservative,
+    // as the camera's culling): a point light's caster lands in one or two of the six faces,
+    // not in all of them. Casters outside the camera's view are kept: they may cast into it.
+    shadow_instance_data.clear();
+    shadow_runs.clear();
+    view_runs.clear();
+    for (const detail::ShadowPass::View& map : maps) {
+        view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
+        const Frustum frustum(map.view_projection);
+        caster_keys.clear();
+        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+            if (!frustum.outside(spheres[i])) {
+                caster_keys.push_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 32 | i);
+            }
+        }
+        std::sort(caster_keys.begin(), caster_keys.end());
+        for (const std::uint64_t key : caster_keys) {
+            const DrawItem& draw = frame.draws[key & 0xFFFFFFFFu];
+            const auto slot = static_cast<std::uint32_t>(shadow_instance_data.size());
+            if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh) {
+                shadow_runs.push_back({draw.mesh, slot, slot});
+            }
+            ++shadow_runs.back().end;
+            Instance& instance = shadow_instance_data.emplace_back();
+            for (int c = 0; c < 4; ++c) {
+                instance.world[c] = draw.world[c];
+            }
+            for (glm::vec3& column : instance.normal_matrix) {
+                column = glm::vec3(0.0f);
+            }
+            instance.object = 0;
+        }
+    }
+    view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
+}
+
+bool Renderer::Impl::shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps) {
+    // The maps hold last frame's depths; they are still right when every map looks the same way
+    // at the same casters (meshes and world matrices, bit for bit).
+    const auto same_view = [](const detail::ShadowPass::View& a,
+                              const detail::ShadowPass::View& b) {
+        return a.view_projection == b.view_projection && a.texture == b.texture &&
+               a.layer == b.layer && a.size == b.size && a.linear == b.linear &&
+               a.light_position == b.light_position && a.inverse_far == b.inverse_far;
+    };
+    const bool same =
+        std::equal(maps.begin(), maps.end(), previous_shadow_views.begin(),
+                   previous_shadow_views.end(), same_view) &&
+        shadow_runs == previous_shadow_runs &&
+        shadow_instance_data.size() == previous_shadow_instance_data.size() &&
+        std::equal(shadow_instance_data.begin(), shadow_instance_data.end(),
+                   previous_shadow_instance_data.begin(), [](const Instance& a, const Instance& b) {
+                       return std::memcmp(&a, &b, sizeof(Instance)) == 0;
+                   });
+    previous_shadow_views.assign(maps.begin(), maps.end());
+    std::swap(shadow_runs, previous_shadow_runs);
+    std::swap(shadow_instance_data, previous_shadow_instance_data);
+    return same;
+}
+
 void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions& view) {
-    const detail::Bounds scene_bounds = world_bounds(frame);
-    shadows.render(
-        frame, view, scene_bounds,
-        [&] {
+    const std::span<const detail::ShadowPass::View> maps =
+        shadows.prepare(frame, view, world_bounds(frame));
+    if (maps.empty()) {
+        shadows.draw({}, false, stats);
+        return;
+    }
+    pack_shadow_casters(frame, maps);
+    const bool reuse = shadow_casters_unchanged(maps);
+    // After the comparison the current casters are the `previous_` vectors.
+    const std::vector<Instance>& casters = previous_shadow_instance_data;
+    const std::vector<ShadowRun>& runs = previous_shadow_runs;
+    if (!reuse && !casters.empty()) {
+        shadow_instances.write(std::as_bytes(std::span(casters)));
+    }
+    shadows.draw(
+        [&](std::size_t map) {
             // The bound depth program gets the world matrices as the instance attributes.
             std::size_t calls = 0;
-            for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end) {
+            for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
+                const ShadowRun& run = runs[r];
+                const GpuMesh& mesh = meshes[run.mesh];
+                glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
+                                          shadow_instances.id(), 0, sizeof(Instance));
                 glBindVertexArray(mesh.vertex_array());
                 glDrawElementsInstancedBaseInstance(
                     GL_TRIANGLES, static_cast<GLsizei>(mesh.index_count()), GL_UNSIGNED_INT,
-                    nullptr, static_cast<GLsizei>(end - begin), static_cast<GLuint>(begin));
+                    nullptr, static_cast<GLsizei>(run.end - run.begin),
+                    static_cast<GLuint>(run.begin));
+                stats.shadow_triangles += (run.end - run.begin) * mesh.index_count() / 3;
                 ++calls;
-            });
+            }
             return calls;
         },
-        stats);
+        reuse, stats);
 }
 
 Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view) {
@@ -680,13 +778,12 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     }
     r.textures.build();
     r.stats = RenderStats{.objects = frame.draws.size()};
-    // Shadow casters outside the view still cast into it: with a shadowed light, nothing is
-    // culled.
     ViewOptions shadow_view = view;
     shadow_view.shadows = view.shadows && !view.wireframe;
-    ViewOptions pack_view = view;
-    pack_view.culling = view.culling && !casts_shadows(frame, shadow_view);
-    r.pack_objects(frame, pack_view);
+    r.compute_spheres(frame);
+    // The camera's pass culls against the camera's frustum, the shadow pass against each map's
+    // (pack_shadow_casters()): a caster outside the view still casts into it.
+    r.pack_objects(frame, view);
     r.pack_lights(frame);
     r.draw_shadow_maps(frame, shadow_view);
     r.begin_target(frame, target);

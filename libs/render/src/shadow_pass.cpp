@@ -20,20 +20,6 @@ constexpr unsigned unit_maps_2d = 4;
 constexpr unsigned unit_maps_cube = 5;
 constexpr float max_spot_fov_degrees = 170.0f;
 
-// std140 mirror of the `Shadows` block in shadows.frag.
-struct Map2DStd140 {
-    glm::mat4 matrix;
-    glm::vec4 origin, axis, params;
-};
-struct MapCubeStd140 {
-    glm::vec4 position, params;
-};
-struct ShadowBlock {
-    glm::mat4 view_to_world{1.0f};
-    glm::ivec4 slots[max_lights_per_kind];
-    Map2DStd140 maps_2d[max_shadow_maps];
-    MapCubeStd140 maps_cube[max_shadow_maps];
-};
 static_assert(sizeof(Map2DStd140) == 112 && sizeof(MapCubeStd140) == 32);
 static_assert(sizeof(ShadowBlock) ==
               64 + 16 * max_lights_per_kind + 112 * max_shadow_maps + 32 * max_shadow_maps);
@@ -130,130 +116,146 @@ void ShadowPass::ensure_capacity(int maps_2d, int maps_cube) {
     }
 }
 
-void ShadowPass::render(const FrameInput& frame, const ViewOptions& view, const Bounds& bounds,
-                        const std::function<std::size_t()>& draw_objects, RenderStats& stats) {
+std::span<const ShadowPass::View>
+ShadowPass::prepare(const FrameInput& frame, const ViewOptions& view, const Bounds& bounds) {
+    views_.clear();
     int wanted_2d = 0;
     int wanted_cube = 0;
     count(frame, view, wanted_2d, wanted_cube);
+    ShadowBlock& block = pending_;
+    block = ShadowBlock{};
+    for (glm::ivec4& slot : block.slots) {
+        slot = glm::ivec4(-1);
+    }
     if (wanted_2d + wanted_cube == 0) {
+        return views_;
+    }
+    const int old_2d = capacity_2d_;
+    const int old_cube = capacity_cube_;
+    ensure_capacity(wanted_2d, wanted_cube);
+    maps_new_ = maps_new_ || old_2d != capacity_2d_ || old_cube != capacity_cube_;
+
+    block.view_to_world = glm::inverse(frame.camera.view);
+    const float radius = std::max(bounds.radius, 1e-3f);
+
+    int slot_2d = 0;
+    for (std::size_t i = 0; i < frame.directional_lights.size(); ++i) {
+        const DirectionalLight& l = frame.directional_lights[i];
+        if (!l.shadows) {
+            continue;
+        }
+        // An orthographic map over the bounding sphere, from 2 radii towards the light.
+        const glm::vec3 towards = unit(l.direction);
+        const glm::vec3 eye = bounds.centre + towards * (2.0f * radius);
+        const float near = 0.5f * radius;
+        const float far = 3.5f * radius;
+        const glm::mat4 matrix = glm::ortho(-radius, radius, -radius, radius, near, far) *
+                                 glm::lookAt(eye, bounds.centre, up_for(towards));
+        views_.push_back({matrix, maps_2d_.id(), slot_2d, options_.shadow_map_size, false,
+                          glm::vec3(0.0f), 0.0f});
+        block.maps_2d[slot_2d] = {
+            matrix, glm::vec4(eye, 1.0f), glm::vec4(-towards, 0.0f),
+            glm::vec4(0.0f, near, 1.0f / (far - near),
+                      2.0f * radius / static_cast<float>(options_.shadow_map_size))};
+        block.slots[i].y = slot_2d++;
+    }
+    for (std::size_t i = 0; i < frame.spot_lights.size(); ++i) {
+        const SpotLight& l = frame.spot_lights[i];
+        if (!l.shadows) {
+            continue;
+        }
+        const glm::vec3 axis = unit(l.direction);
+        const float far = glm::length(l.position - bounds.centre) + radius;
+        const float near = std::max(far * 1e-4f, 1e-4f);
+        const float fov = std::min(2.0f * l.outer_cutoff, max_spot_fov_degrees);
+        const glm::mat4 matrix =
+            glm::perspective(glm::radians(std::max(fov, 1.0f)), 1.0f, near, far) *
+            glm::lookAt(l.position, l.position + axis, up_for(axis));
+        views_.push_back({matrix, maps_2d_.id(), slot_2d, options_.shadow_map_size, true,
+                          l.position, 1.0f / far});
+        const float footprint = 2.0f * std::tan(glm::radians(std::max(fov, 1.0f)) * 0.5f) /
+                                static_cast<float>(options_.shadow_map_size);
+        block.maps_2d[slot_2d] = {matrix, glm::vec4(l.position, 1.0f), glm::vec4(axis, 0.0f),
+                                  glm::vec4(1.0f, 0.0f, 1.0f / far, footprint)};
+        block.slots[i].z = slot_2d++;
+    }
+    int slot_cube = 0;
+    for (std::size_t i = 0; i < frame.point_lights.size(); ++i) {
+        const PointLight& l = frame.point_lights[i];
+        if (!l.shadows) {
+            continue;
+        }
+        const float far = glm::length(l.position - bounds.centre) + radius;
+        const float near = std::max(far * 1e-4f, 1e-4f);
+        const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
+        // GL's cube faces +X -X +Y -Y +Z -Z, each looked at with the up vector that makes the
+        // rendered face match the cube map's orientation.
+        const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                   {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+        const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                  {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+        for (int face = 0; face < 6; ++face) {
+            const glm::mat4 matrix =
+                projection * glm::lookAt(l.position, l.position + axes[face], ups[face]);
+            views_.push_back({matrix, maps_cube_.id(), slot_cube * 6 + face,
+                              options_.point_shadow_map_size, true, l.position, 1.0f / far});
+        }
+        block.maps_cube[slot_cube] = {
+            glm::vec4(l.position, 1.0f),
+            glm::vec4(1.0f / far, 0.0f, 0.0f,
+                      2.0f / static_cast<float>(options_.point_shadow_map_size))};
+        block.slots[i].x = slot_cube++;
+    }
+    return views_;
+}
+
+void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view, bool reuse,
+                      RenderStats& stats) {
+    if (views_.empty()) {
         // Nothing to draw: the block says so (every slot -1), written once until shadows return.
         if (!block_empty_) {
-            ShadowBlock empty{};
-            for (glm::ivec4& slot : empty.slots) {
-                slot = glm::ivec4(-1);
-            }
-            block_.write(std::as_bytes(std::span(&empty, 1)));
+            block_.write(std::as_bytes(std::span(&pending_, 1)));
             block_empty_ = true;
         }
         return;
     }
     block_empty_ = false;
-    ensure_capacity(wanted_2d, wanted_cube);
-
-    ShadowBlock block{};
-    block.view_to_world = glm::inverse(frame.camera.view);
-    for (glm::ivec4& slot : block.slots) {
-        slot = glm::ivec4(-1);
+    stats.shadow_maps += views_.size();
+    if (reuse && !maps_new_) {
+        stats.shadow_maps_reused += views_.size();
+    } else {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        // Only faces that face the light cast shadows: a light inside a closed mesh (the demo's
+        // sun) shines out of it, and a single-sided plane casts when its front is lit. The
+        // lookup's bias keeps lit surfaces off their own depth.
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        const Program* bound = nullptr;
+        for (std::size_t v = 0; v < views_.size(); ++v) {
+            const View& map = views_[v];
+            const Program& program = map.linear ? linear_depth_ : depth_;
+            if (&program != bound) {
+                program.use();
+                bound = &program;
+            }
+            if (map.linear) {
+                program.set("u_LightPosition", map.light_position);
+                program.set("u_InverseFar", map.inverse_far);
+            }
+            glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, map.texture, 0,
+                                           map.layer);
+            glViewport(0, 0, map.size, map.size);
+            const float one = 1.0f;
+            glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &one);
+            program.set("u_LightViewProjection", map.view_projection);
+            stats.shadow_draw_calls += draw_view(v);
+        }
+        maps_new_ = false;
     }
-    const float radius = std::max(bounds.radius, 1e-3f);
-
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    // Only faces that face the light cast shadows: a light inside a closed mesh (the demo's sun)
-    // shines out of it, and a single-sided plane casts when its front is lit. The lookup's bias
-    // keeps lit surfaces off their own depth.
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-
-    const auto draw_layer = [&](GLuint texture, int layer, int size, const Program& program,
-                                const glm::mat4& view_projection) {
-        glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, texture, 0, layer);
-        glViewport(0, 0, size, size);
-        const float one = 1.0f;
-        glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &one);
-        program.set("u_LightViewProjection", view_projection);
-        stats.shadow_draw_calls += draw_objects();
-        ++stats.shadow_maps;
-    };
-
-    int slot_2d = 0;
-    if (view.shadows) {
-        for (std::size_t i = 0; i < frame.directional_lights.size(); ++i) {
-            const DirectionalLight& l = frame.directional_lights[i];
-            if (!l.shadows) {
-                continue;
-            }
-            // An orthographic map over the bounding sphere, from 2 radii towards the light.
-            const glm::vec3 towards = unit(l.direction);
-            const glm::vec3 eye = bounds.centre + towards * (2.0f * radius);
-            const float near = 0.5f * radius;
-            const float far = 3.5f * radius;
-            const glm::mat4 matrix = glm::ortho(-radius, radius, -radius, radius, near, far) *
-                                     glm::lookAt(eye, bounds.centre, up_for(towards));
-            depth_.use();
-            draw_layer(maps_2d_.id(), slot_2d, options_.shadow_map_size, depth_, matrix);
-            block.maps_2d[slot_2d] = {
-                matrix, glm::vec4(eye, 1.0f), glm::vec4(-towards, 0.0f),
-                glm::vec4(0.0f, near, 1.0f / (far - near),
-                          2.0f * radius / static_cast<float>(options_.shadow_map_size))};
-            block.slots[i].y = slot_2d++;
-        }
-        for (std::size_t i = 0; i < frame.spot_lights.size(); ++i) {
-            const SpotLight& l = frame.spot_lights[i];
-            if (!l.shadows) {
-                continue;
-            }
-            const glm::vec3 axis = unit(l.direction);
-            const float far = glm::length(l.position - bounds.centre) + radius;
-            const float near = std::max(far * 1e-4f, 1e-4f);
-            const float fov = std::min(2.0f * l.outer_cutoff, max_spot_fov_degrees);
-            const glm::mat4 matrix =
-                glm::perspective(glm::radians(std::max(fov, 1.0f)), 1.0f, near, far) *
-                glm::lookAt(l.position, l.position + axis, up_for(axis));
-            linear_depth_.use();
-            linear_depth_.set("u_LightPosition", l.position);
-            linear_depth_.set("u_InverseFar", 1.0f / far);
-            draw_layer(maps_2d_.id(), slot_2d, options_.shadow_map_size, linear_depth_, matrix);
-            const float footprint = 2.0f * std::tan(glm::radians(std::max(fov, 1.0f)) * 0.5f) /
-                                    static_cast<float>(options_.shadow_map_size);
-            block.maps_2d[slot_2d] = {matrix, glm::vec4(l.position, 1.0f), glm::vec4(axis, 0.0f),
-                                      glm::vec4(1.0f, 0.0f, 1.0f / far, footprint)};
-            block.slots[i].z = slot_2d++;
-        }
-        int slot_cube = 0;
-        for (std::size_t i = 0; i < frame.point_lights.size(); ++i) {
-            const PointLight& l = frame.point_lights[i];
-            if (!l.shadows) {
-                continue;
-            }
-            const float far = glm::length(l.position - bounds.centre) + radius;
-            const float near = std::max(far * 1e-4f, 1e-4f);
-            const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
-            // GL's cube faces +X -X +Y -Y +Z -Z, each looked at with the up vector that makes the
-            // rendered face match the cube map's orientation.
-            const glm::vec3 axes[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                                       {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
-            const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
-                                      {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
-            linear_depth_.use();
-            linear_depth_.set("u_LightPosition", l.position);
-            linear_depth_.set("u_InverseFar", 1.0f / far);
-            for (int face = 0; face < 6; ++face) {
-                const glm::mat4 matrix =
-                    projection * glm::lookAt(l.position, l.position + axes[face], ups[face]);
-                draw_layer(maps_cube_.id(), slot_cube * 6 + face, options_.point_shadow_map_size,
-                           linear_depth_, matrix);
-            }
-            block.maps_cube[slot_cube] = {
-                glm::vec4(l.position, 1.0f),
-                glm::vec4(1.0f / far, 0.0f, 0.0f,
-                          2.0f / static_cast<float>(options_.point_shadow_map_size))};
-            block.slots[i].x = slot_cube++;
-        }
-    }
-    block_.write(std::as_bytes(std::span(&block, 1)));
+    block_.write(std::as_bytes(std::span(&pending_, 1)));
 }
 
 void ShadowPass::bind() const {

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <functional>
+#include <span>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -24,6 +26,21 @@ struct Bounds {
     float radius = 0.0f;
 };
 
+// std140 mirror of the `Shadows` block in shadows.frag.
+struct Map2DStd140 {
+    glm::mat4 matrix;
+    glm::vec4 origin, axis, params;
+};
+struct MapCubeStd140 {
+    glm::vec4 position, params;
+};
+struct ShadowBlock {
+    glm::mat4 view_to_world{1.0f};
+    glm::ivec4 slots[max_lights_per_kind];
+    Map2DStd140 maps_2d[max_shadow_maps];
+    MapCubeStd140 maps_cube[max_shadow_maps];
+};
+
 class ShadowPass {
 public:
     ShadowPass() = default;
@@ -34,11 +51,29 @@ public:
     static void count(const FrameInput& frame, const ViewOptions& view, int& maps_2d,
                       int& maps_cube);
 
-    /// Draws the depth map of every shadowed light of `frame` (with `draw_objects()`, which
-    /// draws every object once, its world matrix as instance attributes, and returns the draw
-    /// calls it made) and fills the uniform block. Leaves the framebuffer binding to the caller.
-    void render(const FrameInput& frame, const ViewOptions& view, const Bounds& bounds,
-                const std::function<std::size_t()>& draw_objects, RenderStats& stats);
+    /// One depth map (a 2D layer, or one face of a point light's cube) to draw this frame.
+    struct View {
+        glm::mat4 view_projection{1.0f}; ///< world -> the map's clip space
+        unsigned texture = 0;
+        int layer = 0;
+        int size = 0;
+        bool linear = false; ///< distance to the light (spot, point), not the rasterised depth
+        glm::vec3 light_position{0.0f};
+        float inverse_far = 0.0f;
+    };
+
+    /// Plans the depth maps of every shadowed light of `frame` (none when `view.shadows` is
+    /// off) and the uniform block that describes them: one View per 2D map and six per cube, in
+    /// drawing order. The caller culls its casters against each view's frustum.
+    [[nodiscard]] std::span<const View> prepare(const FrameInput& frame, const ViewOptions& view,
+                                                const Bounds& bounds);
+    /// Draws the views prepare() planned, each with `draw_view(index)` (which draws the casters
+    /// of that view, their world matrices as instance attributes, and returns the draw calls it
+    /// made), or none of them when `reuse` (the maps already hold this frame's depths: neither
+    /// the lights nor their casters moved), then writes the block. Leaves the framebuffer
+    /// binding to the caller.
+    void draw(const std::function<std::size_t(std::size_t)>& draw_view, bool reuse,
+              RenderStats& stats);
     /// Binds the block (binding 1) and the two map arrays (units 4 and 5) for the mesh pass.
     void bind() const;
 
@@ -52,6 +87,9 @@ private:
     int capacity_2d_ = 0, capacity_cube_ = 0;
     Buffer block_;
     bool block_empty_ = true;
+    bool maps_new_ = true;
+    std::vector<View> views_;
+    ShadowBlock pending_{}; // prepare()'s block, written by draw()
 };
 
 } // namespace orrery::render::detail

@@ -197,13 +197,20 @@ struct RendererOptions {
 
 /// What the last render() did.
 struct RenderStats {
-    std::size_t mesh_draw_calls = 0;   ///< draw calls for the meshes (normals view excluded)
-    std::size_t objects = 0;           ///< draws submitted (FrameInput::draws)
-    std::size_t triangles = 0;         ///< triangles drawn
-    std::size_t objects_culled = 0;    ///< draws left out by frustum culling
-    std::size_t triangles_culled = 0;  ///< their triangles
-    std::size_t shadow_maps = 0;       ///< depth maps drawn (a point light's cube counts 6)
+    std::size_t mesh_draw_calls = 0;  ///< draw calls for the meshes (normals view excluded)
+    std::size_t objects = 0;          ///< draws submitted (FrameInput::draws)
+    std::size_t triangles = 0;        ///< triangles drawn
+    std::size_t objects_culled = 0;   ///< draws left out by frustum culling
+    std::size_t triangles_culled = 0; ///< their triangles
+    /// Depth maps the frame's shadows use (a point light's cube counts 6), drawn or reused.
+    std::size_t shadow_maps = 0;
+    /// Of those, the maps kept from the frame before, not drawn: every map looks the same way at
+    /// the same casters (no light and no caster moved).
+    std::size_t shadow_maps_reused = 0;
     std::size_t shadow_draw_calls = 0; ///< draw calls of the shadow passes
+    /// Triangles drawn into the depth maps: each map draws the casters whose bounding sphere
+    /// touches its frustum (a point light's caster is in one or two of its cube's six faces).
+    std::size_t shadow_triangles = 0;
 };
 
 /// Owns the GPU resources of a scene (meshes, textures, shaders, per-object buffers).
