@@ -2,7 +2,8 @@
 // analytic projection of the square falls (edges within 2 px) for a directional, a spot and a
 // point light; the course's plane and a sphere lit without occluders show no acne; switching
 // shadows off, or a frame without shadowed lights after a shadowed one, draws exactly the
-// unshadowed picture; too many shadowed lights are refused.
+// unshadowed picture; the camera's pass culls with shadows on while each map draws the casters
+// in its frustum; unchanged maps are re-used; too many shadowed lights are refused.
 
 #include "gl_fixture.hpp"
 
@@ -221,6 +222,61 @@ TEST_CASE("without shadows the picture is exactly the unshadowed one, before and
     CHECK(picture(true, false, true) == plain);  // a shadowed frame before leaves nothing behind
     CHECK(picture(false, true, false) == plain); // the switch off
     CHECK(picture(true, true, true) != plain);   // and the shadows do show when on
+}
+
+TEST_CASE("with a shadowed light the camera pass culls, a cube face draws only its casters") {
+    GlFixture gl(size);
+    const Setup s = add_meshes(gl.renderer);
+    // The point light of the test above; a sphere far out along +X from it, outside the camera's
+    // view and inside one cube face (+X) only.
+    const glm::vec3 light(1.0f, 3.0f, 0.0f);
+    FrameInput frame = ground_and_square(s, 0.75f);
+    frame.point_lights.push_back({light, {}, {}, true});
+    const auto without = gl.render_hdr(frame);
+    const std::size_t shadow_triangles = gl.renderer.stats().shadow_triangles;
+    const std::size_t sphere_triangles = 32u * 16u * 2u - 2u * 32u; // sphere(0.5, 32, 16)
+    frame.draws.push_back(
+        {s.sphere, glm::translate(glm::mat4(1.0f), light + glm::vec3(20.0f, 0.0f, 0.0f)), matte()});
+    const auto with = gl.render_hdr(frame);
+    const RenderStats& stats = gl.renderer.stats();
+    CHECK(stats.objects_culled == 1);
+    CHECK(stats.triangles_culled == sphere_triangles);
+    CHECK(stats.shadow_triangles == shadow_triangles + sphere_triangles); // once, not 6 times
+    CHECK(with == without);
+    ViewOptions all;
+    all.culling = false;
+    CHECK(gl.render_hdr(frame, all) == without);
+    CHECK(gl.renderer.stats().objects_culled == 0);
+}
+
+TEST_CASE("shadow maps are re-used while no light and no caster moves, redrawn when one does") {
+    GlFixture gl(size);
+    const Setup s = add_meshes(gl.renderer);
+    const glm::vec3 light(1.0f, 3.0f, 0.0f);
+    FrameInput frame = ground_and_square(s, 0.75f);
+    frame.point_lights.push_back({light, {}, {}, true});
+    frame.directional_lights.push_back({{0.3f, 1.0f, 0.2f}, {}, true});
+    const auto first = gl.render_hdr(frame);
+    CHECK(gl.renderer.stats().shadow_maps == 7);
+    CHECK(gl.renderer.stats().shadow_maps_reused == 0);
+    CHECK(gl.render_hdr(frame) == first);
+    CHECK(gl.renderer.stats().shadow_maps_reused == 7);
+    CHECK(gl.renderer.stats().shadow_draw_calls == 0);
+    // The camera alone moves: the maps stay, and the picture is a fresh renderer's.
+    FrameInput turned = frame;
+    turned.camera.view = glm::rotate(frame.camera.view, 0.3f, glm::vec3(0.0f, 1.0f, 0.0f));
+    const auto reused = gl.render_hdr(turned);
+    CHECK(gl.renderer.stats().shadow_maps_reused == 7);
+    GlFixture fresh(size);
+    (void)add_meshes(fresh.renderer);
+    CHECK(fresh.render_hdr(turned) == reused);
+    // The occluder moves: every map is drawn again, and the shadow with it.
+    FrameInput moved = frame;
+    moved.draws[1].world = glm::translate(glm::mat4(1.0f), glm::vec3(0.1f, 0.75f, 0.0f));
+    const auto redrawn = gl.render_hdr(moved);
+    CHECK(gl.renderer.stats().shadow_maps_reused == 0);
+    CHECK(redrawn != first);
+    CHECK(fresh.render_hdr(moved) == redrawn);
 }
 
 TEST_CASE("more shadowed lights than shadow maps are refused") {
