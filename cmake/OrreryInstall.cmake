@@ -23,6 +23,7 @@ else()
 endif()
 # Debian's stb is a library (libstb.so), not headers only.
 string(CONCAT _orrery_find_render "find_dependency(glm)\n    find_dependency(fmt CONFIG)\n"
+    "    find_dependency(meshoptimizer CONFIG)\n"
     "    find_dependency(PkgConfig)\n    pkg_check_modules(STB REQUIRED QUIET IMPORTED_TARGET stb)")
 if(ORRERY_HAVE_EGL)
     string(APPEND _orrery_find_render "\n    pkg_check_modules(EGL REQUIRED QUIET IMPORTED_TARGET egl)")

@@ -1,11 +1,13 @@
 # orrery::render: OpenGL 4.5 core rendering. Depends on geometry, GLM, glad (generated), stb (image
-# resizing only: render opens no file), fmt, and the headless context's libraries: EGL and/or
+# resizing only: render opens no file), fmt, meshoptimizer (LOD chains), and the headless context's libraries: EGL and/or
 # OSMesa (at least one; ORRERY_WITH_EGL / ORRERY_WITH_OSMESA turn either off).
 include(OrreryGlad)
 include(OrreryShaders)
 find_package(fmt CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Level-of-detail chains (src/lod.cpp): Debian's libmeshoptimizer-dev.
+find_package(meshoptimizer CONFIG REQUIRED)
 option(ORRERY_WITH_EGL "Headless contexts through EGL (libegl-dev)" ON)
 option(ORRERY_WITH_OSMESA "Headless contexts through OSMesa (libosmesa6-dev)" ON)
 set(ORRERY_HAVE_EGL 0)
@@ -36,6 +38,7 @@ orrery_add_library(render SOURCES
     $<$<BOOL:${ORRERY_HAVE_EGL}>:src/headless_egl.cpp>
     $<$<BOOL:${ORRERY_HAVE_OSMESA}>:src/headless_osmesa.cpp>
     src/image.cpp
+    src/lod.cpp
     src/mesh.cpp
     src/pass_timer.cpp
     src/pixel_probe.cpp
@@ -49,7 +52,7 @@ orrery_add_library(render SOURCES
     src/texture_set.cpp)
 target_link_libraries(orrery_render
     PUBLIC orrery::geometry glm::glm orrery::glad
-    PRIVATE PkgConfig::STB fmt::fmt
+    PRIVATE PkgConfig::STB fmt::fmt meshoptimizer::meshoptimizer
             $<$<BOOL:${ORRERY_HAVE_EGL}>:PkgConfig::EGL>
             $<$<BOOL:${ORRERY_HAVE_OSMESA}>:PkgConfig::OSMESA>)
 target_compile_definitions(orrery_render PRIVATE

@@ -17,6 +17,7 @@
 
 #include <orrery/render/buffer.hpp>
 #include <orrery/render/culling.hpp>
+#include <orrery/render/lod.hpp>
 #include <orrery/render/mesh.hpp>
 #include <orrery/render/shader.hpp>
 #include <orrery/render/texture_array.hpp>
@@ -134,6 +135,12 @@ struct Renderer::Impl {
     RendererOptions options;
     std::vector<GpuMesh> meshes;
     std::vector<BoundingSphere> bounds; // per mesh, model space
+    // Per mesh, its coarser levels (lod_chain()): GPU meshes and their errors in model units.
+    struct Lods {
+        std::vector<GpuMesh> meshes;
+        std::vector<float> errors;
+    };
+    std::vector<Lods> lods;
 
     detail::TextureSet textures;
 
@@ -152,12 +159,14 @@ struct Renderer::Impl {
     std::vector<Instance> instance_data;  // per slot of `order`
     std::vector<glm::vec4> material_data; // per slot of `order`
     std::vector<LineVertex> line_data;
-    std::vector<BoundingSphere> spheres; // per draw, world space
+    std::vector<BoundingSphere> spheres;   // per draw, world space
+    std::vector<std::uint8_t> draw_levels; // per draw: its LOD level, kept for the hysteresis
     LightBlock light_block{};
     // The shadow pass's casters: per depth map (ShadowPass::View), the draws whose bounding
     // sphere touches that map's frustum, as runs of one mesh over shadow_instance_data.
     struct ShadowRun {
         MeshId mesh = 0;
+        int level = 0;
         std::uint32_t begin = 0, end = 0;
         bool operator==(const ShadowRun&) const = default;
     };
@@ -166,7 +175,8 @@ struct Renderer::Impl {
     std::vector<ShadowRun> shadow_runs, previous_shadow_runs;
     std::vector<std::uint32_t> view_runs; // per map: its first run; one past the last at the end
     std::vector<detail::ShadowPass::View> previous_shadow_views;
-    std::vector<std::uint64_t> caster_keys; // mesh << 32 | draw index, one map's casters
+    // One map's casters: (mesh << 3 | LOD level, draw index).
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> caster_keys;
     RenderStats stats;
     PassTimer* timer = nullptr;
 
@@ -181,6 +191,10 @@ struct Renderer::Impl {
     [[nodiscard]] Status draw_normals(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] Status draw_lines(const FrameInput& frame, const ViewOptions& view);
     void compute_spheres(const FrameInput& frame);
+    void select_levels(const FrameInput& frame, const ViewOptions& view, int width, int height);
+    [[nodiscard]] const GpuMesh& level_mesh(MeshId mesh, int level) const {
+        return level == 0 ? meshes[mesh] : lods[mesh].meshes[static_cast<std::size_t>(level - 1)];
+    }
     [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
     void pack_shadow_casters(const FrameInput& frame,
                              std::span<const detail::ShadowPass::View> maps);
@@ -273,6 +287,17 @@ MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label
     impl_->meshes.push_back(upload_mesh(mesh, label));
     impl_->bounds.push_back(bounding_sphere(mesh));
     add_instance_attributes(impl_->meshes.back().vertex_array());
+    Impl::Lods& lods = impl_->lods.emplace_back();
+    if (impl_->options.lod_levels > 0 &&
+        mesh.triangle_count() <= impl_->options.lod_max_triangles) {
+        for (LodLevel& level :
+             lod_chain(mesh, LodChainOptions{.max_levels = impl_->options.lod_levels})) {
+            lods.meshes.push_back(
+                upload_mesh(level.mesh, fmt::format("{} LOD {}", label, lods.meshes.size() + 1)));
+            add_instance_attributes(lods.meshes.back().vertex_array());
+            lods.errors.push_back(level.error);
+        }
+    }
     return static_cast<MeshId>(impl_->meshes.size() - 1);
 }
 
@@ -394,9 +419,17 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
         }
         const int layer = draw.material.texture_layer;
         const int group = layer >= 0 ? textures.slot(layer).group : 0;
-        // Blended objects go after all the others (bit 63), then by mesh, then texture array.
+        const int level = draw_levels[i];
+        if (level > 0) {
+            ++stats.lod_objects;
+            stats.lod_triangles_saved +=
+                (meshes[draw.mesh].index_count() - level_mesh(draw.mesh, level).index_count()) / 3;
+        }
+        // Blended objects go after all the others (bit 63), then by LOD level (bits 60-62),
+        // mesh (28-59), then texture array (0-27).
         run_keys[i] = (static_cast<std::uint64_t>(blended(draw) ? 1 : 0) << 63) |
-                      (static_cast<std::uint64_t>(draw.mesh) << 32) |
+                      (static_cast<std::uint64_t>(level) << 60) |
+                      (static_cast<std::uint64_t>(draw.mesh) << 28) |
                       static_cast<std::uint32_t>(group);
         order.push_back(static_cast<std::uint32_t>(i));
     }
@@ -504,10 +537,10 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
             ++end;
         }
         const MeshId mesh = frame.draws[order[begin]].mesh;
-        const GpuMesh& gpu = meshes[mesh];
+        const GpuMesh& gpu = level_mesh(mesh, static_cast<int>((key >> 60) & 7u));
         glVertexArrayVertexBuffer(gpu.vertex_array(), instance_binding, instances.id(), 0,
                                   sizeof(Instance));
-        draw_run(gpu, static_cast<int>(key & 0xFFFFFFFFu), begin, end);
+        draw_run(gpu, static_cast<int>(key & 0x0FFFFFFFu), begin, end);
         begin = end;
     }
 }
@@ -516,6 +549,41 @@ void Renderer::Impl::compute_spheres(const FrameInput& frame) {
     spheres.resize(frame.draws.size());
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
         spheres[i] = transform_sphere(bounds[frame.draws[i].mesh], frame.draws[i].world);
+    }
+}
+
+void Renderer::Impl::select_levels(const FrameInput& frame, const ViewOptions& view, int width,
+                                   int height) {
+    // The level of each draw from its size on screen (select_lod()): the pixels one model unit
+    // covers at the near side of its bounding sphere (perspective: the projection's scale over
+    // the clip w there; orthographic: the same everywhere). A sphere reaching the camera plane
+    // gets the full mesh. The hysteresis remembers each draw's level by its index: a frame with
+    // another number of draws starts from the full meshes.
+    if (draw_levels.size() != frame.draws.size()) {
+        draw_levels.assign(frame.draws.size(), 0);
+    }
+    const glm::mat4& projection = frame.camera.projection;
+    const glm::mat4 clip_from_world = projection * frame.camera.view;
+    const float pixels_per_clip_unit =
+        0.5f * std::max(std::abs(projection[0][0]) * static_cast<float>(width),
+                        std::abs(projection[1][1]) * static_cast<float>(height));
+    const float w_per_distance = std::abs(projection[2][3]); // 1 perspective, 0 orthographic
+    const bool lod = view.lod && view.look == Look::Modern && !view.wireframe;
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        const DrawItem& draw = frame.draws[i];
+        const Lods& chain = lods[draw.mesh];
+        int level = 0;
+        if (lod && !chain.errors.empty() && bounds[draw.mesh].radius > 0.0f) {
+            const BoundingSphere& sphere = spheres[i];
+            const float w = (clip_from_world * glm::vec4(sphere.center, 1.0f)).w -
+                            w_per_distance * sphere.radius;
+            if (w > 0.0f) {
+                const float scale = sphere.radius / bounds[draw.mesh].radius;
+                level = select_lod(chain.errors, scale * pixels_per_clip_unit / w,
+                                   view.lod_error_pixels, draw_levels[i], lod_hysteresis);
+            }
+        }
+        draw_levels[i] = static_cast<std::uint8_t>(level);
     }
 }
 
@@ -547,15 +615,19 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
         caster_keys.clear();
         for (std::size_t i = 0; i < frame.draws.size(); ++i) {
             if (!frustum.outside(spheres[i])) {
-                caster_keys.push_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 32 | i);
+                caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 3 |
+                                             draw_levels[i],
+                                         static_cast<std::uint32_t>(i));
             }
         }
         std::sort(caster_keys.begin(), caster_keys.end());
-        for (const std::uint64_t key : caster_keys) {
-            const DrawItem& draw = frame.draws[key & 0xFFFFFFFFu];
+        for (const auto& [mesh_level, index] : caster_keys) {
+            const DrawItem& draw = frame.draws[index];
+            const int level = draw_levels[index];
             const auto slot = static_cast<std::uint32_t>(shadow_instance_data.size());
-            if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh) {
-                shadow_runs.push_back({draw.mesh, slot, slot});
+            if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh ||
+                shadow_runs.back().level != level) {
+                shadow_runs.push_back({draw.mesh, level, slot, slot});
             }
             ++shadow_runs.back().end;
             Instance& instance = shadow_instance_data.emplace_back();
@@ -616,7 +688,7 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
             std::size_t calls = 0;
             for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
                 const ShadowRun& run = runs[r];
-                const GpuMesh& mesh = meshes[run.mesh];
+                const GpuMesh& mesh = level_mesh(run.mesh, run.level);
                 glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
                                           shadow_instances.id(), 0, sizeof(Instance));
                 glBindVertexArray(mesh.vertex_array());
@@ -781,6 +853,7 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     ViewOptions shadow_view = view;
     shadow_view.shadows = view.shadows && !view.wireframe;
     r.compute_spheres(frame);
+    r.select_levels(frame, view, target.width(), target.height());
     // The camera's pass culls against the camera's frustum, the shadow pass against each map's
     // (pack_shadow_casters()): a caster outside the view still casts into it.
     r.pack_objects(frame, view);

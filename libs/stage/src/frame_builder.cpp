@@ -140,7 +140,7 @@ void build_frame_input(const scene::Frame& frame, std::span<const LoadedModel> m
 }
 
 render::ViewOptions default_view(const scene::Scene& scene) {
-    return {.wireframe = !scene.lit};
+    return {.wireframe = !scene.lit, .lod = true};
 }
 
 } // namespace orrery::stage

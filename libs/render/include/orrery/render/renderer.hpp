@@ -32,6 +32,9 @@ inline constexpr int max_lights_per_kind = 16;
 /// Most shadow-casting lights one frame may hold: directional and spot lights together (2D depth
 /// maps), and point lights (cube depth maps), each.
 inline constexpr int max_shadow_maps = 4;
+/// The LOD hysteresis (ViewOptions::lod): a level is entered at (1 - this) of its error limit and
+/// left above the limit.
+inline constexpr float lod_hysteresis = 0.25f;
 /// Most textures one renderer holds: GL 4.5's guaranteed minimum of GL_MAX_ARRAY_TEXTURE_LAYERS.
 inline constexpr int max_texture_layers = 2048;
 /// Largest width or height of an image add_texture() takes: GL 4.5's guaranteed minimum of
@@ -170,7 +173,15 @@ struct ViewOptions {
     /// Leave out draws whose bounding sphere is wholly outside the view frustum (conservative:
     /// the picture is the same either way; RenderStats counts what was left out).
     bool culling = true;
-    bool sky = true; ///< draw the sky (Renderer::set_sky()) behind everything
+    /// Level of detail: a draw whose mesh has coarser levels (RendererOptions::lod_levels) is
+    /// drawn with the coarsest whose error, projected to the target, is at most
+    /// lod_error_pixels (select_lod() in <orrery/render/lod.hpp>, hysteresis lod_hysteresis);
+    /// its shadows use the same level. Only for Look::Modern without wireframe (the course
+    /// look lights vertices, a wireframe shows them). Off by default here, since the picture
+    /// changes (by about lod_error_pixels at silhouettes); stage::default_view() turns it on.
+    bool lod = false;
+    float lod_error_pixels = 0.5f; ///< > 0, target pixels
+    bool sky = true;               ///< draw the sky (Renderer::set_sky()) behind everything
     /// Shadows of the lights that cast them (PointLight::shadows, ...); false: none at all, and
     /// no shadow pass runs.
     bool shadows = true;
@@ -193,15 +204,23 @@ struct RendererOptions {
     int shadow_map_size = 2048;
     /// Side of each face of a shadowed point light's cube depth map, pixels (>= 16).
     int point_shadow_map_size = 1024;
+    /// Coarser levels add_mesh() makes of each mesh (render::lod_chain(), halving the triangles
+    /// each time), in [0, 7]; 0: none.
+    int lod_levels = 3;
+    /// Meshes with more triangles get no coarser levels (simplifying them would take long at
+    /// start-up: about a second per million triangles).
+    std::size_t lod_max_triangles = 100000;
 };
 
 /// What the last render() did.
 struct RenderStats {
-    std::size_t mesh_draw_calls = 0;  ///< draw calls for the meshes (normals view excluded)
-    std::size_t objects = 0;          ///< draws submitted (FrameInput::draws)
-    std::size_t triangles = 0;        ///< triangles drawn
-    std::size_t objects_culled = 0;   ///< draws left out by frustum culling
-    std::size_t triangles_culled = 0; ///< their triangles
+    std::size_t mesh_draw_calls = 0;     ///< draw calls for the meshes (normals view excluded)
+    std::size_t objects = 0;             ///< draws submitted (FrameInput::draws)
+    std::size_t triangles = 0;           ///< triangles drawn
+    std::size_t objects_culled = 0;      ///< draws left out by frustum culling
+    std::size_t triangles_culled = 0;    ///< their triangles
+    std::size_t lod_objects = 0;         ///< drawn draws at a coarser level than the full mesh
+    std::size_t lod_triangles_saved = 0; ///< their full meshes' triangles minus those drawn
     /// Depth maps the frame's shadows use (a point light's cube counts 6), drawn or reused.
     std::size_t shadow_maps = 0;
     /// Of those, the maps kept from the frame before, not drawn: every map looks the same way at
@@ -225,7 +244,8 @@ public:
     Renderer& operator=(Renderer&&) noexcept;
     ~Renderer();
 
-    /// Uploads a mesh (through upload_mesh()) and returns its id (0, 1, 2, ... in call order).
+    /// Uploads a mesh (through upload_mesh()) and returns its id (0, 1, 2, ... in call order),
+    /// with its coarser levels of detail (RendererOptions::lod_levels, lod_max_triangles).
     MeshId add_mesh(const geometry::MeshData& mesh, std::string_view label = "mesh");
     [[nodiscard]] std::size_t mesh_count() const noexcept;
 

@@ -60,7 +60,7 @@ void build_frame_input(const scene::Frame& frame, std::span<const LoadedModel> m
                                              render::Look look = render::Look::Modern) noexcept;
 
 /// The views a scene starts with: wireframe for an unlit scene (the course's phase 1-3 pictures
-/// are white wireframes), filled otherwise.
+/// are white wireframes), filled otherwise; level of detail on (render::ViewOptions::lod).
 [[nodiscard]] render::ViewOptions default_view(const scene::Scene& scene);
 
 } // namespace orrery::stage

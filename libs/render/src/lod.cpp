@@ -1,0 +1,116 @@
+#include <orrery/render/lod.hpp>
+
+#include <algorithm>
+#include <cfloat>
+#include <cstdint>
+#include <limits>
+
+#include <fmt/format.h>
+#include <meshoptimizer.h>
+
+#include <orrery/geometry/result.hpp>
+
+namespace orrery::render {
+
+namespace {
+
+// The vertices `indices` use, renumbered in order of first use.
+geometry::MeshData compact(const geometry::MeshData& mesh, std::span<const std::uint32_t> indices) {
+    constexpr std::uint32_t unused = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> remap(mesh.vertex_count(), unused);
+    geometry::MeshData out;
+    out.indices.reserve(indices.size());
+    for (const std::uint32_t i : indices) {
+        if (remap[i] == unused) {
+            remap[i] = static_cast<std::uint32_t>(out.positions.size());
+            out.positions.push_back(mesh.positions[i]);
+            if (!mesh.normals.empty()) {
+                out.normals.push_back(mesh.normals[i]);
+            }
+            if (!mesh.uvs.empty()) {
+                out.uvs.push_back(mesh.uvs[i]);
+            }
+            if (!mesh.tangents.empty()) {
+                out.tangents.push_back(mesh.tangents[i]);
+            }
+        }
+        out.indices.push_back(remap[i]);
+    }
+    return out;
+}
+
+} // namespace
+
+std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOptions& options) {
+    if (options.max_levels < 0 || !(options.ratio > 0.0f && options.ratio < 1.0f) ||
+        options.min_triangles < 1) {
+        throw PreconditionError(fmt::format("render::lod_chain(): expected max_levels >= 0, ratio "
+                                            "in (0, 1) and min_triangles >= 1, got {}, {} and {}",
+                                            options.max_levels, options.ratio,
+                                            options.min_triangles));
+    }
+    if (mesh.indices.size() % 3 != 0) {
+        throw PreconditionError(fmt::format(
+            "render::lod_chain(): expected a multiple of 3 indices, got {}", mesh.indices.size()));
+    }
+    for (const std::uint32_t i : mesh.indices) {
+        if (i >= mesh.vertex_count()) {
+            throw PreconditionError(
+                fmt::format("render::lod_chain(): expected indices below the {} vertices, got {}",
+                            mesh.vertex_count(), i));
+        }
+    }
+    std::vector<LodLevel> chain;
+    if (mesh.indices.empty()) {
+        return chain;
+    }
+    const float* positions = &mesh.positions[0].x;
+    const std::size_t stride = sizeof(glm::vec3);
+    const float scale = meshopt_simplifyScale(positions, mesh.vertex_count(), stride);
+    std::vector<std::uint32_t> simplified(mesh.indices.size());
+    std::size_t previous = mesh.indices.size();
+    float previous_error = 0.0f;
+    for (int level = 1; level <= options.max_levels; ++level) {
+        const std::size_t target = std::max<std::size_t>(
+            3 * options.min_triangles,
+            static_cast<std::size_t>(static_cast<float>(previous / 3) * options.ratio) * 3);
+        if (target * 4 > previous * 3) {
+            break;
+        }
+        float error = 0.0f;
+        std::size_t count =
+            meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), positions,
+                             mesh.vertex_count(), stride, target, FLT_MAX, 0, &error);
+        if (count * 4 > previous * 3) {
+            count = meshopt_simplifySloppy(simplified.data(), mesh.indices.data(),
+                                           mesh.indices.size(), positions, mesh.vertex_count(),
+                                           stride, target, FLT_MAX, &error);
+        }
+        if (count < 3 * options.min_triangles || count * 4 > previous * 3) {
+            break;
+        }
+        const float model_error = std::max(previous_error, error * scale);
+        chain.push_back({compact(mesh, std::span(simplified.data(), count)), model_error});
+        previous = count;
+        previous_error = model_error;
+    }
+    return chain;
+}
+
+int select_lod(std::span<const float> errors, float pixels_per_unit, float max_error_pixels,
+               int previous, float hysteresis) noexcept {
+    int enter = 0;
+    int keep = 0;
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+        const float pixels = errors[k] * pixels_per_unit;
+        if (pixels <= max_error_pixels * (1.0f - hysteresis)) {
+            enter = static_cast<int>(k) + 1;
+        }
+        if (pixels <= max_error_pixels) {
+            keep = static_cast<int>(k) + 1;
+        }
+    }
+    return std::max(enter, std::min(previous, keep));
+}
+
+} // namespace orrery::render
