@@ -159,10 +159,15 @@ void add_headless_options(CLI::App& app, Options& options) {
     app.add_option("--stats", options.stats,
                    "Headless: write per-frame statistics as JSON to FILE: GPU milliseconds per "
                    "pass (scene, bright, bloom, composite; GL timer queries), draw calls, objects "
-                   "and triangles drawn and culled");
+                   "and triangles drawn, culled and saved by levels of detail, the shadow "
+                   "pass's maps and triangles");
     app.add_flag("--no-culling", options.no_culling,
                  "Headless: draw every object, also those outside the view frustum (the picture "
                  "is the same; for measuring)");
+    app.add_flag("--no-lod", options.no_lod,
+                 "Headless: draw every object with its full mesh, not a coarser level of detail "
+                 "for objects small on screen (the picture changes by about half a pixel at "
+                 "their outlines)");
 }
 
 int run_headless(const Options& options) {
@@ -239,6 +244,7 @@ int run_headless(const Options& options) {
     view.normals = options.normals;
     view.explode = static_cast<float>(options.explode);
     view.culling = !options.no_culling;
+    view.lod = view.lod && !options.no_lod;
     view.look = options.look;
 
     std::unique_ptr<stage::FrameSink> sink;

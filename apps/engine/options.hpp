@@ -53,6 +53,7 @@ struct Options {
     double explode = 0.0;             ///< --explode K
     std::filesystem::path stats;      ///< --headless --stats FILE.json: per-frame statistics
     bool no_culling = false;          ///< --no-culling: draw objects outside the view too
+    bool no_lod = false;              ///< --no-lod: full meshes only, no level of detail
     bool pause = false;               ///< window --pause
     bool no_vsync = false;            ///< window --no-vsync
     bool no_menu = false;             ///< window --no-menu

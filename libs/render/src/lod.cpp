@@ -4,8 +4,10 @@
 #include <cfloat>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <meshoptimizer.h>
 
 #include <orrery/geometry/result.hpp>
@@ -39,6 +41,33 @@ geometry::MeshData compact(const geometry::MeshData& mesh, std::span<const std::
     return out;
 }
 
+// Whether every two vertices at one position have the same normal (within 1 degree or so): the
+// mesh has seams of texture coordinates only, no hard edges. The topology-ignoring simplifier
+// merges such vertices into one and keeps one of them: harmless for a smooth surface at the small
+// sizes its levels are drawn at, wrong for a box (a face would take its neighbour's normal).
+bool smooth(const geometry::MeshData& mesh) {
+    if (mesh.normals.empty()) {
+        return true;
+    }
+    std::vector<std::uint32_t> order(mesh.vertex_count());
+    for (std::uint32_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+    }
+    const auto key = [&](std::uint32_t i) {
+        const glm::vec3& p = mesh.positions[i];
+        return std::tuple(p.x, p.y, p.z);
+    };
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        if (key(order[k]) == key(order[k - 1]) &&
+            glm::dot(mesh.normals[order[k]], mesh.normals[order[k - 1]]) < 0.9998f) {
+            return false;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOptions& options) {
@@ -67,6 +96,7 @@ std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOp
     const float* positions = &mesh.positions[0].x;
     const std::size_t stride = sizeof(glm::vec3);
     const float scale = meshopt_simplifyScale(positions, mesh.vertex_count(), stride);
+    const bool sloppy_allowed = smooth(mesh);
     std::vector<std::uint32_t> simplified(mesh.indices.size());
     std::size_t previous = mesh.indices.size();
     float previous_error = 0.0f;
@@ -81,7 +111,7 @@ std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOp
         std::size_t count =
             meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), positions,
                              mesh.vertex_count(), stride, target, FLT_MAX, 0, &error);
-        if (count * 4 > previous * 3) {
+        if (count * 4 > previous * 3 && sloppy_allowed) {
             count = meshopt_simplifySloppy(simplified.data(), mesh.indices.data(),
                                            mesh.indices.size(), positions, mesh.vertex_count(),
                                            stride, target, FLT_MAX, &error);

@@ -30,7 +30,10 @@ struct LodChainOptions {
 /// The coarser levels of `mesh` (the full mesh itself is level 0 and is not in the result): each
 /// aims at `ratio` times the triangles of the one before, simplified from the full mesh (so each
 /// error is measured against it); where the topology-keeping simplifier cannot get below 3/4 of
-/// the previous level (UV seams and borders are kept), the topology-ignoring one is used. The
+/// the previous level (UV seams and borders are kept), the topology-ignoring one is used, but
+/// only for a smooth mesh (every two vertices at one position share their normal: seams of
+/// texture coordinates only, whose texture it may smear on the tiny objects such levels are
+/// drawn for; a hard edge, as a box's, would take a neighbour face's normal). The
 /// chain stops early when a level would not be at most 3/4 of the one before or below
 /// `min_triangles`. Errors do not decrease along the chain. Precondition: indices form
 /// triangles (a multiple of 3) within the positions; options in range.
