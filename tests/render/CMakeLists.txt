@@ -1,3 +1,8 @@
+# Level-of-detail chains and their selection, no GL (label cpu).
+orrery_add_test(render_tests
+    SOURCES test_lod.cpp
+    LIBS orrery::render orrery::geometry
+    LABELS cpu)
 # The render library under OSMesa (label gl): context, GPU resources, lighting against the
 # formulas, debug views, golden images of small scenes of our own.
 if(ORRERY_BUILD_GL_TESTS)
@@ -5,7 +10,7 @@ if(ORRERY_BUILD_GL_TESTS)
         SOURCES test_headless_context.cpp test_gl_resources.cpp test_lighting.cpp
                 test_course_look.cpp
                 test_views.cpp test_golden.cpp test_picking.cpp
-                test_sky.cpp test_shadows.cpp
+                test_sky.cpp test_shadows.cpp test_lod_gl.cpp
         LIBS orrery::render orrery::geometry
         LABELS gl
         BACKEND_SUBSET "golden: *") # also under OSMesa: cmake/OrreryTesting.cmake

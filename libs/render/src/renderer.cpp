@@ -248,6 +248,11 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
             fmt::format("render::Renderer::create(): expected texture_size in [1, {}], got {}",
                         max_texture_size, options.texture_size));
     }
+    if (options.lod_levels < 0 || options.lod_levels > 7) {
+        throw PreconditionError(
+            fmt::format("render::Renderer::create(): expected lod_levels in [0, 7], got {}",
+                        options.lod_levels));
+    }
     auto impl = std::make_unique<Impl>();
     impl->options = options;
     impl->textures = detail::TextureSet(options.texture_size);
@@ -845,6 +850,11 @@ Status Renderer::Impl::draw_lines(const FrameInput& frame, const ViewOptions& vi
 Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
                         const RenderTarget& target) {
     Impl& r = *impl_;
+    if (!(view.lod_error_pixels > 0.0f)) {
+        throw PreconditionError(
+            fmt::format("render::Renderer::render(): expected lod_error_pixels > 0, got {}",
+                        view.lod_error_pixels));
+    }
     if (Status valid = r.validate(frame); !valid) {
         return valid;
     }
