@@ -77,6 +77,7 @@ TEST_CASE("engine --headless --stats: a record per frame with pass times, draws 
     CHECK(count(json, "\"drawCalls\": ") == 3);
     CHECK(count(json, "\"trianglesCulled\": ") == 3);
     CHECK(count(json, "\"shadowTriangles\": ") == 3);
+    CHECK(count(json, "\"lodTrianglesSaved\": ") == 3);
     CHECK(json.find("\"drawCalls\": 0,") == std::string::npos); // the scene draws something
 
     // The plain resolve has no bright or bloom pass.
