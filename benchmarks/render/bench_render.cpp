@@ -170,6 +170,35 @@ void BM_InstancingRatio(benchmark::State& state) {
     state.SetLabel(threads_label());
 }
 
+// The grid as the engine draws it: instanced, with level of detail on (ViewOptions::lod, on in
+// stage::default_view()): at 10 000 objects a sphere is about 12 pixels across at 720p and draws
+// a coarser level (RendererOptions' chain of the 16 x 12 sphere: 176, 88, ... triangles), at 1
+// object the full mesh. Counters: triangles drawn, lod_objects, lod_triangles_saved. Compare
+// with BM_FrameInstanced/N (the same frame with full meshes).
+void BM_FrameLod(benchmark::State& state) {
+    Gl& g = gl();
+    const int objects = static_cast<int>(state.range(0));
+    const FrameInput frame = grid_frame(g.sphere, objects);
+    ViewOptions view;
+    view.lod = true;
+    if (!g.renderer.render(frame, view, g.hdr).ok()) { // warm-up
+        state.SkipWithError("render failed");
+        return;
+    }
+    glFinish();
+    for (auto _ : state) {
+        const Status status = g.renderer.render(frame, view, g.hdr);
+        benchmark::DoNotOptimize(status.ok());
+        glFinish();
+    }
+    state.SetItemsProcessed(state.iterations() * objects);
+    const RenderStats& stats = g.renderer.stats();
+    state.counters["triangles"] = double(stats.triangles);
+    state.counters["lod_objects"] = double(stats.lod_objects);
+    state.counters["lod_triangles_saved"] = double(stats.lod_triangles_saved);
+    state.SetLabel(threads_label());
+}
+
 // The cost of one shadow-casting light: the 1 000-sphere grid with its two lights unshadowed
 // (argument 0, the baseline), then with one light casting shadows: 1 the directional light (one
 // 2048^2 map), 2 a spot light added above the grid (one 2048^2 map), 3 the point light (a cube of
@@ -243,6 +272,13 @@ BENCHMARK(BM_FramePerObject)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_InstancingRatio)
+    ->Arg(1)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_FrameLod)
     ->Arg(1)
     ->Arg(100)
     ->Arg(1000)
