@@ -267,16 +267,25 @@ TEST_CASE("shadow maps are re-used while no light and no caster moves, redrawn w
     turned.camera.view = glm::rotate(frame.camera.view, 0.3f, glm::vec3(0.0f, 1.0f, 0.0f));
     const auto reused = gl.render_hdr(turned);
     CHECK(gl.renderer.stats().shadow_maps_reused == 7);
-    GlFixture fresh(size);
-    (void)add_meshes(fresh.renderer);
-    CHECK(fresh.render_hdr(turned) == reused);
+    // A fresh renderer's picture (its own context, current until it is gone).
+    const auto fresh_picture = [&](const FrameInput& f) {
+        std::vector<glm::vec4> pixels;
+        {
+            GlFixture fresh(size);
+            (void)add_meshes(fresh.renderer);
+            pixels = fresh.render_hdr(f);
+        }
+        gl.context.make_current();
+        return pixels;
+    };
+    CHECK(fresh_picture(turned) == reused);
     // The occluder moves: every map is drawn again, and the shadow with it.
     FrameInput moved = frame;
     moved.draws[1].world = glm::translate(glm::mat4(1.0f), glm::vec3(0.1f, 0.75f, 0.0f));
     const auto redrawn = gl.render_hdr(moved);
     CHECK(gl.renderer.stats().shadow_maps_reused == 0);
     CHECK(redrawn != first);
-    CHECK(fresh.render_hdr(moved) == redrawn);
+    CHECK(fresh_picture(moved) == redrawn);
 }
 
 TEST_CASE("more shadowed lights than shadow maps are refused") {

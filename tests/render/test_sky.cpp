@@ -1,7 +1,7 @@
 // The sky pass: each direction shows its cube face (or its place in an equirectangular image),
 // decoded from sRGB; only the camera's rotation matters; it fills only what the meshes left empty
 // and writes neither depth nor object ids; ViewOptions::sky switches it off; and a golden image of
-// a sky behind a lit sphere.
+// a sky behind a lit sphere; a still camera's sky is copied from a cached picture, unchanged.
 
 #include "gl_fixture.hpp"
 #include <orrery/testing/golden.hpp>
@@ -206,4 +206,53 @@ TEST_CASE("golden: a sphere in front of a cube sky") {
                                       "tests/render/golden/sky_cube.png",
                                   {.max = 48, .mean = 0.5, .over_16 = 0.005},
                                   std::filesystem::path(ORRERY_TEST_OUTPUT_DIR) / "golden");
+}
+
+TEST_CASE("a still camera's sky comes from its cached picture, the same pixels as drawn") {
+    // An equirectangular gradient (every pixel a different colour) behind a sphere: the copy
+    // must match the drawn sky to the bit, around the sphere too.
+    Image gradient(64, 32);
+    for (int y = 0; y < 32; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            gradient.set(x, y,
+                         {static_cast<std::uint8_t>(x * 4), static_cast<std::uint8_t>(y * 8),
+                          static_cast<std::uint8_t>(255 - x * 2), 255});
+        }
+    }
+    const auto setup = [&](GlFixture& gl) {
+        gl.renderer.set_sky(std::span(&gradient, 1));
+        return gl.renderer.add_mesh(geometry::sphere(0.5f, 16, 8), "sphere");
+    };
+    GlFixture gl(size);
+    const MeshId sphere = setup(gl);
+    FrameInput frame = looking({0, 0, 0}, glm::normalize(glm::vec3(0.3f, 0.2f, -1.0f)));
+    frame.draws.push_back(
+        {sphere, glm::translate(glm::mat4(1.0f), glm::vec3(0.6f, 0.4f, -2.0f)), {}});
+    frame.point_lights.push_back({{0, 2, 0}});
+    const auto drawn = gl.render_hdr(frame);
+    CHECK_FALSE(gl.renderer.stats().sky_cached); // first frame: drawn
+    CHECK(gl.render_hdr(frame) == drawn);
+    CHECK(gl.renderer.stats().sky_cached); // second: drawn into the cache, copied
+    CHECK(gl.render_hdr(frame) == drawn);
+    CHECK(gl.renderer.stats().sky_cached); // third: copied
+    // The camera turns: drawn again, as a fresh renderer draws it.
+    FrameInput turned = frame;
+    turned.camera.view = glm::rotate(frame.camera.view, 0.2f, glm::vec3(0.0f, 1.0f, 0.0f));
+    const auto moved = gl.render_hdr(turned);
+    CHECK_FALSE(gl.renderer.stats().sky_cached);
+    {
+        GlFixture fresh(size); // current until it is gone
+        (void)setup(fresh);
+        CHECK(fresh.render_hdr(turned) == moved);
+    }
+    gl.context.make_current();
+    // A new sky is never the old cache.
+    const auto again = gl.render_hdr(turned);
+    CHECK(gl.renderer.stats().sky_cached);
+    CHECK(again == moved);
+    const std::vector<Image> faces = solid_cube();
+    gl.renderer.set_sky(faces);
+    const auto cube = gl.render_hdr(turned);
+    CHECK_FALSE(gl.renderer.stats().sky_cached);
+    CHECK(cube != moved);
 }

@@ -884,7 +884,7 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         glNamedFramebufferDrawBuffers(target.framebuffer(), 1, color_only);
     }
     if (drawn && view.sky) {
-        r.sky.draw(frame.camera, target.width(), target.height());
+        r.stats.sky_cached = r.sky.draw(frame.camera, target.width(), target.height());
     }
     if (drawn) {
         drawn = r.draw_normals(frame, view);

@@ -39,6 +39,11 @@ Result<SkyPass> SkyPass::create() {
     if (!equirect) {
         return equirect.error();
     }
+    auto cached = Program::compile(library, {"sky.vert", "sky.frag"}, {"CACHED"}, "sky (cached)");
+    if (!cached) {
+        return cached.error();
+    }
+    pass.cached_ = std::move(*cached);
     pass.cube_ = std::move(*cube);
     pass.equirect_ = std::move(*equirect);
     pass.vertex_array_ = GlVertexArray::create("sky");
@@ -59,6 +64,8 @@ void SkyPass::set_images(std::span<const Image> images) {
         }
     }
     texture_.reset();
+    cache_valid_ = false;
+    last_width_ = 0;
     if (images.empty()) {
         return;
     }
@@ -110,28 +117,70 @@ void SkyPass::set_images(std::span<const Image> images) {
     is_equirect_ = false;
 }
 
-void SkyPass::draw(const Camera& camera, int width, int height) const {
-    if (!texture_) {
-        return;
-    }
+void SkyPass::draw_sky(const glm::mat4& inverse_rotation_projection, int width, int height) const {
     const Program& program = is_equirect_ ? equirect_ : cube_;
     program.use();
-    // The view's rotation alone: the sky does not move when the camera does.
-    const glm::mat4 rotation(glm::mat3(camera.view));
-    program.set("u_InverseRotationProjection", glm::inverse(camera.projection * rotation));
+    program.set("u_InverseRotationProjection", inverse_rotation_projection);
     program.set("u_Viewport", glm::vec2(static_cast<float>(width), static_cast<float>(height)));
     glBindTextureUnit(unit_sky, texture_.id());
     if (!is_equirect_) {
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     }
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+bool SkyPass::draw(const Camera& camera, int width, int height) {
+    if (!texture_) {
+        return false;
+    }
+    // The view's rotation alone: the sky does not move when the camera does.
+    const glm::mat4 rotation(glm::mat3(camera.view));
+    const glm::mat4 key = glm::inverse(camera.projection * rotation);
+    const bool still = key == last_key_ && width == last_width_ && height == last_height_;
+    last_key_ = key;
+    last_width_ = width;
+    last_height_ = height;
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
     glBindVertexArray(vertex_array_.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    const bool cached = still && cache_valid_ && cache_key_ == key && cache_width_ == width &&
+                        cache_height_ == height;
+    bool from_cache = cached;
+    if (!cached && still) {
+        // A second frame with the same view of the sky: draw it whole into the cache (no depth
+        // there), then copy it from there now and while the view stays.
+        if (!cache_ || cache_width_ != width || cache_height_ != height) {
+            cache_ = GlTexture::create("sky (cache)", GL_TEXTURE_2D);
+            glTextureStorage2D(cache_.id(), 1, GL_RGBA32F, width, height);
+            cache_framebuffer_ = GlFramebuffer::create("sky (cache)");
+            glNamedFramebufferTexture(cache_framebuffer_.id(), GL_COLOR_ATTACHMENT0, cache_.id(),
+                                      0);
+            cache_width_ = width;
+            cache_height_ = height;
+        }
+        GLint target = 0;
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+        glBindFramebuffer(GL_FRAMEBUFFER, cache_framebuffer_.id());
+        glViewport(0, 0, width, height);
+        draw_sky(key, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+        glViewport(0, 0, width, height);
+        cache_key_ = key;
+        cache_valid_ = true;
+        from_cache = true;
+    }
+    if (from_cache) {
+        cached_.use();
+        glBindTextureUnit(unit_sky, cache_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    } else {
+        draw_sky(key, width, height);
+    }
     glEnable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
+    return from_cache;
 }
 
 } // namespace orrery::render::detail

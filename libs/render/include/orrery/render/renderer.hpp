@@ -227,6 +227,9 @@ struct RenderStats {
     /// the same casters (no light and no caster moved).
     std::size_t shadow_maps_reused = 0;
     std::size_t shadow_draw_calls = 0; ///< draw calls of the shadow passes
+    /// The sky came from its cached picture (drawn once the camera's rotation, projection and
+    /// the target's size stayed the same for two frames; the same pixels as drawing it).
+    bool sky_cached = false;
     /// Triangles drawn into the depth maps: each map draws the casters whose bounding sphere
     /// touches its frustum (a point light's caster is in one or two of its cube's six faces).
     std::size_t shadow_triangles = 0;
