@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -16,6 +17,7 @@
 
 #include <orrery/render/buffer.hpp>
 #include <orrery/render/culling.hpp>
+#include <orrery/render/lod.hpp>
 #include <orrery/render/mesh.hpp>
 #include <orrery/render/shader.hpp>
 #include <orrery/render/texture_array.hpp>
@@ -38,6 +40,9 @@ constexpr unsigned unit_materials = 1;
 constexpr unsigned unit_textures = 2;
 constexpr unsigned unit_emissive_textures = 6; // mesh.frag's u_EmissiveTextures
 constexpr unsigned binding_lights = 0;
+// A run key holds two texture-array groups (base colour, emissive) of 14 bits each.
+constexpr unsigned texture_group_bits = 14;
+constexpr std::uint32_t texture_group_mask = (1u << texture_group_bits) - 1u;
 
 constexpr std::size_t material_texels = 5; // mesh.frag's layout
 
@@ -102,14 +107,6 @@ struct LineVertex {
     glm::vec3 color;
 };
 
-// Whether the frame draws any shadow map (ShadowPass::count).
-bool casts_shadows(const FrameInput& frame, const ViewOptions& view) {
-    int maps_2d = 0;
-    int maps_cube = 0;
-    detail::ShadowPass::count(frame, view, maps_2d, maps_cube);
-    return maps_2d + maps_cube > 0;
-}
-
 bool blended(const DrawItem& draw) {
     return draw.material.alpha_mode == AlphaMode::Blend;
 }
@@ -146,6 +143,12 @@ struct Renderer::Impl {
     RendererOptions options;
     std::vector<GpuMesh> meshes;
     std::vector<BoundingSphere> bounds; // per mesh, model space
+    // Per mesh, its coarser levels (lod_chain()): GPU meshes and their errors in model units.
+    struct Lods {
+        std::vector<GpuMesh> meshes;
+        std::vector<float> errors;
+    };
+    std::vector<Lods> lods;
 
     detail::TextureSet textures;
 
@@ -165,7 +168,24 @@ struct Renderer::Impl {
     std::vector<glm::vec4> material_data; // per slot of `order`
     std::vector<float> view_depth;        // per draw: sort_blended()'s key
     std::vector<LineVertex> line_data;
+    std::vector<BoundingSphere> spheres;   // per draw, world space
+    std::vector<std::uint8_t> draw_levels; // per draw: its LOD level, kept for the hysteresis
     LightBlock light_block{};
+    // The shadow pass's casters: per depth map (ShadowPass::View), the draws whose bounding
+    // sphere touches that map's frustum, as runs of one mesh over shadow_instance_data.
+    struct ShadowRun {
+        MeshId mesh = 0;
+        int level = 0;
+        std::uint32_t begin = 0, end = 0;
+        bool operator==(const ShadowRun&) const = default;
+    };
+    Buffer shadow_instances;
+    std::vector<Instance> shadow_instance_data, previous_shadow_instance_data;
+    std::vector<ShadowRun> shadow_runs, previous_shadow_runs;
+    std::vector<std::uint32_t> view_runs; // per map: its first run; one past the last at the end
+    std::vector<detail::ShadowPass::View> previous_shadow_views;
+    // One map's casters: (mesh << 3 | LOD level, draw index).
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> caster_keys;
     RenderStats stats;
     PassTimer* timer = nullptr;
 
@@ -185,7 +205,15 @@ struct Renderer::Impl {
                                      MeshPass pass);
     [[nodiscard]] Status draw_normals(const FrameInput& frame, const ViewOptions& view);
     [[nodiscard]] Status draw_lines(const FrameInput& frame, const ViewOptions& view);
+    void compute_spheres(const FrameInput& frame);
+    void select_levels(const FrameInput& frame, const ViewOptions& view, int width, int height);
+    [[nodiscard]] const GpuMesh& level_mesh(MeshId mesh, int level) const {
+        return level == 0 ? meshes[mesh] : lods[mesh].meshes[static_cast<std::size_t>(level - 1)];
+    }
     [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
+    void pack_shadow_casters(const FrameInput& frame,
+                             std::span<const detail::ShadowPass::View> maps);
+    [[nodiscard]] bool shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps);
     void draw_shadow_maps(const FrameInput& frame, const ViewOptions& view);
 };
 
@@ -235,6 +263,11 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
             fmt::format("render::Renderer::create(): expected texture_size in [1, {}], got {}",
                         max_texture_size, options.texture_size));
     }
+    if (options.lod_levels < 0 || options.lod_levels > 7) {
+        throw PreconditionError(
+            fmt::format("render::Renderer::create(): expected lod_levels in [0, 7], got {}",
+                        options.lod_levels));
+    }
     auto impl = std::make_unique<Impl>();
     impl->options = options;
     impl->textures = detail::TextureSet(options.texture_size);
@@ -254,6 +287,7 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
     }
     impl->shadows = std::move(*shadows);
     impl->instances = Buffer::create("object instances");
+    impl->shadow_instances = Buffer::create("shadow casters");
     impl->materials = TextureBuffer::create("object materials");
     impl->lights = Buffer::create("lights");
     impl->lights.set_data(std::as_bytes(std::span(&impl->light_block, 1)), true);
@@ -273,6 +307,17 @@ MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label
     impl_->meshes.push_back(upload_mesh(mesh, label));
     impl_->bounds.push_back(bounding_sphere(mesh));
     add_instance_attributes(impl_->meshes.back().vertex_array());
+    Impl::Lods& lods = impl_->lods.emplace_back();
+    if (impl_->options.lod_levels > 0 &&
+        mesh.triangle_count() <= impl_->options.lod_max_triangles) {
+        for (LodLevel& level :
+             lod_chain(mesh, LodChainOptions{.max_levels = impl_->options.lod_levels})) {
+            lods.meshes.push_back(
+                upload_mesh(level.mesh, fmt::format("{} LOD {}", label, lods.meshes.size() + 1)));
+            add_instance_attributes(lods.meshes.back().vertex_array());
+            lods.errors.push_back(level.error);
+        }
+    }
     return static_cast<MeshId>(impl_->meshes.size() - 1);
 }
 
@@ -389,7 +434,7 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
     for (std::size_t i = 0; i < count; ++i) {
         const DrawItem& draw = frame.draws[i];
         if (view.culling) {
-            BoundingSphere sphere = transform_sphere(bounds[draw.mesh], draw.world);
+            BoundingSphere sphere = spheres[i];
             sphere.radius += grow;
             if (frustum.outside(sphere)) {
                 ++stats.objects_culled;
@@ -397,9 +442,17 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
                 continue;
             }
         }
-        // Blended objects go after all the others (bit 63), then by mesh, then texture arrays.
+        const int level = draw_levels[i];
+        if (level > 0) {
+            ++stats.lod_objects;
+            stats.lod_triangles_saved +=
+                (meshes[draw.mesh].index_count() - level_mesh(draw.mesh, level).index_count()) / 3;
+        }
+        // Blended objects go after all the others (bit 63), then by LOD level (bits 60-62),
+        // mesh (28-59), then texture arrays (0-27: texture_groups()).
         run_keys[i] = (static_cast<std::uint64_t>(blended(draw) ? 1 : 0) << 63) |
-                      (static_cast<std::uint64_t>(draw.mesh) << 32) |
+                      (static_cast<std::uint64_t>(level) << 60) |
+                      (static_cast<std::uint64_t>(draw.mesh) << 28) |
                       texture_groups(draw.material, encoding);
         order.push_back(static_cast<std::uint32_t>(i));
     }
@@ -454,13 +507,14 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
 // The texture arrays a draw samples, as a run key's low 32 bits: the diffuse texture's group in
 // bits 0-15, the emissive texture's in bits 16-31 (0 without one; groups < max_texture_layers
 // < 2^16).
-// The run key's texture part: the base colour's array (in the look's encoding) in the low 16 bits,
-// the emissive texture's (always sRGB) in the high ones.
+// The run key's texture part: the base colour's array (in the look's encoding) in bits 0-13, the
+// emissive texture's (always sRGB) in bits 14-27 (texture_group_bits).
 std::uint32_t Renderer::Impl::texture_groups(const Material& m, TexelEncoding encoding) const {
     const auto group = [&](int layer, TexelEncoding e) {
         return layer >= 0 ? static_cast<std::uint32_t>(textures.slot(layer, e).group) : 0u;
     };
-    return group(m.texture_layer, encoding) | group(m.emissive_layer, TexelEncoding::Srgb) << 16;
+    return group(m.texture_layer, encoding) | group(m.emissive_layer, TexelEncoding::Srgb)
+                                                  << texture_group_bits;
 }
 
 void Renderer::Impl::sort_blended(const FrameInput& frame) {
@@ -545,11 +599,53 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
             ++end;
         }
         const MeshId mesh = frame.draws[order[begin]].mesh;
-        const GpuMesh& gpu = meshes[mesh];
+        const GpuMesh& gpu = level_mesh(mesh, static_cast<int>((key >> 60) & 7u));
         glVertexArrayVertexBuffer(gpu.vertex_array(), instance_binding, instances.id(), 0,
                                   sizeof(Instance));
-        draw_run(gpu, static_cast<int>(key & 0xFFFFFFFFu), begin, end);
+        draw_run(gpu, static_cast<int>(key & 0x0FFFFFFFu), begin, end);
         begin = end;
+    }
+}
+
+void Renderer::Impl::compute_spheres(const FrameInput& frame) {
+    spheres.resize(frame.draws.size());
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        spheres[i] = transform_sphere(bounds[frame.draws[i].mesh], frame.draws[i].world);
+    }
+}
+
+void Renderer::Impl::select_levels(const FrameInput& frame, const ViewOptions& view, int width,
+                                   int height) {
+    // The level of each draw from its size on screen (select_lod()): the pixels one model unit
+    // covers at the near side of its bounding sphere (perspective: the projection's scale over
+    // the clip w there; orthographic: the same everywhere). A sphere reaching the camera plane
+    // gets the full mesh. The hysteresis remembers each draw's level by its index: a frame with
+    // another number of draws starts from the full meshes.
+    if (draw_levels.size() != frame.draws.size()) {
+        draw_levels.assign(frame.draws.size(), 0);
+    }
+    const glm::mat4& projection = frame.camera.projection;
+    const glm::mat4 clip_from_world = projection * frame.camera.view;
+    const float pixels_per_clip_unit =
+        0.5f * std::max(std::abs(projection[0][0]) * static_cast<float>(width),
+                        std::abs(projection[1][1]) * static_cast<float>(height));
+    const float w_per_distance = std::abs(projection[2][3]); // 1 perspective, 0 orthographic
+    const bool lod = view.lod && view.look == Look::Modern && !view.wireframe;
+    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        const DrawItem& draw = frame.draws[i];
+        const Lods& chain = lods[draw.mesh];
+        int level = 0;
+        if (lod && !chain.errors.empty() && bounds[draw.mesh].radius > 0.0f) {
+            const BoundingSphere& sphere = spheres[i];
+            const float w = (clip_from_world * glm::vec4(sphere.center, 1.0f)).w -
+                            w_per_distance * sphere.radius;
+            if (w > 0.0f) {
+                const float scale = sphere.radius / bounds[draw.mesh].radius;
+                level = select_lod(chain.errors, scale * pixels_per_clip_unit / w,
+                                   view.lod_error_pixels, draw_levels[i], lod_hysteresis);
+            }
+        }
+        draw_levels[i] = static_cast<std::uint8_t>(level);
     }
 }
 
@@ -557,8 +653,7 @@ detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
     // The box around every draw's bounding sphere, then the sphere around that box.
     glm::vec3 lo(std::numeric_limits<float>::max());
     glm::vec3 hi(std::numeric_limits<float>::lowest());
-    for (const DrawItem& draw : frame.draws) {
-        const BoundingSphere world = transform_sphere(bounds[draw.mesh], draw.world);
+    for (const BoundingSphere& world : spheres) {
         lo = glm::min(lo, world.center - world.radius);
         hi = glm::max(hi, world.center + world.radius);
     }
@@ -568,23 +663,107 @@ detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
     return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
 }
 
+void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
+                                         std::span<const detail::ShadowPass::View> maps) {
+    // Each map draws only the casters whose bounding sphere touches its frustum (conservative,
+    // as the camera's culling): a point light's caster lands in one or two of the six faces,
+    // not in all of them. Casters outside the camera's view are kept: they may cast into it.
+    shadow_instance_data.clear();
+    shadow_runs.clear();
+    view_runs.clear();
+    for (const detail::ShadowPass::View& map : maps) {
+        view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
+        const Frustum frustum(map.view_projection);
+        caster_keys.clear();
+        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+            if (!frustum.outside(spheres[i])) {
+                caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 3 |
+                                             draw_levels[i],
+                                         static_cast<std::uint32_t>(i));
+            }
+        }
+        std::sort(caster_keys.begin(), caster_keys.end());
+        for (const auto& [mesh_level, index] : caster_keys) {
+            const DrawItem& draw = frame.draws[index];
+            const int level = draw_levels[index];
+            const auto slot = static_cast<std::uint32_t>(shadow_instance_data.size());
+            if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh ||
+                shadow_runs.back().level != level) {
+                shadow_runs.push_back({draw.mesh, level, slot, slot});
+            }
+            ++shadow_runs.back().end;
+            Instance& instance = shadow_instance_data.emplace_back();
+            for (int c = 0; c < 4; ++c) {
+                instance.world[c] = draw.world[c];
+            }
+            for (glm::vec3& column : instance.normal_matrix) {
+                column = glm::vec3(0.0f);
+            }
+            instance.object = 0;
+        }
+    }
+    view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
+}
+
+bool Renderer::Impl::shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps) {
+    // The maps hold last frame's depths; they are still right when every map looks the same way
+    // at the same casters (meshes and world matrices, bit for bit).
+    const auto same_view = [](const detail::ShadowPass::View& a,
+                              const detail::ShadowPass::View& b) {
+        return a.view_projection == b.view_projection && a.texture == b.texture &&
+               a.layer == b.layer && a.size == b.size && a.linear == b.linear &&
+               a.light_position == b.light_position && a.inverse_far == b.inverse_far;
+    };
+    const bool same =
+        std::equal(maps.begin(), maps.end(), previous_shadow_views.begin(),
+                   previous_shadow_views.end(), same_view) &&
+        shadow_runs == previous_shadow_runs &&
+        shadow_instance_data.size() == previous_shadow_instance_data.size() &&
+        std::equal(shadow_instance_data.begin(), shadow_instance_data.end(),
+                   previous_shadow_instance_data.begin(), [](const Instance& a, const Instance& b) {
+                       return std::memcmp(&a, &b, sizeof(Instance)) == 0;
+                   });
+    previous_shadow_views.assign(maps.begin(), maps.end());
+    std::swap(shadow_runs, previous_shadow_runs);
+    std::swap(shadow_instance_data, previous_shadow_instance_data);
+    return same;
+}
+
 void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions& view) {
-    const detail::Bounds scene_bounds = world_bounds(frame);
-    shadows.render(
-        frame, view, scene_bounds,
-        [&] {
+    const std::span<const detail::ShadowPass::View> maps =
+        shadows.prepare(frame, view, world_bounds(frame));
+    if (maps.empty()) {
+        shadows.draw({}, false, stats);
+        return;
+    }
+    pack_shadow_casters(frame, maps);
+    const bool reuse = shadow_casters_unchanged(maps);
+    // After the comparison the current casters are the `previous_` vectors.
+    const std::vector<Instance>& casters = previous_shadow_instance_data;
+    const std::vector<ShadowRun>& runs = previous_shadow_runs;
+    if (!reuse && !casters.empty()) {
+        shadow_instances.write(std::as_bytes(std::span(casters)));
+    }
+    shadows.draw(
+        [&](std::size_t map) {
             // The bound depth program gets the world matrices as the instance attributes.
             std::size_t calls = 0;
-            for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end) {
+            for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
+                const ShadowRun& run = runs[r];
+                const GpuMesh& mesh = level_mesh(run.mesh, run.level);
+                glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
+                                          shadow_instances.id(), 0, sizeof(Instance));
                 glBindVertexArray(mesh.vertex_array());
                 glDrawElementsInstancedBaseInstance(
                     GL_TRIANGLES, static_cast<GLsizei>(mesh.index_count()), GL_UNSIGNED_INT,
-                    nullptr, static_cast<GLsizei>(end - begin), static_cast<GLuint>(begin));
+                    nullptr, static_cast<GLsizei>(run.end - run.begin),
+                    static_cast<GLuint>(run.begin));
+                stats.shadow_triangles += (run.end - run.begin) * mesh.index_count() / 3;
                 ++calls;
-            });
+            }
             return calls;
         },
-        stats);
+        reuse, stats);
 }
 
 Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view,
@@ -631,9 +810,11 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
         }
         // The base colour in the look's encoding; emissive textures are always sRGB (the course
         // look does not sample them).
-        textures.array(group & 0xFFFF, course_look ? TexelEncoding::Raw : TexelEncoding::Srgb)
+        textures
+            .array(group & texture_group_mask,
+                   course_look ? TexelEncoding::Raw : TexelEncoding::Srgb)
             .bind(unit_textures);
-        textures.array(group >> 16).bind(unit_emissive_textures);
+        textures.array(group >> texture_group_bits).bind(unit_emissive_textures);
         glBindVertexArray(mesh.vertex_array());
         const auto indices = static_cast<GLsizei>(mesh.index_count());
         stats.triangles += (end - begin) * mesh.index_count() / 3;
@@ -736,6 +917,11 @@ Status Renderer::Impl::draw_lines(const FrameInput& frame, const ViewOptions& vi
 Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
                         const RenderTarget& target) {
     Impl& r = *impl_;
+    if (!(view.lod_error_pixels > 0.0f)) {
+        throw PreconditionError(
+            fmt::format("render::Renderer::render(): expected lod_error_pixels > 0, got {}",
+                        view.lod_error_pixels));
+    }
     if (Status valid = r.validate(frame); !valid) {
         return valid;
     }
@@ -744,13 +930,13 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         r.textures.build(TexelEncoding::Raw); // the course look samples the file's values
     }
     r.stats = RenderStats{.objects = frame.draws.size()};
-    // Shadow casters outside the view still cast into it: with a shadowed light, nothing is
-    // culled.
     ViewOptions shadow_view = view;
     shadow_view.shadows = view.shadows && !view.wireframe;
-    ViewOptions pack_view = view;
-    pack_view.culling = view.culling && !casts_shadows(frame, shadow_view);
-    r.pack_objects(frame, pack_view);
+    r.compute_spheres(frame);
+    r.select_levels(frame, view, target.width(), target.height());
+    // The camera's pass culls against the camera's frustum, the shadow pass against each map's
+    // (pack_shadow_casters()): a caster outside the view still casts into it.
+    r.pack_objects(frame, view);
     r.pack_lights(frame);
     r.draw_shadow_maps(frame, shadow_view);
     r.begin_target(frame, target);
@@ -769,7 +955,7 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         glNamedFramebufferDrawBuffers(target.framebuffer(), 1, color_only);
     }
     if (drawn && view.sky) {
-        r.sky.draw(frame.camera, target.width(), target.height());
+        r.stats.sky_cached = r.sky.draw(frame.camera, target.width(), target.height());
     }
     // The blended draws after the sky, which would otherwise cover them where no opaque draw
     // wrote depth (blended draws write none); they write object ids as the opaque ones do.
