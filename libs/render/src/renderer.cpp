@@ -42,7 +42,7 @@ constexpr unsigned unit_emissive_textures = 6; // mesh.frag's u_EmissiveTextures
 constexpr unsigned binding_lights = 0;
 // A run key holds two texture-array groups (base colour, emissive) of 14 bits each.
 constexpr unsigned texture_group_bits = 14;
-constexpr std::uint32_t texture_group_mask = (1u << texture_group_bits) - 1u;
+constexpr int texture_group_mask = (1 << texture_group_bits) - 1;
 
 constexpr std::size_t material_texels = 5; // mesh.frag's layout
 
