@@ -209,9 +209,6 @@ void BM_ChainFirstDownsample(benchmark::State& state) {
 void BM_Composite(benchmark::State& state) {
     apply_case(state, off());
 }
-void BM_ChainFirstDownsamplePrefilter(benchmark::State& state) {
-    pass_case(state, Pass::FirstDownsamplePrefilter);
-}
 void BM_PingPong10x9Tap(benchmark::State& state) {
     apply_case(state, pingpong(10, false));
 }
@@ -272,7 +269,6 @@ BENCHMARK(BM_Blur9Tap)->Apply(sizes);
 BENCHMARK(BM_Blur5Fetch)->Apply(sizes);
 BENCHMARK(BM_ChainFirstDownsample)->Apply(sizes);
 BENCHMARK(BM_Composite)->Apply(sizes);
-BENCHMARK(BM_ChainFirstDownsamplePrefilter)->Apply(sizes);
 BENCHMARK(BM_PingPong10x9Tap)->Apply(sizes);
 BENCHMARK(BM_PingPong10x5Fetch)->Apply(sizes);
 BENCHMARK(BM_Chain)->Apply(chain_sizes);

@@ -15,5 +15,6 @@ target_link_libraries(orrery_postfx PUBLIC orrery::render glm::glm PRIVATE orrer
 orrery_embed_shaders(TARGET orrery_postfx
     NAMESPACE orrery::postfx::detail FUNCTION postfx_shader_library LIBRARY_NAME postfx
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
-    FILES copy.frag bright.frag blur.frag downsample.frag upsample.frag composite.frag
-    VARIANTS "LINEAR_TAPS;KARIS;KARIS+PREFILTER;BLOOM_FULL;BLOOM_HALF;BRIGHT_OUTPUT")
+    FILES copy.frag bright.frag blur.frag prefilter.frag downsample.frag upsample.frag
+          composite.frag
+    VARIANTS "LINEAR_TAPS;KARIS;BLOOM_FULL;BLOOM_HALF;BRIGHT_OUTPUT")

@@ -12,7 +12,7 @@ uniform float u_Strength;   // the chain's is already divided by its level count
 uniform int u_ToneMapper;   // 0 none, 1 exposure, 2 reinhard, 3 aces (settings.hpp)
 uniform float u_Exposure;
 uniform float u_InvGamma;  // 1 / gamma; 0 = the exact sRGB curve (as render's resolve.frag)
-uniform vec2 u_InvSize;     // 1 / output size
+uniform vec2 u_InvSize;     // BLOOM_HALF: bloom texture coordinates per output pixel
 
 vec3 scrub(vec3 c) {
     uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;

@@ -91,8 +91,8 @@ struct Pipeline::Impl {
     Program bright;
     Program blur9;
     Program blur5;
-    Program down_karis;
-    Program down_prefilter_karis;
+    Program prefilter;
+    Program prefilter_karis;
     Program down;
     Program up;
     Program composite_none;
@@ -101,15 +101,15 @@ struct Pipeline::Impl {
     render::GlVertexArray vao;
 
     // Created on first use at the current size (resize drops them).
-    std::optional<RenderTarget> ping; // full size: bright pass and blur ping-pong
-    std::optional<RenderTarget> pong; // full size
+    std::optional<RenderTarget> ping; // full size: ping-pong's bright pass and blur
+    std::optional<RenderTarget> pong; // full size, ping-pong only
     std::optional<RenderTarget> mrt;  // full size, two attachments (Pass::Copy measurement)
-    std::vector<RenderTarget> chain;  // level i: (w >> (i+1)) x (h >> (i+1))
+    std::vector<RenderTarget> chain;  // level 0: ceil(w / 2) x ceil(h / 2), then halves
 
     // Drops the bloom targets when the scene size changes (they are remade at first use).
     void ensure_size(int scene_width, int scene_height);
-    // The full-size targets: ping (bright pass) always, pong for the ping-pong blur only.
-    Status ensure_pingpong(bool with_pong = true);
+    // The full-size targets of the ping-pong blur (bright pass and blur).
+    Status ensure_pingpong();
     Status ensure_chain(int levels);
     // Runs the bloom stage reading `scene`; returns the bloom texture (0 when off) and the
     // number of chain levels (0 for ping-pong).
@@ -118,8 +118,8 @@ struct Pipeline::Impl {
                    bool horizontal);
     // Scene -> ping: threshold, knee, scrub, per pixel.
     void bright_pass(const Settings& s, const RenderTarget& scene);
-    // ping -> chain[0] (13 taps, Karis when enabled).
-    void first_downsample(const Settings& s);
+    // Scene -> chain[0]: the bright pass per pixel fused with a 2x2 average (Karis when enabled).
+    void first_downsample(const Settings& s, const RenderTarget& scene);
     // Compiles the programs not compiled yet (each at most once).
     Status require(std::initializer_list<Program Impl::*> needed);
     // Those resolve() uses with `s`.
@@ -158,8 +158,8 @@ const std::vector<ProgramSpec>& program_specs() {
         {&I::bright, "bright.frag", {}},
         {&I::blur9, "blur.frag", {}},
         {&I::blur5, "blur.frag", {"LINEAR_TAPS"}},
-        {&I::down_karis, "downsample.frag", {"KARIS"}},
-        {&I::down_prefilter_karis, "downsample.frag", {"KARIS", "PREFILTER"}},
+        {&I::prefilter, "prefilter.frag", {}},
+        {&I::prefilter_karis, "prefilter.frag", {"KARIS"}},
         {&I::down, "downsample.frag", {}},
         {&I::up, "upsample.frag", {}},
         {&I::composite_none, "composite.frag", {}},
@@ -197,8 +197,8 @@ Status Pipeline::Impl::require_for(const Settings& s) {
     if (s.bloom == BloomMode::PingPong) {
         return require({&Impl::bright, &Impl::blur5, &Impl::blur9, &Impl::composite_full});
     }
-    return require({&Impl::bright, &Impl::down_karis, &Impl::down, &Impl::up, &Impl::composite_half,
-                    &Impl::composite_none});
+    return require({s.karis_average ? &Impl::prefilter_karis : &Impl::prefilter, &Impl::down,
+                    &Impl::up, &Impl::composite_half, &Impl::composite_none});
 }
 
 Result<Pipeline> Pipeline::create() {
@@ -243,9 +243,9 @@ int chain_levels(int width, int height, int requested) noexcept {
     return chain_level_count(width, height, requested);
 }
 
-Status Pipeline::Impl::ensure_pingpong(bool with_pong) {
+Status Pipeline::Impl::ensure_pingpong() {
     for (auto [slot, label] : {std::pair{&ping, "postfx ping"}, std::pair{&pong, "postfx pong"}}) {
-        if (!*slot && (with_pong || slot == &ping)) {
+        if (!*slot) {
             Result<RenderTarget> target = color_target(width, height, label);
             if (!target) {
                 return target.error();
@@ -258,9 +258,12 @@ Status Pipeline::Impl::ensure_pingpong(bool with_pong) {
 
 Status Pipeline::Impl::ensure_chain(int levels) {
     while (static_cast<int>(chain.size()) < levels) {
-        const int shift = static_cast<int>(chain.size()) + 1;
-        Result<RenderTarget> target =
-            color_target(width >> shift, height >> shift, fmt::format("postfx chain {}", shift));
+        // Level 0 is ceil(size / 2) (every scene texel lies under one of its texels), each next
+        // level half the previous one.
+        const int level = static_cast<int>(chain.size());
+        const int w = level == 0 ? (width + 1) / 2 : chain.back().width() / 2;
+        const int h = level == 0 ? (height + 1) / 2 : chain.back().height() / 2;
+        Result<RenderTarget> target = color_target(w, h, fmt::format("postfx chain {}", level));
         if (!target) {
             return target.error();
         }
@@ -305,12 +308,13 @@ void Pipeline::Impl::bright_pass(const Settings& s, const RenderTarget& scene) {
     draw_fullscreen(vao.id());
 }
 
-void Pipeline::Impl::first_downsample(const Settings& s) {
-    const Program& program = s.karis_average ? down_karis : down;
+void Pipeline::Impl::first_downsample(const Settings& s, const RenderTarget& scene) {
+    const Program& program = s.karis_average ? prefilter_karis : prefilter;
     bind_target(chain[0]);
-    glBindTextureUnit(0, ping->color_texture());
+    glBindTextureUnit(0, scene.color_texture());
     program.use();
-    program.set("u_InvSource", inverse_size(ping->width(), ping->height()));
+    program.set("u_Threshold", s.threshold);
+    program.set("u_Knee", s.knee);
     draw_fullscreen(vao.id());
 }
 
@@ -343,16 +347,14 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
     if (levels == 0) {
         return none; // a 1-pixel-wide image has no half-size level
     }
-    for (Status ready : {ensure_pingpong(false), ensure_chain(levels)}) {
-        if (!ready) {
-            return ready.error();
-        }
+    if (Status ready = ensure_chain(levels); !ready) {
+        return ready.error();
     }
+    // No full-size pass: the bright pass is the half-size first level's (timed as Bright).
     time_begin(render::Pass::Bright);
-    bright_pass(s, scene);
+    first_downsample(s, scene);
     time_end(render::Pass::Bright);
     time_begin(render::Pass::Bloom);
-    first_downsample(s);
     down.use();
     for (int i = 1; i < levels; ++i) {
         const RenderTarget& source = chain[static_cast<std::size_t>(i - 1)];
@@ -423,7 +425,11 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
         program.set("u_Strength",
                     levels > 0 ? s.strength / static_cast<float>(levels) : s.strength);
     }
-    program.set("u_InvSize", inverse_size(p.width, p.height));
+    // The chain's level 0 covers 2 x its size in scene texels (one more than the scene when a
+    // size is odd).
+    program.set("u_InvSize", levels > 0 ? 0.5f * inverse_size(bloom_target->width(),
+                                                              bloom_target->height())
+                                        : inverse_size(p.width, p.height));
     program.set("u_ToneMapper", static_cast<int>(s.tone_mapper));
     program.set("u_Exposure", s.exposure);
     program.set("u_InvGamma", s.gamma == 0.0f ? 0.0f : 1.0f / s.gamma);
@@ -447,8 +453,8 @@ void run_pass(Pipeline& pipeline, Pass pass, const Settings& s, const RenderTarg
     };
     check(p.ensure_pingpong());
     using I = Pipeline::Impl;
-    check(p.require({&I::copy, &I::copy_mrt, &I::bright, &I::blur9, &I::blur5, &I::down_karis,
-                     &I::down, &I::down_prefilter_karis}));
+    check(p.require({&I::copy, &I::copy_mrt, &I::bright, &I::blur9, &I::blur5, &I::prefilter,
+                     &I::prefilter_karis}));
     switch (pass) {
     case Pass::Copy:
         bind_target(*p.ping);
@@ -483,17 +489,7 @@ void run_pass(Pipeline& pipeline, Pass pass, const Settings& s, const RenderTarg
     }
     case Pass::FirstDownsample:
         check(p.ensure_chain(1));
-        p.first_downsample(s);
-        break;
-    case Pass::FirstDownsamplePrefilter:
-        check(p.ensure_chain(1));
-        bind_target(p.chain[0]);
-        glBindTextureUnit(0, scene.color_texture());
-        p.down_prefilter_karis.use();
-        p.down_prefilter_karis.set("u_InvSource", inverse_size(p.width, p.height));
-        p.down_prefilter_karis.set("u_Threshold", s.threshold);
-        p.down_prefilter_karis.set("u_Knee", s.knee);
-        draw_fullscreen(p.vao.id());
+        p.first_downsample(s, scene);
         break;
     }
     glBindVertexArray(0);

@@ -1,7 +1,7 @@
 #pragma once
 // Not API: single passes of the pipeline, one at a time, for the benchmarks that measure what each
 // costs (benchmarks/postfx). Each is one full-screen draw at the scene's size, or the half size
-// for the chain's first downsample.
+// for the chain's first level.
 
 #include <orrery/postfx/pipeline.hpp>
 #include <orrery/postfx/settings.hpp>
@@ -15,10 +15,9 @@ enum class Pass {
     BrightPass,      ///< the ping-pong bright pass (threshold, knee, scrub)
     Blur9,           ///< one horizontal Gaussian pass with 9 fetches
     Blur5,           ///< the same with 5 bilinear fetches
-    FirstDownsample, ///< the chain's first level: 13 taps of the bright pass, Karis average
-    /// The alternative not taken: the first downsample reading the scene and applying scrub +
-    /// threshold to each bilinear tap (no full-size bright pass; docs/postfx.md).
-    FirstDownsamplePrefilter,
+    /// The chain's first level: the bright pass per pixel fused with a 2x2 Karis average, at
+    /// half size (prefilter.frag).
+    FirstDownsample,
 };
 
 /// Runs one pass with `settings`, reading `scene` (colour attachment 0, RGBA16F).

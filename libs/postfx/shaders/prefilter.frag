@@ -1,0 +1,62 @@
+#version 450 core
+// The chain's first pass: the bright pass fused into the downsample to half size. Each
+// half-size texel reads the 2x2 scene texels under it one by one (texelFetch), so the scrub and
+// the threshold/knee act on pixels exactly as bright.frag does (a NaN blanks only itself, a
+// lone bright pixel keeps its light), and averages them.
+//
+// KARIS weighs each pixel by 1 / (1 + luminance) (Karis' average, per pixel), so that a single
+// very bright pixel does not flicker into a large blob.
+
+layout(location = 0) out vec4 o_Color;
+layout(binding = 0) uniform sampler2D u_Scene;
+uniform float u_Threshold;
+uniform float u_Knee;
+
+vec3 scrub(vec3 c) {
+    // Exponent all ones = Inf or NaN; tested on the bits so no compiler can fold it away.
+    uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;
+    if (any(equal(exponent, uvec3(0x7f800000u)))) {
+        return vec3(0.0);
+    }
+    return max(c, vec3(0.0));
+}
+
+float luminance(vec3 c) {
+    return dot(c, vec3(0.2126, 0.7152, 0.0722));
+}
+
+float bright_weight(float l) {
+    if (u_Knee <= 0.0) {
+        return l > u_Threshold ? 1.0 : 0.0;
+    }
+    float x = clamp((l - u_Threshold + u_Knee) / (2.0 * u_Knee), 0.0, 1.0);
+    return x <= 0.5 ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
+}
+
+vec3 sum = vec3(0.0);
+float total = 0.0;
+
+void add(ivec2 texel) {
+    vec3 c = scrub(texelFetch(u_Scene, texel, 0).rgb);
+    float l = luminance(c);
+    c *= bright_weight(l);
+#ifdef KARIS
+    float w = 1.0 / (1.0 + luminance(c));
+#else
+    float w = 1.0;
+#endif
+    sum += c * w;
+    total += w;
+}
+
+void main() {
+    // The level is ceil(size / 2): an odd last column or row has one scene texel under it,
+    // fetched twice by the clamp (an average of equal values).
+    ivec2 p = 2 * ivec2(gl_FragCoord.xy);
+    ivec2 q = min(p + 1, textureSize(u_Scene, 0) - 1);
+    add(p);
+    add(ivec2(q.x, p.y));
+    add(ivec2(p.x, q.y));
+    add(q);
+    o_Color = vec4(sum / total, 1.0);
+}
