@@ -57,7 +57,8 @@ void add_postfx_options(CLI::App& app, postfx::Settings& s) {
         ->check(number_at_least(0.0f, false))
         ->group(group);
     app.add_option("--bloom-levels", s.chain_levels,
-                   "Chain: half-size levels [" + std::to_string(d.chain_levels) + "]")
+                   "Chain: levels, from 1/4 size, each half the previous [" +
+                       std::to_string(d.chain_levels) + "]")
         ->check(CLI::Range(1, 16))
         ->group(group);
     app.add_option("--blur-passes", s.blur_passes,

@@ -200,6 +200,7 @@ void BM_Blur9Tap(benchmark::State& state) {
 void BM_Blur5Fetch(benchmark::State& state) {
     pass_case(state, Pass::Blur5);
 }
+// The chain's first level (quarter size): the bright pass fused with a 4x4 average.
 void BM_ChainFirstDownsample(benchmark::State& state) {
     pass_case(state, Pass::FirstDownsample);
 }
@@ -221,7 +222,8 @@ void BM_Chain(benchmark::State& state) {
 
 // The aim in one robust number: each iteration times the composite alone, the report's 10-pass
 // 9-tap ping-pong and the default chain back to back, so load changes on a shared machine hit
-// all three alike. bloom_ratio = (chain - composite) / (ping-pong - composite), aim <= 0.1.
+// all three alike. bloom_ratio = (chain - composite) / (ping-pong - composite), aim <= 0.08;
+// chain_x_copy = (chain - composite) / copy, aim <= 3.
 void BM_BloomRatio(benchmark::State& state) {
     Size& size = size_for(static_cast<int>(state.range(0)));
     const Settings settings[3] = {off(), pingpong(10, false), Settings{}};
@@ -245,6 +247,7 @@ void BM_BloomRatio(benchmark::State& state) {
     state.counters["pingpong_ms"] = seconds[1] / n * 1e3;
     state.counters["chain_ms"] = seconds[2] / n * 1e3;
     state.counters["bloom_ratio"] = (seconds[2] - seconds[0]) / (seconds[1] - seconds[0]);
+    state.counters["chain_x_copy"] = (seconds[2] - seconds[0]) / n / size.copy_seconds;
     state.SetLabel(label());
 }
 
@@ -252,8 +255,8 @@ void sizes(benchmark::internal::Benchmark* b) {
     b->Arg(720)->Arg(1080)->UseRealTime();
 }
 void chain_sizes(benchmark::internal::Benchmark* b) {
-    b->Args({720, 6})
-        ->Args({1080, 6})
+    b->Args({720, 5})
+        ->Args({1080, 5})
         ->Args({720, 1})
         ->Args({720, 2})
         ->Args({720, 4})

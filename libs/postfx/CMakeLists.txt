@@ -17,4 +17,4 @@ orrery_embed_shaders(TARGET orrery_postfx
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
     FILES copy.frag bright.frag blur.frag prefilter.frag downsample.frag upsample.frag
           composite.frag
-    VARIANTS "LINEAR_TAPS;KARIS;BLOOM_FULL;BLOOM_HALF;BRIGHT_OUTPUT")
+    VARIANTS "LINEAR_TAPS;KARIS;BLOOM_FULL;BLOOM_CHAIN;BRIGHT_OUTPUT")

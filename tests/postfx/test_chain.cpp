@@ -67,7 +67,8 @@ TEST_CASE("the chain's radius grows with its level count") {
     PostfxFixture gl(256);
     const Hdr scene = gl.upload(centred_block(256, glm::vec3(4.0f)));
     double previous = 0.0;
-    for (int levels = 1; levels <= 6; ++levels) {
+    // 5 levels (the default) end at 8 x 8 here; a 6th at 4 x 4 meets the image's edges.
+    for (int levels = 1; levels <= 5; ++levels) {
         CAPTURE(levels);
         Settings s = linear_settings(BloomMode::Chain);
         s.chain_levels = levels;
@@ -77,7 +78,9 @@ TEST_CASE("the chain's radius grows with its level count") {
         previous = r;
     }
     CHECK(chain_levels(gl.width, gl.height, 6) == 6);
-    CHECK(chain_levels(gl.width, gl.height, 16) == 8); // 256 -> 128 ... 1
+    CHECK(chain_levels(gl.width, gl.height, 16) == 7); // 256 -> 64 -> 32 ... 1
+    CHECK(chain_levels(5, 300, 16) == 2);              // ceil(5 / 4) = 2 -> 1 -> 0
+    CHECK(chain_levels(4, 300, 16) == 1);              // 1 -> 0
 }
 
 TEST_CASE("without the Karis average the chain conserves energy, with it, fireflies shrink") {

@@ -1,7 +1,7 @@
 #version 450 core
 // Composite and tone map in one pass: scene (scrubbed) + strength * bloom, times exposure, a tone
 // curve, then value^(1 / gamma). BLOOM_FULL reads a full-size bloom texel for texel (ping-pong);
-// BLOOM_HALF samples the chain's half-size result bilinearly; neither: no bloom. (A 3x3 tent
+// BLOOM_CHAIN samples the chain's quarter-size level 0 bilinearly; neither: no bloom. (A 3x3 tent
 // here, 9 fetches at full size, measured 6 copy passes on llvmpipe: more than the whole rest of
 // the chain. The chain's own tent upsamples already smooth level 0.)
 
@@ -12,7 +12,7 @@ uniform float u_Strength;   // the chain's is already divided by its level count
 uniform int u_ToneMapper;   // 0 none, 1 exposure, 2 reinhard, 3 aces (settings.hpp)
 uniform float u_Exposure;
 uniform float u_InvGamma;  // 1 / gamma; 0 = the exact sRGB curve (as render's resolve.frag)
-uniform vec2 u_InvSize;     // BLOOM_HALF: bloom texture coordinates per output pixel
+uniform vec2 u_InvSize;     // BLOOM_CHAIN: level-0 texture coordinates per output pixel
 
 vec3 scrub(vec3 c) {
     uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;
@@ -25,7 +25,7 @@ vec3 scrub(vec3 c) {
 vec3 bloom() {
 #if defined(BLOOM_FULL)
     return texelFetch(u_Bloom, ivec2(gl_FragCoord.xy), 0).rgb;
-#elif defined(BLOOM_HALF)
+#elif defined(BLOOM_CHAIN)
     return textureLod(u_Bloom, gl_FragCoord.xy * u_InvSize, 0.0).rgb;
 #else
     return vec3(0.0);

@@ -1,6 +1,6 @@
 #version 450 core
-// The chain's first pass: the bright pass fused into the downsample to half size. Each
-// half-size texel reads the 2x2 scene texels under it one by one (texelFetch), so the scrub and
+// The chain's first pass: the bright pass fused into the downsample to quarter size. Each
+// level-0 texel reads the 4x4 scene texels under it one by one (texelFetch), so the scrub and
 // the threshold/knee act on pixels exactly as bright.frag does (a NaN blanks only itself, a
 // lone bright pixel keeps its light), and averages them.
 //
@@ -50,13 +50,14 @@ void add(ivec2 texel) {
 }
 
 void main() {
-    // The level is ceil(size / 2): an odd last column or row has one scene texel under it,
-    // fetched twice by the clamp (an average of equal values).
-    ivec2 p = 2 * ivec2(gl_FragCoord.xy);
-    ivec2 q = min(p + 1, textureSize(u_Scene, 0) - 1);
-    add(p);
-    add(ivec2(q.x, p.y));
-    add(ivec2(p.x, q.y));
-    add(q);
+    // The level is ceil(size / 4): past an edge the clamp fetches the last column or row again
+    // (an average of the texels there, each counted as often as the edge repeats it).
+    ivec2 p = 4 * ivec2(gl_FragCoord.xy);
+    ivec2 last = textureSize(u_Scene, 0) - 1;
+    for (int y = 0; y < 4; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            add(min(p + ivec2(x, y), last));
+        }
+    }
     o_Color = vec4(sum / total, 1.0);
 }

@@ -65,14 +65,22 @@ void bind_target(const RenderTarget& target) {
     glViewport(0, 0, target.width(), target.height());
 }
 
+// The first level is this many times smaller than the scene per axis (prefilter.frag).
+constexpr int chain_first_factor = 4;
+
 glm::vec2 inverse_size(int width, int height) {
     return {1.0f / static_cast<float>(width), 1.0f / static_cast<float>(height)};
 }
 
 int chain_level_count(int width, int height, int requested) {
+    // Level 0 is ceil(size / 4), each next level half the previous one (rounded down).
+    int w = (width + chain_first_factor - 1) / chain_first_factor;
+    int h = (height + chain_first_factor - 1) / chain_first_factor;
     int levels = 0;
-    while (levels < requested && (width >> (levels + 1)) >= 1 && (height >> (levels + 1)) >= 1) {
+    while (levels < requested && w >= 1 && h >= 1) {
         ++levels;
+        w /= 2;
+        h /= 2;
     }
     return levels;
 }
@@ -97,14 +105,14 @@ struct Pipeline::Impl {
     Program up;
     Program composite_none;
     Program composite_full;
-    Program composite_half;
+    Program composite_chain;
     render::GlVertexArray vao;
 
     // Created on first use at the current size (resize drops them).
     std::optional<RenderTarget> ping; // full size: ping-pong's bright pass and blur
     std::optional<RenderTarget> pong; // full size, ping-pong only
     std::optional<RenderTarget> mrt;  // full size, two attachments (Pass::Copy measurement)
-    std::vector<RenderTarget> chain;  // level 0: ceil(w / 2) x ceil(h / 2), then halves
+    std::vector<RenderTarget> chain;  // level 0: ceil(w / 4) x ceil(h / 4), then halves
 
     // Drops the bloom targets when the scene size changes (they are remade at first use).
     void ensure_size(int scene_width, int scene_height);
@@ -118,7 +126,7 @@ struct Pipeline::Impl {
                    bool horizontal);
     // Scene -> ping: threshold, knee, scrub, per pixel.
     void bright_pass(const Settings& s, const RenderTarget& scene);
-    // Scene -> chain[0]: the bright pass per pixel fused with a 2x2 average (Karis when enabled).
+    // Scene -> chain[0]: the bright pass per pixel fused with a 4x4 average (Karis when enabled).
     void first_downsample(const Settings& s, const RenderTarget& scene);
     // Compiles the programs not compiled yet (each at most once).
     Status require(std::initializer_list<Program Impl::*> needed);
@@ -164,7 +172,7 @@ const std::vector<ProgramSpec>& program_specs() {
         {&I::up, "upsample.frag", {}},
         {&I::composite_none, "composite.frag", {}},
         {&I::composite_full, "composite.frag", {"BLOOM_FULL"}},
-        {&I::composite_half, "composite.frag", {"BLOOM_HALF"}},
+        {&I::composite_chain, "composite.frag", {"BLOOM_CHAIN"}},
     };
     return specs;
 }
@@ -198,7 +206,7 @@ Status Pipeline::Impl::require_for(const Settings& s) {
         return require({&Impl::bright, &Impl::blur5, &Impl::blur9, &Impl::composite_full});
     }
     return require({s.karis_average ? &Impl::prefilter_karis : &Impl::prefilter, &Impl::down,
-                    &Impl::up, &Impl::composite_half, &Impl::composite_none});
+                    &Impl::up, &Impl::composite_chain, &Impl::composite_none});
 }
 
 Result<Pipeline> Pipeline::create() {
@@ -258,11 +266,12 @@ Status Pipeline::Impl::ensure_pingpong() {
 
 Status Pipeline::Impl::ensure_chain(int levels) {
     while (static_cast<int>(chain.size()) < levels) {
-        // Level 0 is ceil(size / 2) (every scene texel lies under one of its texels), each next
+        // Level 0 is ceil(size / 4) (every scene texel lies under one of its texels), each next
         // level half the previous one.
         const int level = static_cast<int>(chain.size());
-        const int w = level == 0 ? (width + 1) / 2 : chain.back().width() / 2;
-        const int h = level == 0 ? (height + 1) / 2 : chain.back().height() / 2;
+        const int f = chain_first_factor;
+        const int w = level == 0 ? (width + f - 1) / f : chain.back().width() / 2;
+        const int h = level == 0 ? (height + f - 1) / f : chain.back().height() / 2;
         Result<RenderTarget> target = color_target(w, h, fmt::format("postfx chain {}", level));
         if (!target) {
             return target.error();
@@ -345,12 +354,12 @@ Result<std::pair<const RenderTarget*, int>> Pipeline::Impl::bloom(const Settings
     // Chain.
     const int levels = chain_level_count(width, height, s.chain_levels);
     if (levels == 0) {
-        return none; // a 1-pixel-wide image has no half-size level
+        return none; // only an empty image has no level 0
     }
     if (Status ready = ensure_chain(levels); !ready) {
         return ready.error();
     }
-    // No full-size pass: the bright pass is the half-size first level's (timed as Bright).
+    // No full-size pass: the bright pass is part of the quarter-size level 0 (timed as Bright).
     time_begin(render::Pass::Bright);
     first_downsample(s, scene);
     time_end(render::Pass::Bright);
@@ -412,7 +421,7 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
     }
     const auto [bloom_target, levels] = bloom.value();
     const Program& program = bloom_target == nullptr ? p.composite_none
-                             : levels > 0            ? p.composite_half
+                             : levels > 0            ? p.composite_chain
                                                      : p.composite_full;
     p.time_begin(render::Pass::Composite);
     glBindFramebuffer(GL_FRAMEBUFFER, destination);
@@ -425,11 +434,11 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
         program.set("u_Strength",
                     levels > 0 ? s.strength / static_cast<float>(levels) : s.strength);
     }
-    // The chain's level 0 covers 2 x its size in scene texels (one more than the scene when a
-    // size is odd).
-    program.set("u_InvSize", levels > 0 ? 0.5f * inverse_size(bloom_target->width(),
-                                                              bloom_target->height())
-                                        : inverse_size(p.width, p.height));
+    // The chain's level 0 covers 4 x its size in scene texels (up to 3 more than the scene).
+    constexpr float f = static_cast<float>(chain_first_factor);
+    program.set("u_InvSize", levels > 0
+                                 ? inverse_size(bloom_target->width(), bloom_target->height()) / f
+                                 : inverse_size(p.width, p.height));
     program.set("u_ToneMapper", static_cast<int>(s.tone_mapper));
     program.set("u_Exposure", s.exposure);
     program.set("u_InvGamma", s.gamma == 0.0f ? 0.0f : 1.0f / s.gamma);

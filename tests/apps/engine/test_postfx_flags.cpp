@@ -52,7 +52,7 @@ TEST_CASE("engine --headless: the post-processing flags and their defaults") {
     }
     REQUIRE(run("", "default") == 0);
     REQUIRE(run("--bloom chain --bloom-threshold 1 --bloom-knee 0 --bloom-strength 1 "
-                "--bloom-levels 6 --exposure 1 --tonemap exposure --gamma 2.2",
+                "--bloom-levels 5 --exposure 1 --tonemap exposure --gamma 2.2",
                 "spelled_out") == 0);
     CHECK(image("default") == image("spelled_out"));
     // The plain resolve is postfx with nothing on: the same bits.

@@ -70,7 +70,9 @@ private:
 };
 
 /// Chain levels actually used for `requested` at a width x height scene: at most requested, and
-/// only while a level is at least 1 pixel in both directions (floor(log2(min(w, h)))).
+/// only while a level is at least 1 pixel in both directions (level 0 is ceil(w / 4) x
+/// ceil(h / 4), each next level half the previous one: 1 + floor(log2(min(ceil(w / 4), ceil(h /
+/// 4))))).
 [[nodiscard]] int chain_levels(int width, int height, int requested) noexcept;
 
 } // namespace orrery::postfx

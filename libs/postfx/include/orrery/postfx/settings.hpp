@@ -44,11 +44,12 @@ struct Settings {
     /// exact only for tap_offset == 1; any other offset always uses the 9 plain taps.
     bool linear_taps = true;
 
-    /// Chain: number of half-size levels (the first is half the HDR size), in [1, 16]. A chain
-    /// stops early when a level would be narrower than one pixel (postfx::chain_levels()).
-    int chain_levels = 6;
-    /// Chain: weight the first downsample's five 2x2 groups by 1 / (1 + luminance) (Karis) so
-    /// that single very bright pixels do not flicker into large blobs.
+    /// Chain: number of levels (the first is a quarter of the HDR size per axis, each next one
+    /// half the previous), in [1, 16]. A chain stops early when a level would be narrower than
+    /// one pixel (postfx::chain_levels()). The default 5 ends at 1/64 of the size.
+    int chain_levels = 5;
+    /// Chain: weight each pixel of the first level's 4x4 average by 1 / (1 + luminance) (Karis)
+    /// so that single very bright pixels do not flicker into large blobs.
     bool karis_average = true;
 
     ToneMapper tone_mapper = ToneMapper::Exposure;

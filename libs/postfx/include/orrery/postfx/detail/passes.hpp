@@ -10,11 +10,11 @@
 namespace orrery::postfx::detail {
 
 enum class Pass {
-    Copy,            ///< texelFetch copy of the scene: the floor for any full-screen pass
-    CopyWithBright,  ///< the copy also writing the report's bright colour to a 2nd attachment
-    BrightPass,      ///< the ping-pong bright pass (threshold, knee, scrub)
-    Blur9,           ///< one horizontal Gaussian pass with 9 fetches
-    Blur5,           ///< the same with 5 bilinear fetches
+    Copy,           ///< texelFetch copy of the scene: the floor for any full-screen pass
+    CopyWithBright, ///< the copy also writing the report's bright colour to a 2nd attachment
+    BrightPass,     ///< the ping-pong bright pass (threshold, knee, scrub)
+    Blur9,          ///< one horizontal Gaussian pass with 9 fetches
+    Blur5,          ///< the same with 5 bilinear fetches
     /// The chain's first level: the bright pass per pixel fused with a 2x2 Karis average, at
     /// half size (prefilter.frag).
     FirstDownsample,
