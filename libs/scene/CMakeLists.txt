@@ -26,6 +26,11 @@ orrery_add_library(scene SOURCES
     src/text.cpp
     src/transform.cpp
     src/xml_bounds.cpp)
+# The plan's align_bases() takes square roots of sums of squares (never negative): without errno
+# sqrt() is one instruction, with no branch to the library call. Results are the same, sqrt is
+# correctly rounded either way.
+set_source_files_properties(src/plan.cpp PROPERTIES
+    COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>")
 target_link_libraries(orrery_scene
     PUBLIC orrery::geometry glm::glm
     PRIVATE ${_orrery_tinyxml2} fmt::fmt)

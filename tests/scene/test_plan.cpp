@@ -283,3 +283,43 @@ TEST_CASE("plan: a non-finite t evaluates as t = 0, as evaluate() does") {
         CHECK(compare(planned, evaluate(s, t)).matrix <= tolerance);
     }
 }
+
+TEST_CASE("plan: aligned loops along world up and with a standing point use align_basis' frames") {
+    // The plan makes every aligned basis in one branch-free loop (plan.cpp align_bases()): the
+    // same operations as align_basis(), so the parallel-to-up fallback and the identity for a
+    // zero tangent must come out as the reference's. A loop on the Y axis has vertical tangents
+    // everywhere (the fallback); a tilted loop takes the ordinary path; four equal points have a
+    // zero tangent (the identity: the plan's polynomial is exactly 0 there, while evaluate()'s
+    // basis weights leave a rounding residue whose direction is arbitrary, so that one is
+    // checked on the plan alone).
+    const auto scene_of = [](const std::vector<std::vector<glm::vec3>>& loops) {
+        Scene s;
+        s.camera.position = {5, 5, 5};
+        for (const std::vector<glm::vec3>& points : loops) {
+            Node n; // each a top node: its world matrix is its own transform's
+            n.first_op = static_cast<std::uint32_t>(s.ops.size());
+            n.op_count = 2;
+            s.ops.emplace_back(CurveTranslate{3.0, true, points});
+            s.ops.emplace_back(Scale{glm::vec3(0.5F)});
+            s.nodes.push_back(n);
+        }
+        return s;
+    };
+    const Scene s = scene_of({{{0, 0, 0}, {0, 1, 0}, {0, 3, 0}, {0, 1.5F, 0}},
+                              {{0, 0, 4}, {4, 1, 0}, {0, 0, -4}, {-4, 2, 0}}});
+    const Scene standing = scene_of({{{2, 1, 0}, {2, 1, 0}, {2, 1, 0}, {2, 1, 0}}});
+    const EvaluationPlan plan(s);
+    const EvaluationPlan standing_plan(standing);
+    Frame planned;
+    for (double t : {0.0, 0.4, 1.1, 2.9}) {
+        CAPTURE(t);
+        evaluate_into(s, plan, t, planned);
+        CHECK(compare(planned, evaluate(s, t)).matrix <= tolerance);
+        // The vertical loop's X is vertical (times the scale), its Z the fallback's X x (0, 0, 1).
+        CHECK(std::abs(std::abs(planned.node_world[0][0].y) - 0.5F) <= 1e-6F);
+        CHECK(std::abs(std::abs(planned.node_world[0][2].x) - 0.5F) <= 1e-6F);
+        evaluate_into(standing, standing_plan, t, planned);
+        CHECK(planned.node_world[0] == glm::mat4(glm::vec4(0.5F, 0, 0, 0), glm::vec4(0, 0.5F, 0, 0),
+                                                 glm::vec4(0, 0, 0.5F, 0), glm::vec4(2, 1, 0, 1)));
+    }
+}

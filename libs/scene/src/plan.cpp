@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <variant>
@@ -42,13 +44,6 @@ glm::mat4 rotation(float angle_radians, glm::vec3 axis) {
     return r;
 }
 
-// A curve translate's op_matrix(): [basis | position], the basis the identity without align.
-glm::mat4 placement(glm::vec3 position, const glm::mat3& basis) {
-    glm::mat4 r(basis);
-    r[3] = glm::vec4(position, 1.0F);
-    return r;
-}
-
 // a * b for an affine b (bottom row 0 0 0 1, as every transform's matrix is).
 glm::mat4 times_affine(const glm::mat4& a, const glm::mat4& b) {
     glm::mat4 r;
@@ -67,6 +62,70 @@ CurveSample loop_at(const glm::vec3* coefficients, std::uint32_t count, double l
     const glm::vec3* q = coefficients + 6 * at.segment;
     const float u = at.u;
     return {((q[0] * u + q[1]) * u + q[2]) * u + q[3], (q[4] * u + q[5]) * u + q[2]};
+}
+
+// align_basis() for n tangents at once, in separate x, y, z arrays (t[0..2]) into the nine
+// components of the bases (b[column * 3 + row]): the same operations in the same order, so the
+// same bits, but without branches (both references' crosses are computed and one is selected):
+// the square roots and divisions per basis are the evaluation's longest latencies, and with no
+// branch to predict (and none per call) the processor overlaps those of consecutive tangents.
+// (GCC 12 does not vectorise this loop; measured 0.67 -> 0.48 ms for 10 000 aligned curves.)
+void align_bases(std::size_t n, const std::array<float*, 3>& t, const std::array<float*, 9>& b) {
+    constexpr glm::vec3 up = align_reference_up;
+    constexpr glm::vec3 fallback = align_fallback_up;
+    const float* tx = t[0];
+    const float* ty = t[1];
+    const float* tz = t[2];
+    float* b0 = b[0];
+    float* b1 = b[1];
+    float* b2 = b[2];
+    float* b3 = b[3];
+    float* b4 = b[4];
+    float* b5 = b[5];
+    float* b6 = b[6];
+    float* b7 = b[7];
+    float* b8 = b[8];
+    // GLM's operations spelled out on floats (dot: (x + y) + z of the products; cross(a, b) =
+    // (a.y b.z - b.y a.z, a.z b.x - b.z a.x, a.x b.y - b.x a.y)), R = (0, 1, 0), F = (0, 0, 1):
+    // the products with R's and F's zeros stay, as in align_basis() (they make NaN of an Inf).
+    static_assert(up == glm::vec3(0.0F, 1.0F, 0.0F) && fallback == glm::vec3(0.0F, 0.0F, 1.0F));
+    for (std::size_t i = 0; i < n; ++i) {
+        const float length = std::sqrt((tx[i] * tx[i] + ty[i] * ty[i]) + tz[i] * tz[i]);
+        const float x0 = tx[i] / length;
+        const float x1 = ty[i] / length;
+        const float x2 = tz[i] / length;
+        // X x R and X x F.
+        const float u0 = x1 * 0.0F - 1.0F * x2;
+        const float u1 = x2 * 0.0F - 0.0F * x0;
+        const float u2 = x0 * 1.0F - 0.0F * x1;
+        const float f0 = x1 * 1.0F - 0.0F * x2;
+        const float f1 = x2 * 0.0F - 1.0F * x0;
+        const float f2 = x0 * 0.0F - 0.0F * x1;
+        const float u_length = std::sqrt((u0 * u0 + u1 * u1) + u2 * u2);
+        const float f_length = std::sqrt((f0 * f0 + f1 * f1) + f2 * f2);
+        // Every operation unconditional, then selects (a conditional one would not be
+        // if-converted).
+        const bool parallel = u_length < align_parallel_tolerance;
+        const float inverse = 1.0F / (parallel ? f_length : u_length);
+        const float z0 = (parallel ? f0 : u0) * inverse;
+        const float z1 = (parallel ? f1 : u1) * inverse;
+        const float z2 = (parallel ? f2 : u2) * inverse;
+        // Y = Z x X.
+        const float y0 = z1 * x2 - x1 * z2;
+        const float y1 = z2 * x0 - x2 * z0;
+        const float y2 = z0 * x1 - x0 * z1;
+        // A zero or non-finite tangent: the identity (NaN fails both comparisons).
+        const bool usable = (length > 0.0F) & (length <= std::numeric_limits<float>::max());
+        b0[i] = usable ? x0 : 1.0F;
+        b1[i] = usable ? x1 : 0.0F;
+        b2[i] = usable ? x2 : 0.0F;
+        b3[i] = usable ? y0 : 0.0F;
+        b4[i] = usable ? y1 : 1.0F;
+        b5[i] = usable ? y2 : 0.0F;
+        b6[i] = usable ? z0 : 0.0F;
+        b7[i] = usable ? z1 : 0.0F;
+        b8[i] = usable ? z2 : 1.0F;
+    }
 }
 
 double sample_laps(std::uint32_t k, std::uint32_t samples) {
@@ -197,22 +256,58 @@ void EvaluationPlan::evaluate_nodes(const Scene& scene, double t, Frame& out,
     // alone, not on each other: in one loop the processor overlaps their long chains of
     // dependent operations (a division, floor, sin and cos or three square roots each), which it
     // cannot do while each node waits for its parent. Scratch per thread, kept between frames.
+    // Aligned curves first sample their polynomials, then their bases are made all at once
+    // (align_bases(): no branches, so independent square roots and divisions overlap), their
+    // positions waiting in `local`'s translation column.
     thread_local std::vector<glm::mat4> local;
-    local.resize(steps_.size());
-    for (std::size_t k = 0; k < steps_.size(); ++k) {
+    thread_local std::vector<std::uint32_t> aligned; // step indices
+    thread_local std::vector<float> scratch;
+    const std::size_t n = steps_.size();
+    local.resize(n);
+    aligned.clear();
+    // At most n aligned steps: tangents as three arrays (x, y, z), then the nine basis arrays.
+    scratch.resize(12 * n);
+    float* const base = scratch.data();
+    const std::array<float*, 3> tangent{base, base + n, base + 2 * n};
+    std::array<float*, 9> basis{};
+    for (std::size_t c = 0; c < 9; ++c) {
+        basis[c] = base + (3 + c) * n;
+    }
+    const auto finish = [this](std::size_t k, const glm::mat4& m) {
         const Step& step = steps_[k];
-        glm::mat4 m;
+        local[k] = step.after == none ? m : times_affine(m, matrices_[step.after]);
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+        const Step& step = steps_[k];
         if (step.kind == Step::Kind::TimedRotate) {
             const double degrees = timed_rotation_degrees(step.period_seconds, t);
-            m = rotation(static_cast<float>(degrees * (std::numbers::pi / 180.0)), step.axis);
-        } else {
-            const CurveSample at = loop_at(segment_coefficients_.data() + step.first_coefficient,
-                                           step.point_count, t * step.laps_per_second);
-            m = placement(at.position, step.kind == Step::Kind::AlignedCurve
-                                           ? align_basis(at.derivative)
-                                           : glm::mat3(1.0F));
+            finish(k,
+                   rotation(static_cast<float>(degrees * (std::numbers::pi / 180.0)), step.axis));
+            continue;
         }
-        local[k] = step.after == none ? m : times_affine(m, matrices_[step.after]);
+        const CurveSample at = loop_at(segment_coefficients_.data() + step.first_coefficient,
+                                       step.point_count, t * step.laps_per_second);
+        glm::mat4 m(1.0F);
+        m[3] = glm::vec4(at.position, 1.0F);
+        if (step.kind == Step::Kind::Curve) {
+            finish(k, m);
+            continue;
+        }
+        const std::size_t j = aligned.size();
+        aligned.push_back(static_cast<std::uint32_t>(k));
+        local[k] = m;
+        tangent[0][j] = at.derivative.x;
+        tangent[1][j] = at.derivative.y;
+        tangent[2][j] = at.derivative.z;
+    }
+    const std::size_t count = aligned.size();
+    align_bases(count, tangent, basis);
+    for (std::size_t j = 0; j < count; ++j) {
+        glm::mat4 m = local[aligned[j]];
+        m[0] = glm::vec4(basis[0][j], basis[1][j], basis[2][j], 0.0F);
+        m[1] = glm::vec4(basis[3][j], basis[4][j], basis[5][j], 0.0F);
+        m[2] = glm::vec4(basis[6][j], basis[7][j], basis[8][j], 0.0F);
+        finish(aligned[j], m);
     }
 
     Draw* draw = out.draws.data();
