@@ -94,8 +94,12 @@ Result<ShadowPass> ShadowPass::create(const RendererOptions& options) {
         slot = glm::ivec4(-1);
     }
     pass.block_.set_data(std::as_bytes(std::span(&empty, 1)), true);
-    // One layer each, so the samplers always have complete textures behind them.
-    pass.ensure_capacity(1, 1);
+    // Placeholders of one 1x1 layer (a cube: six), so the samplers always have complete textures
+    // behind them; the first frame with shadows makes the real ones (capacity stays 0). Full-size
+    // placeholders cost 40 MB that llvmpipe zero-fills at creation: 11 % of the demo's start-up
+    // (perf), most of it for the directional/spot array the demo never uses.
+    pass.maps_2d_ = depth_array(GL_TEXTURE_2D_ARRAY, 1, 1, "shadow maps (directional, spot)");
+    pass.maps_cube_ = depth_array(GL_TEXTURE_CUBE_MAP_ARRAY, 1, 6, "shadow maps (point)");
     return pass;
 }
 
