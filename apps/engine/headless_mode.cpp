@@ -9,9 +9,11 @@
 #include "options.hpp"
 
 #include <cmath>
+#include <future>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -192,7 +194,18 @@ int run_headless(const Options& options) {
         print_error(pattern.error());
         return exit_bad_input;
     }
-    Result<stage::LoadedScene> loaded = stage::load_scene(options.scene);
+    // With --size the GL context does not depend on the scene: this thread makes it (the driver's
+    // start-up) while a worker loads the scene (XML, models, texture decoding: no GL). Errors are
+    // still reported in the same order, the scene's first.
+    std::future<Result<stage::LoadedScene>> loading =
+        std::async(std::launch::async, [&options] { return stage::load_scene(options.scene); });
+    std::optional<Result<render::HeadlessContext>> early_context;
+    if (!options.size.empty()) {
+        if (const Result<std::pair<int, int>> given = parse_size(options.size); given) {
+            early_context.emplace(open_context(options, given->first, given->second));
+        }
+    }
+    Result<stage::LoadedScene> loaded = loading.get();
     if (!loaded) {
         print_error(loaded.error());
         return exit_bad_input;
@@ -220,7 +233,7 @@ int run_headless(const Options& options) {
         }
     }
 
-    auto context = open_context(options, width, height);
+    auto context = early_context ? std::move(*early_context) : open_context(options, width, height);
     if (!context) {
         print_error(context.error());
         return exit_bad_input;
