@@ -222,8 +222,8 @@ void BM_Chain(benchmark::State& state) {
 
 // The aim in one robust number: each iteration times the composite alone, the report's 10-pass
 // 9-tap ping-pong and the default chain back to back, so load changes on a shared machine hit
-// all three alike. bloom_ratio = (chain - composite) / (ping-pong - composite), aim <= 0.08;
-// chain_x_copy = (chain - composite) / copy, aim <= 3.
+// all three alike (and a copy, paired_copy_ms). bloom_ratio = (chain - composite) / (ping-pong -
+// composite), aim <= 0.08; chain_x_copy = (chain - composite) / that copy, aim <= 3.
 void BM_BloomRatio(benchmark::State& state) {
     Size& size = size_for(static_cast<int>(state.range(0)));
     const Settings settings[3] = {off(), pingpong(10, false), Settings{}};
@@ -231,7 +231,9 @@ void BM_BloomRatio(benchmark::State& state) {
     for (const Settings& s : settings) { // warm-up
         (void)size.pipeline.apply(s, size.hdr, size.output.framebuffer());
     }
+    run_pass(size.pipeline, Pass::Copy, settings[2], size.hdr); // its target and programs
     glFinish();
+    double copy_seconds = 0.0;
     for (auto _ : state) {
         for (int i = 0; i < 3; ++i) {
             const auto start = Clock::now();
@@ -241,13 +243,18 @@ void BM_BloomRatio(benchmark::State& state) {
             glFinish();
             seconds[i] += std::chrono::duration<double>(Clock::now() - start).count();
         }
+        const auto start = Clock::now();
+        run_pass(size.pipeline, Pass::Copy, settings[2], size.hdr);
+        glFinish();
+        copy_seconds += std::chrono::duration<double>(Clock::now() - start).count();
     }
     const double n = static_cast<double>(state.iterations());
     state.counters["composite_ms"] = seconds[0] / n * 1e3;
     state.counters["pingpong_ms"] = seconds[1] / n * 1e3;
     state.counters["chain_ms"] = seconds[2] / n * 1e3;
     state.counters["bloom_ratio"] = (seconds[2] - seconds[0]) / (seconds[1] - seconds[0]);
-    state.counters["chain_x_copy"] = (seconds[2] - seconds[0]) / n / size.copy_seconds;
+    state.counters["paired_copy_ms"] = copy_seconds / n * 1e3;
+    state.counters["chain_x_copy"] = (seconds[2] - seconds[0]) / copy_seconds;
     state.SetLabel(label());
 }
 
