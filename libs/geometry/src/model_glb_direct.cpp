@@ -52,13 +52,16 @@ struct Json {
     double number = 0.0;
     bool integral = false; // written without fraction or exponent
     std::string text;
-    std::vector<Json> items;                          // Array
-    std::vector<std::pair<std::string, Json>> fields; // Object, in file order
+    std::vector<Json> items; // Array
+    // Object, in file order: keys[i] names values[i] (two vectors, not pairs: a std::pair of an
+    // incomplete Json is not allowed, which clang's library checks).
+    std::vector<std::string> keys;
+    std::vector<Json> values;
 
     [[nodiscard]] const Json* find(std::string_view key) const {
-        for (const auto& [k, v] : fields) {
-            if (k == key) {
-                return &v;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
+            if (keys[i] == key) {
+                return &values[i];
             }
         }
         return nullptr;
@@ -199,7 +202,8 @@ private:
                 if (!value(v, depth + 1) || out.find(key) != nullptr) {
                     return false; // a duplicate key: which one wins is tinygltf's business
                 }
-                out.fields.emplace_back(std::move(key), std::move(v));
+                out.keys.push_back(std::move(key));
+                out.values.push_back(std::move(v));
                 ws();
                 if (i_ < s_.size() && s_[i_] == ',') {
                     ++i_;
@@ -262,7 +266,7 @@ void require(bool ok) {
 // Only these keys in this object (anything else may need tinygltf's reading).
 void only(const Json& object, std::initializer_list<std::string_view> keys) {
     require(object.type == Json::Type::Object);
-    for (const auto& [k, v] : object.fields) {
+    for (const std::string& k : object.keys) {
         require(std::find(keys.begin(), keys.end(), k) != keys.end());
     }
 }
