@@ -59,7 +59,7 @@ Gl& gl() {
         }
         instance.emplace(
             Gl{std::move(context).value(), std::move(renderer).value(), std::move(hdr).value(), 0});
-        // 16 x 12 sphere: 358 vertices, 320 triangles (an asteroid-sized mesh).
+        // 16 x 12 sphere: 219 vertices, 352 triangles (an asteroid-sized mesh).
         instance->sphere = instance->renderer.add_mesh(geometry::sphere(1.0f, 16, 12), "sphere");
     }
     return *instance;
