@@ -25,9 +25,11 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <optional>
 #include <string_view>
+#include <system_error>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -614,54 +616,77 @@ bool read_glb_direct(const fs::path& path, ModelData& out) {
         m.uvs.resize(n);
         m.tangents.clear();
         m.indices.resize(corners);
-        file.read(m.positions.data(), n * sizeof(glm::vec3), positions.offset);
-        for (std::uint64_t first = 0; first < n; first += block) {
-            const std::uint64_t count = std::min<std::uint64_t>(block, n - first);
-            glm::vec3* to = m.normals.data() + first;
-            file.read(to, count * sizeof(glm::vec3), normals.offset + first * sizeof(glm::vec3));
-            normalise(&to->x, count);
-        }
-        if (uvs) {
-            for (std::uint64_t first = 0; first < n; first += block) {
-                const std::uint64_t count = std::min<std::uint64_t>(block, n - first);
-                glm::vec2* to = m.uvs.data() + first;
-                file.read(to, count * sizeof(glm::vec2), uvs->offset + first * sizeof(glm::vec2));
-                flip_v(&to->x, count);
-            }
-        } else {
-            std::fill(m.uvs.begin(), m.uvs.end(), glm::vec2(0.0f, 1.0f));
-        }
-        if (indices) {
-            const auto limit = static_cast<std::uint32_t>(n);
-            std::uint32_t* to = m.indices.data();
-            if (indices->component == component_u32) {
-                for (std::uint64_t first = 0; first < corners; first += block) {
-                    const std::uint64_t count = std::min<std::uint64_t>(block, corners - first);
-                    file.read(to + first, count * 4, indices->offset + first * 4);
-                    require(below(to + first, count, limit)); // tinygltf's path names it
-                }
-            } else {
-                const std::size_t bytes = indices->component == component_u16 ? 2 : 1;
-                std::vector<unsigned char> raw(block * bytes);
-                for (std::uint64_t first = 0; first < corners; first += block) {
-                    const std::uint64_t count = std::min<std::uint64_t>(block, corners - first);
-                    file.read(raw.data(), count * bytes, indices->offset + first * bytes);
-                    for (std::uint64_t i = 0; i < count; ++i) {
-                        std::uint32_t v = raw[i * bytes];
-                        if (bytes == 2) {
-                            v |= std::uint32_t{raw[i * bytes + 1]} << 8;
+        // Two halves on two threads (each pread is a copy out of the page cache, as a plain read
+        // is, and each half checks or converts its blocks while they are in cache): positions and
+        // indices on a worker, normals and texture coordinates here. A Decline thrown by either
+        // comes out of get() or here, after both have finished with the arrays.
+        const auto positions_and_indices = [&] {
+            file.read(m.positions.data(), n * sizeof(glm::vec3), positions.offset);
+            if (indices) {
+                const auto limit = static_cast<std::uint32_t>(n);
+                std::uint32_t* to = m.indices.data();
+                if (indices->component == component_u32) {
+                    for (std::uint64_t first = 0; first < corners; first += block) {
+                        const std::uint64_t count = std::min<std::uint64_t>(block, corners - first);
+                        file.read(to + first, count * 4, indices->offset + first * 4);
+                        require(below(to + first, count, limit)); // tinygltf's path names it
+                    }
+                } else {
+                    const std::size_t bytes = indices->component == component_u16 ? 2 : 1;
+                    std::vector<unsigned char> raw(block * bytes);
+                    for (std::uint64_t first = 0; first < corners; first += block) {
+                        const std::uint64_t count = std::min<std::uint64_t>(block, corners - first);
+                        file.read(raw.data(), count * bytes, indices->offset + first * bytes);
+                        for (std::uint64_t i = 0; i < count; ++i) {
+                            std::uint32_t v = raw[i * bytes];
+                            if (bytes == 2) {
+                                v |= std::uint32_t{raw[i * bytes + 1]} << 8;
+                            }
+                            require(v < limit);
+                            to[first + i] = v;
                         }
-                        require(v < limit);
-                        to[first + i] = v;
                     }
                 }
+            } else {
+                for (std::uint64_t i = 0; i < corners; ++i) {
+                    m.indices[i] = static_cast<std::uint32_t>(i);
+                }
             }
-        } else {
-            for (std::uint64_t i = 0; i < corners; ++i) {
-                m.indices[i] = static_cast<std::uint32_t>(i);
-            }
+        };
+        std::future<void> worker;
+        try {
+            worker = std::async(std::launch::async, positions_and_indices);
+        } catch (const std::system_error&) {
+            positions_and_indices(); // no thread to be had: one half after the other
         }
-
+        try {
+            for (std::uint64_t first = 0; first < n; first += block) {
+                const std::uint64_t count = std::min<std::uint64_t>(block, n - first);
+                glm::vec3* to = m.normals.data() + first;
+                file.read(to, count * sizeof(glm::vec3),
+                          normals.offset + first * sizeof(glm::vec3));
+                normalise(&to->x, count);
+            }
+            if (uvs) {
+                for (std::uint64_t first = 0; first < n; first += block) {
+                    const std::uint64_t count = std::min<std::uint64_t>(block, n - first);
+                    glm::vec2* to = m.uvs.data() + first;
+                    file.read(to, count * sizeof(glm::vec2),
+                              uvs->offset + first * sizeof(glm::vec2));
+                    flip_v(&to->x, count);
+                }
+            } else {
+                std::fill(m.uvs.begin(), m.uvs.end(), glm::vec2(0.0f, 1.0f));
+            }
+        } catch (...) {
+            if (worker.valid()) {
+                worker.wait();
+            }
+            throw;
+        }
+        if (worker.valid()) {
+            worker.get();
+        }
         tinygltf::Model only_material;
         if (material_index >= 0) {
             only_material.materials.resize(static_cast<std::size_t>(material_index) + 1);
