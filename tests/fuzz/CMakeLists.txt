@@ -18,7 +18,7 @@ orrery_add_fuzzer(obj SOURCES fuzz_model_obj.cpp LIBS orrery::geometry
     SEEDS "${_seeds}/obj" "${_regressions}/obj"
     DICT "${CMAKE_CURRENT_SOURCE_DIR}/obj.dict")
 orrery_add_fuzzer(glb SOURCES fuzz_glb.cpp LIBS orrery::geometry
-    SEEDS "${_seeds}/glb" "${CMAKE_SOURCE_DIR}/tests/data/models"
+    SEEDS "${_seeds}/glb" "${_regressions}/glb" "${CMAKE_SOURCE_DIR}/tests/data/models"
     PATTERN "*.glb")
 orrery_add_fuzzer(patch SOURCES fuzz_patch.cpp LIBS orrery::geometry
     SEEDS "${_seeds}/patch" "${_regressions}/patch" "${ORRERY_CONFORMANCE_DIR}/patches"

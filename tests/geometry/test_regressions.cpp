@@ -1,4 +1,4 @@
-// Every file under tests/data/regressions/{3d,obj,patch}/ (minimised fuzz crashes and hostile
+// Every file under tests/data/regressions/{3d,obj,patch,glb}/ (minimised fuzz crashes and hostile
 // inputs) is read by its reader and rejected with a clean Error, without a crash.
 #include <doctest/doctest.h>
 
@@ -9,6 +9,7 @@
 
 #include <orrery/geometry/bezier.hpp>
 #include <orrery/geometry/input_text.hpp>
+#include <orrery/geometry/model.hpp>
 #include <orrery/geometry/model_file.hpp>
 
 namespace geo = orrery::geometry;
@@ -39,7 +40,7 @@ void check_clean(const orrery::Error& e, const fs::path& path) {
 
 } // namespace
 
-TEST_CASE("regressions: every .3d, .obj and .patch input is rejected cleanly") {
+TEST_CASE("regressions: every .3d, .obj, .patch and .glb input is rejected cleanly") {
     const auto reject_all = [](const char* folder, const char* extension, auto read) {
         const auto files = inputs(folder, extension);
         REQUIRE_FALSE(files.empty());
@@ -53,4 +54,10 @@ TEST_CASE("regressions: every .3d, .obj and .patch input is rejected cleanly") {
     reject_all("3d", ".3d", [](const fs::path& p) { return geo::read_model(p); });
     reject_all("obj", ".obj", [](const fs::path& p) { return geo::read_model(p); });
     reject_all("patch", ".patch", [](const fs::path& p) { return geo::read_patches(p); });
+    // Both glTF readers: the direct one (declining hands the file to tinygltf) and tinygltf's.
+    reject_all("glb", ".glb", [](const fs::path& p) { return geo::read_gltf(p); });
+    reject_all("glb", ".glb", [](const fs::path& p) {
+        geo::ModelData model;
+        return geo::read_gltf_into(p, model, geo::GltfReader::Tinygltf);
+    });
 }

@@ -432,6 +432,16 @@ ORRERY_VECTOR_CLONES bool below(const std::uint32_t* v, std::size_t count, std::
     return bad == 0;
 }
 
+// Whether every float is finite: exponent bits not all ones (no early exit: the loop vectorises).
+ORRERY_VECTOR_CLONES bool finite(const float* f, std::size_t count) {
+    std::uint32_t bad = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto bits = std::bit_cast<std::uint32_t>(f[i]);
+        bad |= static_cast<std::uint32_t>((bits & 0x7F800000u) == 0x7F800000u);
+    }
+    return bad == 0;
+}
+
 ORRERY_VECTOR_CLONES void flip_v(float* f, std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) {
         f[2 * i + 1] = 1.0f - f[2 * i + 1]; // glTF's origin is the image's top-left
@@ -622,6 +632,7 @@ bool read_glb_direct(const fs::path& path, ModelData& out) {
         // comes out of get() or here, after both have finished with the arrays.
         const auto positions_and_indices = [&] {
             file.read(m.positions.data(), n * sizeof(glm::vec3), positions.offset);
+            require(finite(&m.positions.data()->x, 3 * n)); // tinygltf's path names the vertex
             if (indices) {
                 const auto limit = static_cast<std::uint32_t>(n);
                 std::uint32_t* to = m.indices.data();
@@ -674,6 +685,7 @@ bool read_glb_direct(const fs::path& path, ModelData& out) {
                     file.read(to, count * sizeof(glm::vec2),
                               uvs->offset + first * sizeof(glm::vec2));
                     flip_v(&to->x, count);
+                    require(finite(&to->x, 2 * count)); // tinygltf's path names the vertex
                 }
             } else {
                 std::fill(m.uvs.begin(), m.uvs.end(), glm::vec2(0.0f, 1.0f));

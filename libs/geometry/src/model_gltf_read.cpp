@@ -297,6 +297,17 @@ void Reader::primitive(const tinygltf::Primitive& p, const std::string& where,
             }
         }
     }
+    // Positions and texture coordinates must be finite (as the .3d and OBJ readers require):
+    // checked after the world transform, which can overflow too.
+    for (std::size_t i = base; i < out.positions.size(); ++i) {
+        const glm::vec3& v = out.positions[i];
+        const glm::vec2& t = out.uvs[i];
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) ||
+            !std::isfinite(t.x) || !std::isfinite(t.y)) {
+            throw Bad{where + ": vertex " + std::to_string(i - base) +
+                      " has a non-finite position or texture coordinate"};
+        }
+    }
     if (p.material >= 0 && m_.materials[static_cast<std::size_t>(p.material)].doubleSided) {
         // Orrery culls back faces: a double-sided surface gets its back as triangles of its own.
         const std::size_t first_new = base;
