@@ -20,6 +20,19 @@ namespace orrery::render::testing {
 
 /// A square in the XZ plane at y = 0, side 2, centred, facing +Y, subdivided n x n, UV (0,0) at
 /// (-1, ., 1) and (1,1) at (1, ., -1) (u along +X, v along -Z).
+// A pixel read from an HDR target as floats against a colour computed from the formulas: each
+// channel within 2e-3 (the interpolation across triangles and the float target's rounding, on
+// values below ~1).
+inline constexpr float rgb_tolerance = 2e-3f;
+
+inline void check_rgb(glm::vec4 got, glm::vec3 expected, const std::string& where) {
+    INFO(where << ": got (" << got.r << ", " << got.g << ", " << got.b << "), expected ("
+               << expected.r << ", " << expected.g << ", " << expected.b << ")");
+    CHECK(std::abs(got.r - expected.r) < rgb_tolerance);
+    CHECK(std::abs(got.g - expected.g) < rgb_tolerance);
+    CHECK(std::abs(got.b - expected.b) < rgb_tolerance);
+}
+
 inline geometry::MeshData xz_plane(int n = 1) {
     geometry::MeshData mesh;
     for (int j = 0; j <= n; ++j) {

@@ -15,17 +15,7 @@ using namespace orrery::render::testing;
 
 namespace {
 
-constexpr float tolerance = 2e-3f;
-
 const ViewOptions course_view{.look = Look::Course};
-
-void check_rgb(glm::vec4 got, glm::vec3 expected, const std::string& where) {
-    INFO(where << ": got (" << got.r << ", " << got.g << ", " << got.b << "), expected ("
-               << expected.r << ", " << expected.g << ", " << expected.b << ")");
-    CHECK(std::abs(got.r - expected.r) < tolerance);
-    CHECK(std::abs(got.g - expected.g) < tolerance);
-    CHECK(std::abs(got.b - expected.b) < tolerance);
-}
 
 // The fixed-function colour of a vertex at world `p` with world normal `n` (the plane's +Y),
 // point and spot lights with constant attenuation 1 and white diffuse and specular.
@@ -153,7 +143,7 @@ TEST_CASE("course look: a hard-cutoff spot lights only the vertices inside its c
     }
     // Half-way to a dark vertex, half the centre's colour; the corners are black.
     const glm::vec4 corner = gl.hdr_at(pixels, 0, 0);
-    CHECK(corner.r < tolerance);
+    CHECK(corner.r < rgb_tolerance);
 }
 
 TEST_CASE("course look: directional light unattenuated, display colours, texture modulates, "

@@ -12,16 +12,6 @@ using namespace orrery::render::testing;
 
 namespace {
 
-constexpr float tolerance = 2e-3f;
-
-void check_rgb(glm::vec4 got, glm::vec3 expected, const std::string& where) {
-    INFO(where << ": got (" << got.r << ", " << got.g << ", " << got.b << "), expected ("
-               << expected.r << ", " << expected.g << ", " << expected.b << ")");
-    CHECK(std::abs(got.r - expected.r) < tolerance);
-    CHECK(std::abs(got.g - expected.g) < tolerance);
-    CHECK(std::abs(got.b - expected.b) < tolerance);
-}
-
 Image flat(int side, Image::Pixel pixel) {
     Image image(side, side);
     for (int y = 0; y < side; ++y) {

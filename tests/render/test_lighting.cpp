@@ -13,22 +13,12 @@ using namespace orrery::render::testing;
 
 namespace {
 
-constexpr float tolerance = 2e-3f;
-
 FrameInput plane_frame(MeshId mesh, const Material& material) {
     FrameInput frame;
     frame.camera = top_down_camera();
     frame.ambient_light = glm::vec3(1.0f);
     frame.draws.push_back({mesh, glm::mat4(1.0f), material});
     return frame;
-}
-
-void check_rgb(glm::vec4 got, glm::vec3 expected, const std::string& where) {
-    INFO(where << ": got (" << got.r << ", " << got.g << ", " << got.b << "), expected ("
-               << expected.r << ", " << expected.g << ", " << expected.b << ")");
-    CHECK(std::abs(got.r - expected.r) < tolerance);
-    CHECK(std::abs(got.g - expected.g) < tolerance);
-    CHECK(std::abs(got.b - expected.b) < tolerance);
 }
 
 } // namespace
@@ -229,9 +219,9 @@ TEST_CASE("a texture's texel shows at its UV, sRGB-decoded, lit, and re-encoded 
             const glm::vec3 linear = srgb_to_linear(glm::vec3(texel.r, texel.g, texel.b) / 255.0f);
             const glm::vec4 got = gl.hdr_at(hdr, px, py);
             INFO("texel " << tx << "," << ty);
-            CHECK(std::abs(got.r - linear.r) < tolerance);
-            CHECK(std::abs(got.g - linear.g) < tolerance);
-            CHECK(std::abs(got.b - linear.b) < tolerance);
+            CHECK(std::abs(got.r - linear.r) < rgb_tolerance);
+            CHECK(std::abs(got.g - linear.g) < rgb_tolerance);
+            CHECK(std::abs(got.b - linear.b) < rgb_tolerance);
             // The resolve's sRGB encode gives back the texel's bytes; +-1 for the half-float
             // and the 8-bit rounding.
             const Image::Pixel shown = image.at(px, py);
