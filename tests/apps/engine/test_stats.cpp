@@ -42,14 +42,6 @@ std::string read_text(const fs::path& path) {
     return text.str();
 }
 
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
-        ++n;
-    }
-    return n;
-}
-
 } // namespace
 
 TEST_CASE("engine --headless --stats: a record per frame with pass times, draws and culling") {
@@ -65,26 +57,26 @@ TEST_CASE("engine --headless --stats: a record per frame with pass times, draws 
     const std::string json = read_text(stats);
     INFO(json);
     CHECK(json.rfind(R"({"format": "orrery-stats", "version": 1,)", 0) == 0);
-    CHECK(count(json, "\"index\": ") == 3);
+    CHECK(orrery::testing::occurrences(json, "\"index\": ") == 3);
     CHECK(json.find("\"index\": 2, \"time\": 0.08,") != std::string::npos); // 25 fps default
     // postfx by default: every pass but the menu (no menu headless).
     for (const char* pass :
          {"{\"scene\": ", ", \"bright\": ", ", \"bloom\": ", ", \"composite\": "}) {
         CAPTURE(std::string(pass));
-        CHECK(count(json, pass) == 3);
+        CHECK(orrery::testing::occurrences(json, pass) == 3);
     }
-    CHECK(count(json, "\"menu\"") == 0);
-    CHECK(count(json, "\"drawCalls\": ") == 3);
-    CHECK(count(json, "\"trianglesCulled\": ") == 3);
-    CHECK(count(json, "\"shadowTriangles\": ") == 3);
-    CHECK(count(json, "\"lodTrianglesSaved\": ") == 3);
+    CHECK(orrery::testing::occurrences(json, "\"menu\"") == 0);
+    CHECK(orrery::testing::occurrences(json, "\"drawCalls\": ") == 3);
+    CHECK(orrery::testing::occurrences(json, "\"trianglesCulled\": ") == 3);
+    CHECK(orrery::testing::occurrences(json, "\"shadowTriangles\": ") == 3);
+    CHECK(orrery::testing::occurrences(json, "\"lodTrianglesSaved\": ") == 3);
     CHECK(json.find("\"drawCalls\": 0,") == std::string::npos); // the scene draws something
 
     // The plain resolve has no bright or bloom pass.
     REQUIRE(run(frames + " --no-postfx --stats '" + stats.string() + "'").status == 0);
     const std::string plain = read_text(stats);
-    CHECK(count(plain, "\"bright\"") == 0);
-    CHECK(count(plain, "\"composite\": ") == 3);
+    CHECK(orrery::testing::occurrences(plain, "\"bright\"") == 0);
+    CHECK(orrery::testing::occurrences(plain, "\"composite\": ") == 3);
 }
 
 TEST_CASE(

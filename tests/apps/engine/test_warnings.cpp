@@ -14,18 +14,6 @@
 namespace fs = std::filesystem;
 namespace test = orrery::testing;
 
-namespace {
-
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
-        ++n;
-    }
-    return n;
-}
-
-} // namespace
-
 TEST_CASE("engine: a model file's warnings are printed once at load, --quiet silences them") {
     const fs::path dir = test::scratch_dir("engine-warnings");
     // A material `usemtl` names that no library defines, and an MTL statement Orrery ignores.
@@ -46,9 +34,9 @@ TEST_CASE("engine: a model file's warnings are printed once at load, --quiet sil
     REQUIRE_MESSAGE(r.status == 0, r.err);
     CHECK(fs::exists(png));
     CHECK(r.err.find(prefix) == 0);
-    CHECK(count(r.err, "'nowhere' is not defined") == 1);
-    CHECK(count(r.err, "unknown MTL statement 'Kq'") == 1);
-    CHECK(count(r.err, ": warning: ") == 2); // each once, however many frames
+    CHECK(test::occurrences(r.err, "'nowhere' is not defined") == 1);
+    CHECK(test::occurrences(r.err, "unknown MTL statement 'Kq'") == 1);
+    CHECK(test::occurrences(r.err, ": warning: ") == 2); // each once, however many frames
     CHECK(r.err.find("error") == std::string::npos);
 
     std::vector<std::string> frames = headless;
@@ -56,7 +44,7 @@ TEST_CASE("engine: a model file's warnings are printed once at load, --quiet sil
     frames.insert(frames.end(), {"--frames", "3"});
     r = test::run_program(frames);
     REQUIRE_MESSAGE(r.status == 0, r.err);
-    CHECK(count(r.err, ": warning: ") == 2);
+    CHECK(test::occurrences(r.err, ": warning: ") == 2);
 
     std::vector<std::string> quiet = headless;
     quiet.push_back("--quiet");
@@ -66,7 +54,7 @@ TEST_CASE("engine: a model file's warnings are printed once at load, --quiet sil
 
     r = test::run_program({engine, xml.string(), "--inspect", "--pick", "1,1", "--size", "32x32"});
     CHECK(r.status == 0);
-    CHECK(count(r.err, ": warning: ") == 2);
+    CHECK(test::occurrences(r.err, ": warning: ") == 2);
     r = test::run_program(
         {engine, xml.string(), "--inspect", "--pick", "1,1", "--size", "32x32", "--quiet"});
     CHECK(r.status == 0);
@@ -75,5 +63,5 @@ TEST_CASE("engine: a model file's warnings are printed once at load, --quiet sil
     // --check prints them, --quiet or not: listing problems is what it is for.
     r = test::run_program({engine, xml.string(), "--check", "--quiet"});
     CHECK(r.status == 0);
-    CHECK(count(r.err, ": warning: ") == 2);
+    CHECK(test::occurrences(r.err, ": warning: ") == 2);
 }

@@ -33,6 +33,9 @@ struct RunResult {
     [[nodiscard]] std::size_t err_lines() const;
 };
 
+/// How many times `what` occurs in `text` (a program's output), overlapping occurrences counted.
+[[nodiscard]] std::size_t occurrences(const std::string& text, const std::string& what);
+
 /// Runs argv[0] (a path, or a name looked up in PATH) with argv[1...].
 RunResult run_program(const std::vector<std::string>& argv, const RunOptions& options = {});
 
