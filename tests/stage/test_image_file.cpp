@@ -195,3 +195,37 @@ TEST_CASE("a PNG header too large for stb_image's own check is named by its size
     CHECK(image.error().message ==
           "image is 100000x100000; at most 16384 pixels a side are supported");
 }
+
+TEST_CASE("a PNG chunk declaring more bytes than follow it is refused before stb_image sees it") {
+    // Found by fuzz_image: a second IDAT chunk declaring 2 GiB made stb_image allocate 2 GiB
+    // before reading it. The walk names the chunk, where it starts and what is missing.
+    const auto image = read_image(fs::path(ORRERY_SOURCE_DIR) /
+                                  "tests/data/regressions/image/idat_declares_2gib.png");
+    REQUIRE_FALSE(image.ok());
+    CHECK(image.error().message == "truncated PNG: the 'IDAT' chunk at byte 53 declares "
+                                   "2147479552 bytes of data, and only 1 follow it");
+}
+
+TEST_CASE("bytes after a PNG's IEND chunk are not walked") {
+    // Tools append data after IEND (some image hosts, steganography kits); stb_image ignores it,
+    // and so must the chunk walk: these bytes would read as a chunk declaring ~4 GiB.
+    const Image source = [] {
+        Image im(3, 2);
+        for (int y = 0; y < 2; ++y) {
+            for (int x = 0; x < 3; ++x) {
+                im.set(
+                    x, y,
+                    {static_cast<std::uint8_t>(40 * x), static_cast<std::uint8_t>(90 * y), 7, 255});
+            }
+        }
+        return im;
+    }();
+    auto png = encode_png(source);
+    REQUIRE(png.ok());
+    for (int k = 0; k < 16; ++k) {
+        png->push_back(std::byte{0xff});
+    }
+    const auto image = decode_image(*png, "trailing.png");
+    REQUIRE_MESSAGE(image.ok(), image.error().describe());
+    CHECK(image->rgba == source.rgba);
+}

@@ -56,6 +56,41 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> png_size(std::span<const 
     return std::pair{be32(16), be32(20)};
 }
 
+// A PNG's chunks, walked before stb_image sees them: each chunk's declared length must fit in the
+// bytes that follow it. stb_image grows its IDAT buffer to the declared length before it reads a
+// byte of it (doubling, up to 2 GiB), so a 60-byte file declaring a 2 GiB IDAT chunk would
+// allocate 2 GiB only to find the data missing. The walk stops at IEND, and where fewer bytes
+// remain than a chunk header needs (stb_image then reports the truncation itself).
+std::optional<std::string> png_chunk_error(std::span<const std::byte> bytes) {
+    static constexpr unsigned char signature[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
+    if (bytes.size() < sizeof signature ||
+        std::memcmp(bytes.data(), signature, sizeof signature) != 0) {
+        return std::nullopt;
+    }
+    std::size_t at = sizeof signature;
+    while (bytes.size() - at >= 12) {
+        std::uint32_t length = 0;
+        for (std::size_t k = 0; k < 4; ++k) {
+            length = (length << 8) | std::to_integer<std::uint32_t>(bytes[at + k]);
+        }
+        std::string type(4, ' ');
+        for (std::size_t k = 0; k < 4; ++k) {
+            type[k] = static_cast<char>(bytes[at + 4 + k]);
+        }
+        const std::size_t remaining = bytes.size() - at - 12; // after length, type and CRC
+        if (length > remaining) {
+            return fmt::format("truncated PNG: the '{}' chunk at byte {} declares {} bytes of "
+                               "data, and only {} follow it",
+                               geometry::printable(type, 16), at, length, remaining);
+        }
+        if (type == "IEND") {
+            break;
+        }
+        at += 12 + std::size_t{length};
+    }
+    return std::nullopt;
+}
+
 Error too_large(const std::string& file, std::uint64_t width, std::uint64_t height) {
     return Error{file, 0,
                  fmt::format("image is {}x{}; at most {} pixels a side are supported", width,
@@ -82,6 +117,9 @@ Result<render::Image> decode_image(std::span<const std::byte> bytes, std::string
         png && (png->first > static_cast<std::uint32_t>(max_image_side) ||
                 png->second > static_cast<std::uint32_t>(max_image_side))) {
         return too_large(file, png->first, png->second);
+    }
+    if (const auto chunk_error = png_chunk_error(bytes)) {
+        return Error{file, 0, *chunk_error};
     }
     if (stbi_info_from_memory(data, length, &width, &height, &channels) == 0) {
         return Error{file, 0, fmt::format("not a readable image: {}", stb_reason())};
