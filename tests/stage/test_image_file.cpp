@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <sys/stat.h>
@@ -228,4 +229,31 @@ TEST_CASE("bytes after a PNG's IEND chunk are not walked") {
     const auto image = decode_image(*png, "trailing.png");
     REQUIRE_MESSAGE(image.ok(), image.error().describe());
     CHECK(image->rgba == source.rgba);
+}
+
+TEST_CASE("PNM, PSD, PIC and HDR images are refused by name, before stb_image decodes them") {
+    using namespace std::string_view_literals;
+    // Found by fuzz_image: stb_image's PNM loader read past its buffer on a 16-bit PGM whose
+    // pixels are missing (tests/data/regressions/image/pgm_16bit_no_pixels.pgm).
+    const struct {
+        std::string_view bytes;
+        const char* format;
+    } cases[] = {{"P5 2 2 255\n\x01\x02\x03\x04"sv, "PNM"},
+                 {"P6\n1 1\n255\n\x01\x02\x03"sv, "PNM"},
+                 {"8BPS\x00\x01"sv, "Photoshop (PSD)"},
+                 {"\x53\x80\xf6\x34PICT"sv, "Softimage PIC"},
+                 {"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n"sv, "Radiance HDR"},
+                 {"#?RGBE\n"sv, "Radiance HDR"}};
+    for (const auto& c : cases) {
+        CAPTURE(c.format);
+        const auto image = decode_image(std::as_bytes(std::span(c.bytes)), "t.img");
+        REQUIRE_FALSE(image.ok());
+        CHECK(image.error().message ==
+              std::string(c.format) +
+                  " images are not read (textures may be PNG, JPEG, BMP, TGA or GIF)");
+    }
+    const auto pgm = read_image(fs::path(ORRERY_SOURCE_DIR) /
+                                "tests/data/regressions/image/pgm_16bit_no_pixels.pgm");
+    REQUIRE_FALSE(pgm.ok());
+    CHECK(pgm.error().message.starts_with("PNM images are not read"));
 }

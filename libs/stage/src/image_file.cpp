@@ -91,6 +91,30 @@ std::optional<std::string> png_chunk_error(std::span<const std::byte> bytes) {
     return std::nullopt;
 }
 
+// The formats stb_image reads but Orrery does not: none is a texture format of OBJ/MTL or glTF,
+// and stb_image's loaders for them are its least exercised (fuzz_image found its PNM loader
+// reading past its buffer on a 16-bit PGM with its pixels missing). Each is recognised by the
+// magic number stb_image's own test looks for, so with these refused stb_image never runs them.
+std::optional<std::string_view> refused_format(std::span<const std::byte> bytes) {
+    const auto starts = [&](std::string_view magic) {
+        return bytes.size() >= magic.size() &&
+               std::memcmp(bytes.data(), magic.data(), magic.size()) == 0;
+    };
+    if (starts("P5") || starts("P6")) {
+        return "PNM";
+    }
+    if (starts("8BPS")) {
+        return "Photoshop (PSD)";
+    }
+    if (starts("\x53\x80\xf6\x34")) {
+        return "Softimage PIC";
+    }
+    if (starts("#?RADIANCE\n") || starts("#?RGBE\n")) {
+        return "Radiance HDR";
+    }
+    return std::nullopt;
+}
+
 Error too_large(const std::string& file, std::uint64_t width, std::uint64_t height) {
     return Error{file, 0,
                  fmt::format("image is {}x{}; at most {} pixels a side are supported", width,
@@ -117,6 +141,12 @@ Result<render::Image> decode_image(std::span<const std::byte> bytes, std::string
         png && (png->first > static_cast<std::uint32_t>(max_image_side) ||
                 png->second > static_cast<std::uint32_t>(max_image_side))) {
         return too_large(file, png->first, png->second);
+    }
+    if (const auto format = refused_format(bytes)) {
+        return Error{file, 0,
+                     fmt::format("{} images are not read (textures may be PNG, JPEG, BMP, TGA or "
+                                 "GIF)",
+                                 *format)};
     }
     if (const auto chunk_error = png_chunk_error(bytes)) {
         return Error{file, 0, *chunk_error};
