@@ -160,10 +160,15 @@ void add_headless_options(CLI::App& app, Options& options) {
         ->check(
             number_check(-std::numeric_limits<float>::max(), std::numeric_limits<float>::max()));
     app.add_option("--stats", options.stats,
-                   "Headless: write per-frame statistics as JSON to FILE: GPU milliseconds per "
-                   "pass (scene, bright, bloom, composite; GL timer queries), draw calls, objects "
-                   "and triangles drawn, culled and saved by levels of detail, the shadow "
-                   "pass's maps and triangles");
+                   "Headless: write per-frame statistics as JSON to FILE: milliseconds per pass "
+                   "(shadow, scene, bright, bloom, composite; see --stats-clock), draw calls, "
+                   "objects and triangles drawn, culled and saved by levels of detail, the "
+                   "shadow pass's maps and triangles");
+    app.add_option("--stats-clock", options.stats_clock,
+                   "With --stats: gpu (GL timer queries; under llvmpipe they miss the work it "
+                   "defers to a later pass) or wall (the wall clock between glFinish() calls "
+                   "around each pass: exact, and the frame a little slower) [gpu]")
+        ->check(CLI::IsMember({"gpu", "wall"}));
     app.add_flag("--no-culling", options.no_culling,
                  "Headless: draw every object, also those outside the view frustum (the picture "
                  "is the same; for measuring)");
@@ -245,7 +250,10 @@ int run_headless(const Options& options) {
         return exit_bad_input;
     }
     auto renderer = stage::OffscreenRenderer::create(*loaded, width, height,
-                                                     {.pass_timing = !options.stats.empty()});
+                                                     {.pass_timing = !options.stats.empty(),
+                                                      .pass_clock = options.stats_clock == "wall"
+                                                                        ? render::PassClock::Wall
+                                                                        : render::PassClock::Gpu});
     if (!renderer) {
         print_error(renderer.error());
         return exit_bad_input;

@@ -54,6 +54,7 @@ struct Options {
     bool normals = false;             ///< --normals
     double explode = 0.0;             ///< --explode K
     std::filesystem::path stats;      ///< --headless --stats FILE.json: per-frame statistics
+    std::string stats_clock = "gpu";  ///< --stats-clock gpu|wall: how --stats times the passes
     bool no_culling = false;          ///< --no-culling: draw objects outside the view too
     bool no_lod = false;              ///< --no-lod: full meshes only, no level of detail
     bool pause = false;               ///< window --pause

@@ -78,8 +78,12 @@ Demo& demo() {
         if (!context) {
             fail(context.error().describe());
         }
-        auto loaded =
-            stage::load_scene(std::string(ORRERY_DEMO_DIR) + "/solar_system_procedural.xml");
+        // ORRERY_BENCH_SCENE: another scene to time the same way (a variant of the demo, say
+        // without its shadows, to see what they cost).
+        const char* other = std::getenv("ORRERY_BENCH_SCENE");
+        auto loaded = stage::load_scene(other != nullptr ? std::string(other)
+                                                         : std::string(ORRERY_DEMO_DIR) +
+                                                               "/solar_system_procedural.xml");
         if (!loaded) {
             fail(loaded.error().describe());
         }

@@ -10,6 +10,8 @@ namespace orrery::render {
 
 std::string_view to_string(Pass pass) noexcept {
     switch (pass) {
+    case Pass::Shadow:
+        return "shadow";
     case Pass::Scene:
         return "scene";
     case Pass::Bright:
@@ -24,12 +26,13 @@ std::string_view to_string(Pass pass) noexcept {
     return "scene";
 }
 
-PassTimer PassTimer::create(int frames) {
+PassTimer PassTimer::create(int frames, PassClock clock) {
     if (frames < 1) {
         throw PreconditionError(
             fmt::format("render::PassTimer::create(): expected frames >= 1, got {}", frames));
     }
     PassTimer timer;
+    timer.clock_ = clock;
     timer.frames_.resize(static_cast<std::size_t>(frames));
     for (Frame& frame : timer.frames_) {
         for (std::size_t p = 0; p < pass_count; ++p) {
@@ -46,7 +49,9 @@ void PassTimer::collect(Frame& frame) {
     }
     PassTimes times;
     for (std::size_t p = 0; p < pass_count; ++p) {
-        if (frame.used[p]) {
+        if (frame.used[p] && clock_ == PassClock::Wall) {
+            times.ms[p] = frame.wall_ms[p];
+        } else if (frame.used[p]) {
             GLuint64 ns = 0;
             glGetQueryObjectui64v(frame.queries[p].id(), GL_QUERY_RESULT, &ns);
             times.ms[p] = static_cast<double>(ns) * 1e-6;
@@ -78,11 +83,24 @@ void PassTimer::begin(Pass pass) {
     Frame& frame = frames_[current_];
     frame.used[p] = true;
     frame.pending = true;
+    if (clock_ == PassClock::Wall) {
+        glFinish();
+        wall_start_ = std::chrono::steady_clock::now();
+        return;
+    }
     glBeginQuery(GL_TIME_ELAPSED, frame.queries[p].id());
 }
 
 void PassTimer::end(Pass pass) {
     if (!enabled() || !started_ || !frames_[current_].used[static_cast<std::size_t>(pass)]) {
+        return;
+    }
+    if (clock_ == PassClock::Wall) {
+        glFinish();
+        frames_[current_].wall_ms[static_cast<std::size_t>(pass)] =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                      wall_start_)
+                .count();
         return;
     }
     glEndQuery(GL_TIME_ELAPSED);

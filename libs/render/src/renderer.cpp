@@ -736,6 +736,9 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
         shadows.draw({}, false, stats);
         return;
     }
+    if (timer != nullptr) {
+        timer->begin(Pass::Shadow); // the packing and the upload count too
+    }
     pack_shadow_casters(frame, maps);
     const bool reuse = shadow_casters_unchanged(maps);
     // After the comparison the current casters are the `previous_` vectors.
@@ -764,6 +767,9 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
             return calls;
         },
         reuse, stats);
+    if (timer != nullptr) {
+        timer->end(Pass::Shadow);
+    }
 }
 
 Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view,

@@ -1,4 +1,4 @@
-// engine --headless --stats FILE.json: one record per frame with GPU milliseconds for the passes
+// engine --headless --stats FILE.json: one record per frame with milliseconds for the passes
 // the frame ran, draw calls and the objects and triangles drawn and culled; --no-culling draws
 // everything and changes no pixel; a --stats file in a missing folder exits with 2 before
 // anything is written. Uses a staged official scene; skips, saying why, without it.
@@ -101,4 +101,40 @@ TEST_CASE(
     CHECK(r.status == 2);
     CHECK(r.err.find("no_such_folder") != std::string::npos);
     CHECK_FALSE(fs::exists(never));
+}
+
+TEST_CASE("engine --headless --stats-clock wall: a shadowed scene's shadow pass is timed first") {
+    if (!available()) {
+        return;
+    }
+    // test_4_1 with its directional light casting shadows, beside a copy of its box.
+    const fs::path dir = out_dir / "stats_clock";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy_file(staged / "phase4" / "box_2_3.3d", dir / "box_2_3.3d");
+    std::string xml = read_text(staged / "phase4" / "test_4_1.xml");
+    const std::string light = R"(dirz="0.5"/>)";
+    REQUIRE(xml.find(light) != std::string::npos);
+    xml.replace(xml.find(light), light.size(), R"(dirz="0.5" shadows="true"/>)");
+    std::ofstream(dir / "shadowed.xml") << xml;
+
+    const fs::path stats = dir / "stats.json";
+    const auto r = orrery::testing::run_program(
+        {engine, (dir / "shadowed.xml").string(), "--headless", "--size", "96x96", "--frames", "2",
+         "-o", (dir / "f_%d.png").string(), "--stats", stats.string(), "--stats-clock", "wall"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const std::string json = read_text(stats);
+    INFO(json);
+    // In drawing order: the shadow map, then the scene.
+    CHECK(orrery::testing::occurrences(json, "\"passMs\": {\"shadow\": ") == 2);
+    CHECK(orrery::testing::occurrences(json, ", \"scene\": ") == 3); // the header's, and 2 frames
+    CHECK(json.find("\"shadowMaps\": 1,") != std::string::npos);
+
+    const auto bad = orrery::testing::run_program(
+        {engine, (dir / "shadowed.xml").string(), "--headless", "--stats", stats.string(),
+         "--stats-clock", "cpu", "-o", (dir / "bad.png").string()});
+    CHECK(bad.status == 2);
+    CHECK(bad.err.find("--stats-clock") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "bad.png"));
 }

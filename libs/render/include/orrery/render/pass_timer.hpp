@@ -2,9 +2,13 @@
 // GPU time of each pass of a frame, from GL timer queries (GL_TIME_ELAPSED, core since GL 3.3).
 // The frame's owner brackets each pass with begin()/end() (passes do not nest); results are read
 // a few frames later without stalling (latest()), or right away after a readback (wait_frame()).
-// Under llvmpipe a query measures the time the rasteriser threads spent between the two marks.
+// Under llvmpipe a query measures only the time its rasteriser threads spent between the two
+// marks, and llvmpipe defers and overlaps work across passes (a shadow map is drawn when a later
+// pass samples it), so its per-pass figures can be far off: PassClock::Wall measures each pass by
+// the wall clock between two glFinish() calls instead (exact, and it slows the frame a little).
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <string_view>
 #include <vector>
@@ -13,16 +17,22 @@
 
 namespace orrery::render {
 
-/// The passes of a frame, in drawing order.
-enum class Pass { Scene, Bright, Bloom, Composite, Menu };
-inline constexpr std::size_t pass_count = 5;
+/// The passes of a frame, in drawing order: the shadow maps, the scene, post-processing, the menu.
+enum class Pass { Shadow, Scene, Bright, Bloom, Composite, Menu };
+inline constexpr std::size_t pass_count = 6;
 
-/// "scene", "bright", "bloom", "composite", "menu".
+/// How PassTimer measures a pass.
+enum class PassClock {
+    Gpu,  ///< GL timer queries (GL_TIME_ELAPSED), read without stalling the GL
+    Wall, ///< the wall clock between glFinish() before and after the pass
+};
+
+/// "shadow", "scene", "bright", "bloom", "composite", "menu".
 [[nodiscard]] std::string_view to_string(Pass pass) noexcept;
 
-/// Milliseconds of GPU time per pass (indexed by Pass); a pass the frame did not run is < 0.
+/// Milliseconds per pass (indexed by Pass); a pass the frame did not run is < 0.
 struct PassTimes {
-    std::array<double, pass_count> ms{-1.0, -1.0, -1.0, -1.0, -1.0};
+    std::array<double, pass_count> ms{-1.0, -1.0, -1.0, -1.0, -1.0, -1.0};
     [[nodiscard]] double operator[](Pass pass) const noexcept {
         return ms[static_cast<std::size_t>(pass)];
     }
@@ -32,10 +42,12 @@ class PassTimer {
 public:
     /// A timer that records nothing (begin() and end() do nothing; latest() stays empty).
     PassTimer() = default;
-    /// `frames` sets of queries in flight (>= 1). Needs a current GL context.
-    [[nodiscard]] static PassTimer create(int frames = 3);
+    /// `frames` sets of queries in flight (>= 1), measuring by `clock`. Needs a current GL
+    /// context.
+    [[nodiscard]] static PassTimer create(int frames = 3, PassClock clock = PassClock::Gpu);
 
     [[nodiscard]] bool enabled() const noexcept { return !frames_.empty(); }
+    [[nodiscard]] PassClock clock() const noexcept { return clock_; }
     /// Starts a frame: reuses the oldest set of queries, reading its results first (waiting for
     /// them only if the GL has not finished that frame yet).
     void begin_frame();
@@ -51,6 +63,7 @@ private:
     struct Frame {
         std::array<GlQuery, pass_count> queries;
         std::array<bool, pass_count> used{};
+        std::array<double, pass_count> wall_ms{}; // PassClock::Wall
         bool pending = false;
     };
     void collect(Frame& frame);
@@ -58,6 +71,8 @@ private:
     std::size_t current_ = 0;
     bool started_ = false;
     PassTimes latest_;
+    PassClock clock_ = PassClock::Gpu;
+    std::chrono::steady_clock::time_point wall_start_;
 };
 
 } // namespace orrery::render

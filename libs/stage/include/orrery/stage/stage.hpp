@@ -40,9 +40,11 @@ struct FrameRequest {
 
 struct StageOptions {
     render::RendererOptions renderer;
-    /// Time each pass of every draw() with GL timer queries (pass_timer()): for the window's
-    /// menu and `engine --headless --stats`.
+    /// Time each pass of every draw() (pass_timer()): for the window's menu and `engine
+    /// --headless --stats`.
     bool pass_timing = false;
+    /// How: GL timer queries, or the wall clock around glFinish() (render::PassClock).
+    render::PassClock pass_clock = render::PassClock::Gpu;
 };
 
 class Stage {
