@@ -11,6 +11,7 @@ if(ORRERY_BUILD_GL_TESTS)
                 test_course_look.cpp
                 test_views.cpp test_golden.cpp test_picking.cpp
                 test_sky.cpp test_shadows.cpp test_emissive_and_blending.cpp test_lod_gl.cpp
+                test_impostors.cpp
         LIBS orrery::render orrery::geometry
         LABELS gl
         BACKEND_SUBSET "golden: *") # also under OSMesa: cmake/OrreryTesting.cmake

@@ -119,16 +119,27 @@ TEST_CASE("every embedded render shader compiles and every program links") {
     CHECK(library.name() == "render");
     CHECK(library.find("mesh.frag") != nullptr);
     CHECK(library.find("mesh.frag")->text.starts_with("#version 450 core"));
-    for (const auto& files : std::vector<std::vector<std::string_view>>{
-             {"mesh.vert", "mesh.frag", "shadows.frag"},
-             {"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"},
-             {"normals.vert", "normals.geom", "color.frag"},
-             {"lines.vert", "lines.frag"},
-             {"fullscreen.vert", "resolve.frag"},
-             {"sky.vert", "sky.frag"},
-             {"shadow_depth.vert", "shadow_depth.frag"}}) {
+    for (const auto& files :
+         std::vector<std::vector<std::string_view>>{{"mesh.vert", "mesh.frag"},
+                                                    {"mesh.vert", "mesh.geom", "mesh.frag"},
+                                                    {"normals.vert", "normals.geom", "color.frag"},
+                                                    {"lines.vert", "lines.frag"},
+                                                    {"fullscreen.vert", "resolve.frag"},
+                                                    {"sky.vert", "sky.frag"},
+                                                    {"shadow_depth.vert", "shadow_depth.frag"}}) {
         const auto program = Program::compile(library, files);
         CHECK_MESSAGE(program.ok(), (program.ok() ? "" : program.error().describe()));
+    }
+    // The lit mesh program's variants (renderer.cpp): shadows.frag is linked with SHADOWS.
+    for (const std::vector<std::string>& defines : std::vector<std::vector<std::string>>{
+             {"SHADOWS"}, {"IMPOSTOR"}, {"IMPOSTOR", "SHADOWS"}}) {
+        const std::vector<std::string_view> linked{"mesh.vert", "mesh.frag", "shadows.frag"};
+        const std::vector<std::string_view> alone{"mesh.vert", "mesh.frag"};
+        const auto program = Program::compile(library, std::span(linked), std::span(defines));
+        const auto without = Program::compile(library, std::span(alone), std::span(defines));
+        const bool shadows = defines.back() == "SHADOWS";
+        CHECK_MESSAGE(program.ok() == shadows, defines.back());
+        CHECK_MESSAGE(without.ok() == !shadows, defines.back());
     }
 }
 

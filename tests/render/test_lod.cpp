@@ -130,3 +130,31 @@ TEST_CASE("select_lod: the coarsest level within the pixel error, entered with a
     CHECK(select_lod(errors, 9.0f, 1.0f, 0, 0.0f) == 1);
     CHECK(select_lod(errors, 9.0f, 1.0f, 3, 0.0f) == 1);
 }
+
+TEST_CASE("volume_sphere: the sphere of a closed mesh's volume; none for a flat or open mesh") {
+    // A fine sphere: nearly the unit sphere (the polyhedron inside it has a little less volume).
+    const auto ball = volume_sphere(geometry::sphere(1.0f, 48, 24));
+    REQUIRE(ball.has_value());
+    CHECK(ball->radius == doctest::Approx(1.0).epsilon(0.005));
+    CHECK(ball->radius < 1.0f);
+    CHECK(glm::length(ball->center) < 1e-4f);
+    // A box of side 2 (volume 8): (3 * 8 / (4 pi))^(1/3) = 1.2407; moved, its centroid moves.
+    geometry::MeshData box = geometry::box(2.0f, 3);
+    for (glm::vec3& p : box.positions) {
+        p += glm::vec3(5.0f, -1.0f, 2.0f);
+    }
+    const auto cube = volume_sphere(box);
+    REQUIRE(cube.has_value());
+    CHECK(cube->radius == doctest::Approx(1.2407).epsilon(1e-3));
+    CHECK(glm::length(cube->center - glm::vec3(5.0f, -1.0f, 2.0f)) < 1e-4f);
+    // A plane encloses nothing; an inside-out ball encloses a negative volume.
+    CHECK_FALSE(volume_sphere(geometry::plane(2.0f, 3)).has_value());
+    geometry::MeshData inside_out = geometry::sphere(1.0f, 16, 8);
+    for (std::size_t t = 0; t < inside_out.indices.size(); t += 3) {
+        std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
+    }
+    CHECK_FALSE(volume_sphere(inside_out).has_value());
+    geometry::MeshData broken = geometry::sphere(1.0f, 8, 4);
+    broken.indices.pop_back();
+    CHECK_THROWS_AS((void)volume_sphere(broken), PreconditionError);
+}

@@ -231,16 +231,12 @@ TEST_CASE("bytes after a PNG's IEND chunk are not walked") {
     CHECK(image->rgba == source.rgba);
 }
 
-TEST_CASE("PNM, PSD, PIC and HDR images are refused by name, before stb_image decodes them") {
+TEST_CASE("PSD, PIC and HDR images are refused by name, before stb_image decodes them") {
     using namespace std::string_view_literals;
-    // Found by fuzz_image: stb_image's PNM loader read past its buffer on a 16-bit PGM whose
-    // pixels are missing (tests/data/regressions/image/pgm_16bit_no_pixels.pgm).
     const struct {
         std::string_view bytes;
         const char* format;
-    } cases[] = {{"P5 2 2 255\n\x01\x02\x03\x04"sv, "PNM"},
-                 {"P6\n1 1\n255\n\x01\x02\x03"sv, "PNM"},
-                 {"8BPS\x00\x01"sv, "Photoshop (PSD)"},
+    } cases[] = {{"8BPS\x00\x01"sv, "Photoshop (PSD)"},
                  {"\x53\x80\xf6\x34PICT"sv, "Softimage PIC"},
                  {"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n"sv, "Radiance HDR"},
                  {"#?RGBE\n"sv, "Radiance HDR"}};
@@ -250,10 +246,46 @@ TEST_CASE("PNM, PSD, PIC and HDR images are refused by name, before stb_image de
         REQUIRE_FALSE(image.ok());
         CHECK(image.error().message ==
               std::string(c.format) +
-                  " images are not read (textures may be PNG, JPEG, BMP, TGA or GIF)");
+                  " images are not read (textures may be PNG, JPEG, BMP, TGA, GIF or 8-bit PNM)");
     }
-    const auto pgm = read_image(fs::path(ORRERY_SOURCE_DIR) /
+}
+
+TEST_CASE("8-bit PNM images decode; 16-bit, truncated and malformed ones are refused first") {
+    using namespace std::string_view_literals;
+    // As netpbm's tools write them (a comment after the magic number, as pnmtools and GIMP add).
+    const auto ppm =
+        "P6\n# CREATOR: GIMP PNM Filter Version 1.1\n2 1\n255\n\xff\x00\x00\x00\x80\xff"sv;
+    const auto rgb = decode_image(std::as_bytes(std::span(ppm)), "t.ppm");
+    REQUIRE_MESSAGE(rgb.ok(), rgb.error().describe());
+    CHECK(rgb->width == 2);
+    CHECK(rgb->at(0, 0) == Image::Pixel{255, 0, 0, 255});
+    CHECK(rgb->at(1, 0) == Image::Pixel{0, 128, 255, 255});
+    const auto pgm = "P5 2 2 255\n\x01\x02\x03\x04"sv;
+    const auto grey = decode_image(std::as_bytes(std::span(pgm)), "t.pgm");
+    REQUIRE_MESSAGE(grey.ok(), grey.error().describe());
+    CHECK(grey->at(1, 1) == Image::Pixel{4, 4, 4, 255});
+
+    const struct {
+        std::string_view bytes;
+        const char* message;
+    } cases[] = {
+        {"P5 2 2 65535\n\x01\x02\x03\x04\x05\x06\x07\x08"sv,
+         "the PNM image's largest sample value is 65535: only 8-bit PNM images (at most 255) are "
+         "read"},
+        {"P6 2 2 255\n\x01\x02\x03"sv,
+         "truncated PNM: a 2x2 image needs 12 bytes of pixels, and 3 follow its header"},
+        {"P6 2 x"sv, "malformed PNM header (expected P5 or P6, the width, the height and the "
+                     "largest sample value)"}};
+    for (const auto& c : cases) {
+        CAPTURE(c.message);
+        const auto image = decode_image(std::as_bytes(std::span(c.bytes)), "t.pnm");
+        REQUIRE_FALSE(image.ok());
+        CHECK(image.error().message == c.message);
+    }
+    // Found by fuzz_image: stb_image's PNM loader read past its buffer on this 16-bit PGM whose
+    // pixels are missing.
+    const auto cut = read_image(fs::path(ORRERY_SOURCE_DIR) /
                                 "tests/data/regressions/image/pgm_16bit_no_pixels.pgm");
-    REQUIRE_FALSE(pgm.ok());
-    CHECK(pgm.error().message.starts_with("PNM images are not read"));
+    REQUIRE_FALSE(cut.ok());
+    CHECK(cut.error().message.starts_with("the PNM image's largest sample value is 249999"));
 }

@@ -94,7 +94,7 @@ TEST_CASE("every problem is reported at its line: a truncated texture, a bad mod
           "more than 16 point lights: the renderer draws at most 16 of each kind");
     CHECK(report.errors[1].line == 31);
     CHECK(report.errors[1].message.find("texture 'cut.png'") == 0);
-    CHECK(report.errors[1].message.find("cut.png: cannot decode image") != std::string::npos);
+    CHECK(report.errors[1].message.find("cut.png: truncated PNG") != std::string::npos);
     CHECK(report.errors[2].line == 32);
     CHECK(report.errors[2].message.find("broken.3d") != std::string::npos);
     // load_scene() fails with the first of them.

@@ -8,6 +8,7 @@ layout(location = 0) in vec3 g_Position;
 layout(location = 1) in vec3 g_Normal;
 layout(location = 2) in vec2 g_TexCoord;
 layout(location = 3) flat in int g_Object;
+layout(location = 4) flat in vec2 g_Impostor; // mesh.vert
 
 layout(location = 0) out vec4 o_Color;
 layout(location = 1) out uint o_Object; // FrameInput::draws index + 1 (an R32Ui attachment)
@@ -43,14 +44,24 @@ void main() { o_Color = vec4(pick_output(u_UnlitColor), 1.0); }
 layout(binding = 2) uniform sampler2DArray u_Textures;
 layout(binding = 6) uniform sampler2DArray u_EmissiveTextures;
 
+// A texel of `layer`: at the fragment's coordinates, or for a sphere impostor (variant
+// IMPOSTOR: a point a few pixels wide, mesh.vert) the texture's mean colour, its coarsest mipmap
+// level.
+vec4 sample_layer(sampler2DArray textures, float layer) {
+#ifdef IMPOSTOR
+    return textureLod(textures, vec3(0.5, 0.5, layer), 64.0);
+#else
+    return texture(textures, vec3(g_TexCoord, layer));
+#endif
+}
+
 // The emission: the factor alone (added before the texture modulation, which dims it too: the
 // fixed-function rule), or with an emissive texture the factor times it, added after.
 vec3 emission(vec3 factor, float layer, bool after_texture) {
     if ((layer >= 0.0) != after_texture) {
         return vec3(0.0);
     }
-    return layer >= 0.0 ? factor * texture(u_EmissiveTextures, vec3(g_TexCoord, layer)).rgb
-                        : factor;
+    return layer >= 0.0 ? factor * sample_layer(u_EmissiveTextures, layer).rgb : factor;
 }
 
 // Everything in view space; colours linear. std140, mirrored by LightBlock in renderer.cpp.
@@ -109,10 +120,17 @@ vec3 diffuse_specular(vec3 n, vec3 l, vec3 v, vec3 light_diffuse, vec3 light_spe
 
 float attenuation(vec4 k, float d) { return 1.0 / (k.x + k.y * d + k.z * d * d); }
 
+#ifdef SHADOWS
 // shadows.frag, linked alongside: the fraction of light i reaching the fragment (1 unshadowed).
 float shadow_point(int light, vec3 view_position, vec3 view_normal);
 float shadow_directional(int light, vec3 view_position, vec3 view_normal);
 float shadow_spot(int light, vec3 view_position, vec3 view_normal);
+#else
+// A frame without shadow maps (no light casts, or shadows off): every light reaches everything.
+float shadow_point(int light, vec3 view_position, vec3 view_normal) { return 1.0; }
+float shadow_directional(int light, vec3 view_position, vec3 view_normal) { return 1.0; }
+float shadow_spot(int light, vec3 view_position, vec3 view_normal) { return 1.0; }
+#endif
 
 void main() {
     int base = g_Object * 5;
@@ -122,18 +140,38 @@ void main() {
     vec4 t3 = texelFetch(u_Materials, base + 3);
     Material m = Material(t0.rgb, t1.rgb, t2.rgb, t3.rgb, t0.w, t1.w);
 
-    vec3 n = normalize(g_Normal);
-    vec3 v = normalize(-g_Position);
+    vec3 position = g_Position;
+    vec3 n;
+#ifdef IMPOSTOR
+    {
+        // The pixel's place on the sphere's outline (gl_PointCoord runs down the point), the
+        // sphere's surface there seen from the eye: pixels whose centre is outside are not drawn.
+        vec2 c = (gl_PointCoord * 2.0 - 1.0) * g_Impostor.y;
+        c.y = -c.y;
+        float rr = dot(c, c);
+        if (rr > 1.0) {
+            discard;
+        }
+        vec3 w = normalize(-g_Position);
+        vec3 across = cross(vec3(0.0, 1.0, 0.0), w);
+        vec3 u = dot(across, across) > 1e-6 ? normalize(across) : vec3(1.0, 0.0, 0.0);
+        n = c.x * u + c.y * cross(w, u) + sqrt(1.0 - rr) * w;
+        position = g_Position + n * g_Impostor.x;
+    }
+#else
+    n = normalize(g_Normal);
+#endif
+    vec3 v = normalize(-position);
     vec3 color = u_GlobalAmbient.rgb * m.ambient;
 
     for (int i = 0; i < u_LightCounts.x; ++i) {
         PointLight light = u_PointLights[i];
-        vec3 to_light = light.position.xyz - g_Position;
+        vec3 to_light = light.position.xyz - position;
         float d = length(to_light);
         vec3 l = to_light / d;
         color += (light.ambient.rgb * m.ambient +
                   diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m) *
-                      shadow_point(i, g_Position, n)) *
+                      shadow_point(i, position, n)) *
                  attenuation(light.attenuation, d);
     }
     for (int i = 0; i < u_LightCounts.y; ++i) {
@@ -141,11 +179,11 @@ void main() {
         color += light.ambient.rgb * m.ambient +
                  diffuse_specular(n, light.direction.xyz, v, light.diffuse.rgb,
                                   light.specular.rgb, m) *
-                     shadow_directional(i, g_Position, n);
+                     shadow_directional(i, position, n);
     }
     for (int i = 0; i < u_LightCounts.z; ++i) {
         SpotLight light = u_SpotLights[i];
-        vec3 to_light = light.position.xyz - g_Position;
+        vec3 to_light = light.position.xyz - position;
         float d = length(to_light);
         vec3 l = to_light / d;
         // Cosine between the cone axis and the direction from the light to the fragment.
@@ -156,7 +194,7 @@ void main() {
                                         : (theta >= outer ? 1.0 : 0.0);
         // The light's ambient term ignores the cone, so a spot never leaves total darkness.
         color += (light.ambient.rgb * m.ambient +
-                  intensity * shadow_spot(i, g_Position, n) *
+                  intensity * shadow_spot(i, position, n) *
                       diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m)) *
                  attenuation(light.attenuation, d);
     }
@@ -165,7 +203,7 @@ void main() {
     color += emission(m.emissive, emissive_layer, false);
     float alpha = t2.w;
     if (m.layer >= 0.0) {
-        vec4 texel = texture(u_Textures, vec3(g_TexCoord, m.layer));
+        vec4 texel = sample_layer(u_Textures, m.layer);
         color *= texel.rgb;
         alpha *= texel.a;
     }

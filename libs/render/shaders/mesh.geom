@@ -10,11 +10,13 @@ layout(location = 0) in vec3 v_Position[];
 layout(location = 1) in vec3 v_Normal[];
 layout(location = 2) in vec2 v_TexCoord[];
 layout(location = 3) flat in int v_Object[];
+layout(location = 4) flat in vec2 v_Impostor[]; // (0, 0): impostors are never exploded
 
 layout(location = 0) out vec3 g_Position;
 layout(location = 1) out vec3 g_Normal;
 layout(location = 2) out vec2 g_TexCoord;
 layout(location = 3) flat out int g_Object;
+layout(location = 4) flat out vec2 g_Impostor;
 
 uniform mat4 u_Projection;
 uniform float u_Explode;
@@ -29,6 +31,7 @@ void main() {
         g_Normal = v_Normal[i];
         g_TexCoord = v_TexCoord[i];
         g_Object = v_Object[i];
+        g_Impostor = v_Impostor[i];
         gl_Position = u_Projection * vec4(g_Position, 1.0);
         EmitVertex();
     }

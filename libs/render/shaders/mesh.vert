@@ -14,11 +14,20 @@ layout(location = 10) in int a_Object;
 
 uniform mat4 u_View;
 uniform mat4 u_Projection;
+#ifdef IMPOSTOR
+// Sphere impostors (renderer.cpp, impostor_level): the mesh is one vertex, the centre of the
+// volume sphere, with its radius in model units in a_TexCoord.x; drawn as a point as wide as the
+// sphere (at least a pixel). u_PointScale: the target's pixels per clip-space unit.
+uniform float u_PointScale;
+#endif
 
 layout(location = 0) out vec3 v_Position; // view space
 layout(location = 1) out vec3 v_Normal;   // view space, not normalised
 layout(location = 2) out vec2 v_TexCoord;
 layout(location = 3) flat out int v_Object;
+// Impostors: the sphere's radius in view units, and the point's size over the sphere's diameter
+// (above 1 for a sphere under a pixel, drawn on a point of one pixel).
+layout(location = 4) flat out vec2 v_Impostor;
 
 void main() {
     vec4 view_position = u_View * (a_World * vec4(a_Position, 1.0));
@@ -27,4 +36,13 @@ void main() {
     v_TexCoord = a_TexCoord;
     v_Object = a_Object;
     gl_Position = u_Projection * view_position;
+#ifdef IMPOSTOR
+    // The radius scaled as the volume (the view matrix is rigid).
+    float radius = a_TexCoord.x * pow(abs(determinant(mat3(a_World))), 1.0 / 3.0);
+    float diameter = max(2.0 * radius * u_PointScale / gl_Position.w, 1e-6);
+    gl_PointSize = max(diameter, 1.0);
+    v_Impostor = vec2(radius, gl_PointSize / diameter);
+#else
+    v_Impostor = vec2(0.0);
+#endif
 }

@@ -4,6 +4,8 @@
 // light over the map's far distance, so that the lookup's bias is in world units everywhere.
 
 layout(location = 0) in vec3 v_World;
+layout(location = 1) flat in float v_Ratio;
+layout(location = 20) uniform int u_Impostor;
 
 #ifdef LINEAR_DEPTH
 uniform vec3 u_LightPosition;
@@ -11,6 +13,13 @@ uniform float u_InverseFar;
 #endif
 
 void main() {
+    // An impostor casts the sphere's outline: texels whose centre is outside it stay as they are.
+    if (u_Impostor != 0) {
+        vec2 c = (gl_PointCoord * 2.0 - 1.0) * v_Ratio;
+        if (dot(c, c) > 1.0) {
+            discard;
+        }
+    }
 #ifdef LINEAR_DEPTH
     gl_FragDepth = length(v_World - u_LightPosition) * u_InverseFar;
 #endif

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <tuple>
 
 #include <fmt/format.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 #include <meshoptimizer.h>
 
 #include <orrery/geometry/result.hpp>
@@ -125,6 +128,54 @@ std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOp
         previous_error = model_error;
     }
     return chain;
+}
+
+std::optional<VolumeSphere> volume_sphere(const geometry::MeshData& mesh) {
+    if (mesh.indices.size() % 3 != 0) {
+        throw PreconditionError(
+            fmt::format("render::volume_sphere(): expected a multiple of 3 indices, got {}",
+                        mesh.indices.size()));
+    }
+    if (mesh.positions.empty()) {
+        return std::nullopt;
+    }
+    // Relative to a point inside the bounds, for precision: each triangle with it spans a
+    // tetrahedron of signed volume a . (b x c) / 6, centroid (o + a + b + c) / 4.
+    glm::dvec3 lo(mesh.positions[0]);
+    glm::dvec3 hi = lo;
+    for (const glm::vec3& p : mesh.positions) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    const glm::dvec3 origin = 0.5 * (lo + hi);
+    double volume = 0.0;
+    glm::dvec3 moment(0.0);
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (mesh.indices[t + k] >= mesh.vertex_count()) {
+                throw PreconditionError(fmt::format(
+                    "render::volume_sphere(): expected indices below the {} vertices, got {}",
+                    mesh.vertex_count(), mesh.indices[t + k]));
+            }
+        }
+        const glm::dvec3 a = glm::dvec3(mesh.positions[mesh.indices[t]]) - origin;
+        const glm::dvec3 b = glm::dvec3(mesh.positions[mesh.indices[t + 1]]) - origin;
+        const glm::dvec3 c = glm::dvec3(mesh.positions[mesh.indices[t + 2]]) - origin;
+        const double v = glm::dot(a, glm::cross(b, c)) / 6.0;
+        volume += v;
+        moment += v * (a + b + c) / 4.0;
+    }
+    double reach = 0.0; // the bounding sphere around `origin`
+    for (const glm::vec3& p : mesh.positions) {
+        reach = std::max(reach, glm::length(glm::dvec3(p) - origin));
+    }
+    const double pi = 3.14159265358979323846;
+    const double bounding_volume = 4.0 / 3.0 * pi * reach * reach * reach;
+    if (!(volume > bounding_volume / 20.0)) {
+        return std::nullopt;
+    }
+    return VolumeSphere{glm::vec3(origin + moment / volume),
+                        static_cast<float>(std::cbrt(3.0 * volume / (4.0 * pi)))};
 }
 
 int select_lod(std::span<const float> errors, float pixels_per_unit, float max_error_pixels,

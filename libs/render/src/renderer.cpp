@@ -46,6 +46,14 @@ constexpr int texture_group_mask = (1 << texture_group_bits) - 1;
 
 constexpr std::size_t material_texels = 5; // mesh.frag's layout
 
+// The level of detail of a sphere impostor (ViewOptions::impostor_pixels): the mesh's volume
+// sphere drawn as one point. Its GPU mesh is one vertex (the sphere's centre, its radius in the
+// texture coordinate u) drawn as GL_POINTS by the IMPOSTOR variant of mesh.vert and mesh.frag,
+// which size the point and shade it as the sphere, and in the shadow pass by shadow_depth.vert
+// and shadow_depth.frag where u_Impostor (at this location) is 1.
+constexpr int impostor_level = 7;
+constexpr int impostor_uniform = 20;
+
 // Per-instance vertex attributes (mesh.vert, normals.vert), one Instance per drawn object in
 // slot order, read through vertex-buffer binding 1 with divisor 1: a draw of objects
 // [begin, end) is one glDrawElementsInstancedBaseInstance(count = end - begin, base = begin).
@@ -129,6 +137,9 @@ enum class MeshPass { Opaque, Blended };
 // normals or lines compiles only the lit mesh program.
 enum class ProgramKind {
     Lit,
+    LitShadows,
+    LitImpostor,
+    LitImpostorShadows,
     LitExplode,
     Unlit,
     UnlitExplode,
@@ -147,6 +158,7 @@ struct Renderer::Impl {
     struct Lods {
         std::vector<GpuMesh> meshes;
         std::vector<float> errors;
+        std::optional<GpuMesh> impostor; // a mesh with a volume (volume_sphere())
     };
     std::vector<Lods> lods;
 
@@ -188,6 +200,7 @@ struct Renderer::Impl {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> caster_keys;
     RenderStats stats;
     PassTimer* timer = nullptr;
+    float point_scale = 0.0f; // the target's pixels per clip-space unit (select_levels())
 
     [[nodiscard]] Result<const Program*> program(ProgramKind kind);
     [[nodiscard]] Status validate(const FrameInput& frame) const;
@@ -208,7 +221,9 @@ struct Renderer::Impl {
     void compute_spheres(const FrameInput& frame);
     void select_levels(const FrameInput& frame, const ViewOptions& view, int width, int height);
     [[nodiscard]] const GpuMesh& level_mesh(MeshId mesh, int level) const {
-        return level == 0 ? meshes[mesh] : lods[mesh].meshes[static_cast<std::size_t>(level - 1)];
+        return level == 0                ? meshes[mesh]
+               : level == impostor_level ? *lods[mesh].impostor
+                                         : lods[mesh].meshes[static_cast<std::size_t>(level - 1)];
     }
     [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
     void pack_shadow_casters(const FrameInput& frame,
@@ -229,9 +244,19 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
     };
     const std::string max_lights = define_max_lights();
     const Variant variants[] = {
-        {{"mesh.vert", "mesh.frag", "shadows.frag"}, {max_lights}, "mesh (lit)"},
+        // Features as variants, not as branches on uniforms: llvmpipe runs both sides of an
+        // `if` under a mask, so an untaken shadow lookup still costs its nine taps (the demo's
+        // frame without shadows: 26 ms with the lookups' code in the shader, 21 ms without).
+        {{"mesh.vert", "mesh.frag"}, {max_lights}, "mesh (lit)"},
+        {{"mesh.vert", "mesh.frag", "shadows.frag"},
+         {max_lights, "SHADOWS"},
+         "mesh (lit, shadows)"},
+        {{"mesh.vert", "mesh.frag"}, {max_lights, "IMPOSTOR"}, "mesh (lit impostors)"},
+        {{"mesh.vert", "mesh.frag", "shadows.frag"},
+         {max_lights, "IMPOSTOR", "SHADOWS"},
+         "mesh (lit impostors, shadows)"},
         {{"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"},
-         {max_lights},
+         {max_lights, "SHADOWS"},
          "mesh (lit, explode)"},
         {{"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
         {{"mesh.vert", "mesh.geom", "mesh.frag"}, {"UNLIT"}, "mesh (unlit, explode)"},
@@ -263,17 +288,18 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
             fmt::format("render::Renderer::create(): expected texture_size in [1, {}], got {}",
                         max_texture_size, options.texture_size));
     }
-    if (options.lod_levels < 0 || options.lod_levels > 7) {
+    if (options.lod_levels < 0 || options.lod_levels >= impostor_level) {
         throw PreconditionError(
-            fmt::format("render::Renderer::create(): expected lod_levels in [0, 7], got {}",
+            fmt::format("render::Renderer::create(): expected lod_levels in [0, 6], got {}",
                         options.lod_levels));
     }
     auto impl = std::make_unique<Impl>();
     impl->options = options;
     impl->textures = detail::TextureSet(options.texture_size);
-    // The lit program now (every scene draws with it; a broken build fails here, not at the
-    // first frame); the others at their first use.
-    if (Result<const Program*> lit = impl->program(ProgramKind::Lit); !lit) {
+    // The lit program with shadows now (the demo draws with it, and it links both fragment
+    // shader files: a broken build fails here, not at the first frame); the others at their
+    // first use.
+    if (Result<const Program*> lit = impl->program(ProgramKind::LitShadows); !lit) {
         return lit.error();
     }
     Result<detail::SkyPass> sky = detail::SkyPass::create();
@@ -317,6 +343,16 @@ MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label
             add_instance_attributes(lods.meshes.back().vertex_array());
             lods.errors.push_back(level.error);
         }
+    }
+    if (const std::optional<VolumeSphere> sphere =
+            impl_->options.lod_levels > 0 ? volume_sphere(mesh) : std::nullopt) {
+        geometry::MeshData point;
+        point.positions = {sphere->center};
+        point.normals = {glm::vec3(0.0f, 0.0f, 1.0f)};
+        point.uvs = {glm::vec2(sphere->radius, 0.0f)};
+        point.indices = {0, 0, 0}; // drawn as one point: the first index
+        lods.impostor = upload_mesh(point, fmt::format("{} impostor", label));
+        add_instance_attributes(lods.impostor->vertex_array());
     }
     return static_cast<MeshId>(impl_->meshes.size() - 1);
 }
@@ -443,7 +479,11 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
             }
         }
         const int level = draw_levels[i];
-        if (level > 0) {
+        if (level == impostor_level) {
+            ++stats.lod_objects;
+            ++stats.impostors;
+            stats.lod_triangles_saved += meshes[draw.mesh].index_count() / 3;
+        } else if (level > 0) {
             ++stats.lod_objects;
             stats.lod_triangles_saved +=
                 (meshes[draw.mesh].index_count() - level_mesh(draw.mesh, level).index_count()) / 3;
@@ -586,6 +626,7 @@ void Renderer::Impl::begin_target(const FrameInput& frame, const RenderTarget& t
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     glDisable(GL_BLEND);
+    glEnable(GL_PROGRAM_POINT_SIZE); // impostors size their points
 }
 
 template <class DrawRun>
@@ -599,10 +640,11 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
             ++end;
         }
         const MeshId mesh = frame.draws[order[begin]].mesh;
-        const GpuMesh& gpu = level_mesh(mesh, static_cast<int>((key >> 60) & 7u));
+        const int level = static_cast<int>((key >> 60) & 7u);
+        const GpuMesh& gpu = level_mesh(mesh, level);
         glVertexArrayVertexBuffer(gpu.vertex_array(), instance_binding, instances.id(), 0,
                                   sizeof(Instance));
-        draw_run(gpu, static_cast<int>(key & 0x0FFFFFFFu), begin, end);
+        draw_run(gpu, static_cast<int>(key & 0x0FFFFFFFu), begin, end, level == impostor_level);
         begin = end;
     }
 }
@@ -630,19 +672,34 @@ void Renderer::Impl::select_levels(const FrameInput& frame, const ViewOptions& v
         0.5f * std::max(std::abs(projection[0][0]) * static_cast<float>(width),
                         std::abs(projection[1][1]) * static_cast<float>(height));
     const float w_per_distance = std::abs(projection[2][3]); // 1 perspective, 0 orthographic
+    point_scale = pixels_per_clip_unit;
     const bool lod = view.lod && view.look == Look::Modern && !view.wireframe;
+    // Impostors are points, which the explode and normals geometry shaders do not take.
+    const bool impostors = lod && view.impostor_pixels > 0.0f && view.explode == 0.0f &&
+                           !view.force_geometry_stage && !view.normals;
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
         const DrawItem& draw = frame.draws[i];
         const Lods& chain = lods[draw.mesh];
         int level = 0;
-        if (lod && !chain.errors.empty() && bounds[draw.mesh].radius > 0.0f) {
+        if (lod && (!chain.errors.empty() || chain.impostor) && bounds[draw.mesh].radius > 0.0f) {
             const BoundingSphere& sphere = spheres[i];
             const float w = (clip_from_world * glm::vec4(sphere.center, 1.0f)).w -
                             w_per_distance * sphere.radius;
             if (w > 0.0f) {
-                const float scale = sphere.radius / bounds[draw.mesh].radius;
-                level = select_lod(chain.errors, scale * pixels_per_clip_unit / w,
-                                   view.lod_error_pixels, draw_levels[i], lod_hysteresis);
+                const float diameter = 2.0f * sphere.radius * pixels_per_clip_unit / w;
+                const float limit = draw_levels[i] == impostor_level
+                                        ? view.impostor_pixels
+                                        : view.impostor_pixels * (1.0f - lod_hysteresis);
+                if (impostors && chain.impostor && diameter < limit) {
+                    level = impostor_level;
+                } else {
+                    const int previous = draw_levels[i] == impostor_level
+                                             ? static_cast<int>(chain.errors.size())
+                                             : draw_levels[i];
+                    const float scale = sphere.radius / bounds[draw.mesh].radius;
+                    level = select_lod(chain.errors, scale * pixels_per_clip_unit / w,
+                                       view.lod_error_pixels, previous, lod_hysteresis);
+                }
             }
         }
         draw_levels[i] = static_cast<std::uint8_t>(level);
@@ -754,14 +811,19 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
             for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
                 const ShadowRun& run = runs[r];
                 const GpuMesh& mesh = level_mesh(run.mesh, run.level);
+                const bool impostor = run.level == impostor_level;
                 glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
                                           shadow_instances.id(), 0, sizeof(Instance));
                 glBindVertexArray(mesh.vertex_array());
+                glUniform1i(impostor_uniform, impostor ? 1 : 0);
                 glDrawElementsInstancedBaseInstance(
-                    GL_TRIANGLES, static_cast<GLsizei>(mesh.index_count()), GL_UNSIGNED_INT,
+                    impostor ? GL_POINTS : GL_TRIANGLES,
+                    static_cast<GLsizei>(impostor ? 1 : mesh.index_count()), GL_UNSIGNED_INT,
                     nullptr, static_cast<GLsizei>(run.end - run.begin),
                     static_cast<GLuint>(run.begin));
-                stats.shadow_triangles += (run.end - run.begin) * mesh.index_count() / 3;
+                if (!impostor) {
+                    stats.shadow_triangles += (run.end - run.begin) * mesh.index_count() / 3;
+                }
                 ++calls;
             }
             return calls;
@@ -776,35 +838,60 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
                                    MeshPass pass) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
     const bool course_look = view.look == Look::Course;
+    const bool shadowed = shadows.active();
     const ProgramKind kind =
         view.wireframe ? (explode ? ProgramKind::UnlitExplode : ProgramKind::Unlit)
         : course_look  ? (explode ? ProgramKind::CourseExplode : ProgramKind::Course)
-                       : (explode ? ProgramKind::LitExplode : ProgramKind::Lit);
-    const Result<const Program*> compiled = program(kind);
-    if (!compiled) {
-        return compiled.error();
-    }
-    const Program& p = **compiled;
-    p.use();
-    p.set("u_View", frame.camera.view);
-    p.set("u_Projection", frame.camera.projection);
-    if (explode) {
-        p.set("u_Explode", view.explode);
+        : explode      ? ProgramKind::LitExplode
+                       : (shadowed ? ProgramKind::LitShadows : ProgramKind::Lit);
+    // Impostor runs (only lit, never exploded: select_levels()) draw with the impostor variant.
+    const ProgramKind impostor_kind =
+        shadowed ? ProgramKind::LitImpostorShadows : ProgramKind::LitImpostor;
+    const auto use = [&](ProgramKind k) -> Status {
+        const Result<const Program*> compiled = program(k);
+        if (!compiled) {
+            return compiled.error();
+        }
+        const Program& p = **compiled;
+        p.use();
+        p.set("u_View", frame.camera.view);
+        p.set("u_Projection", frame.camera.projection);
+        if (k == impostor_kind) {
+            p.set("u_PointScale", point_scale);
+        }
+        if (explode) {
+            p.set("u_Explode", view.explode);
+        }
+        if (view.wireframe) {
+            p.set("u_UnlitColor", view.wireframe_color);
+        }
+        p.set("u_Highlight", view.highlight >= 0 ? static_cast<unsigned>(view.highlight) + 1u : 0u);
+        p.set("u_HighlightColor", view.highlight_color);
+        p.set("u_HighlightStrength", view.highlight_strength);
+        return Ok{};
+    };
+    if (Status used = use(kind); !used) {
+        return used;
     }
     if (view.wireframe) {
-        p.set("u_UnlitColor", view.wireframe_color);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
-    p.set("u_Highlight", view.highlight >= 0 ? static_cast<unsigned>(view.highlight) + 1u : 0u);
-    p.set("u_HighlightColor", view.highlight_color);
-    p.set("u_HighlightStrength", view.highlight_strength);
     materials.bind(unit_materials);
     lights.bind_uniform(binding_lights);
     shadows.bind();
     bool blending = false;
-    for_each_run(frame, [&](const GpuMesh& mesh, int group, std::size_t begin, std::size_t end) {
-        if (blended(frame.draws[order[begin]]) != (pass == MeshPass::Blended)) {
+    bool points = false; // the impostor program is in use
+    Status status = Ok{};
+    for_each_run(frame, [&](const GpuMesh& mesh, int group, std::size_t begin, std::size_t end,
+                            bool impostor) {
+        if (!status || blended(frame.draws[order[begin]]) != (pass == MeshPass::Blended)) {
             return;
+        }
+        if (impostor != points) {
+            points = impostor;
+            if (status = use(points ? impostor_kind : kind); !status) {
+                return;
+            }
         }
         if (!blending && !view.wireframe && pass == MeshPass::Blended) {
             // The blended runs, after the opaque ones and the sky: source-over onto what those
@@ -822,17 +909,20 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
             .bind(unit_textures);
         textures.array(group >> texture_group_bits).bind(unit_emissive_textures);
         glBindVertexArray(mesh.vertex_array());
-        const auto indices = static_cast<GLsizei>(mesh.index_count());
-        stats.triangles += (end - begin) * mesh.index_count() / 3;
+        const GLenum mode = impostor ? GL_POINTS : GL_TRIANGLES;
+        const auto indices = static_cast<GLsizei>(impostor ? 1 : mesh.index_count());
+        if (!impostor) {
+            stats.triangles += (end - begin) * mesh.index_count() / 3;
+        }
         if (view.instancing) {
-            glDrawElementsInstancedBaseInstance(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr,
+            glDrawElementsInstancedBaseInstance(mode, indices, GL_UNSIGNED_INT, nullptr,
                                                 static_cast<GLsizei>(end - begin),
                                                 static_cast<GLuint>(begin));
             ++stats.mesh_draw_calls;
         } else {
             for (std::size_t i = begin; i < end; ++i) {
-                glDrawElementsInstancedBaseInstance(GL_TRIANGLES, indices, GL_UNSIGNED_INT, nullptr,
-                                                    1, static_cast<GLuint>(i));
+                glDrawElementsInstancedBaseInstance(mode, indices, GL_UNSIGNED_INT, nullptr, 1,
+                                                    static_cast<GLuint>(i));
                 ++stats.mesh_draw_calls;
             }
         }
@@ -844,7 +934,7 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
     if (view.wireframe) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
-    return Ok{};
+    return status;
 }
 
 Status Renderer::Impl::draw_normals(const FrameInput& frame, const ViewOptions& view) {
@@ -861,7 +951,7 @@ Status Renderer::Impl::draw_normals(const FrameInput& frame, const ViewOptions& 
     np.set("u_Projection", frame.camera.projection);
     np.set("u_Length", view.normal_length);
     np.set("u_Color", view.normal_color);
-    for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end) {
+    for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end, bool) {
         glBindVertexArray(mesh.vertex_array());
         glDrawArraysInstancedBaseInstance(GL_POINTS, 0, static_cast<GLsizei>(mesh.vertex_count()),
                                           static_cast<GLsizei>(end - begin),

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
@@ -237,6 +238,7 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view, 
         // lookup's bias keeps lit surfaces off their own depth.
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
+        glEnable(GL_PROGRAM_POINT_SIZE);
         const Program* bound = nullptr;
         for (std::size_t v = 0; v < views_.size(); ++v) {
             const View& map = views_[v];
@@ -255,6 +257,11 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view, 
             const float one = 1.0f;
             glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &one);
             program.set("u_LightViewProjection", map.view_projection);
+            // Pixels of the map per clip-space unit, for impostors' points: the projection's y
+            // scale (the length of the view-projection's second row, the view being rigid).
+            const glm::mat4& vp = map.view_projection;
+            program.set("u_PointScale", 0.5f * static_cast<float>(map.size) *
+                                            glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])));
             stats.shadow_draw_calls += draw_view(v);
         }
         maps_new_ = false;

@@ -76,6 +76,8 @@ public:
               RenderStats& stats);
     /// Binds the block (binding 1) and the two map arrays (units 4 and 5) for the mesh pass.
     void bind() const;
+    /// Whether the frame prepare() planned has shadow maps (drawn or kept).
+    [[nodiscard]] bool active() const noexcept { return !views_.empty(); }
 
 private:
     void ensure_capacity(int maps_2d, int maps_cube);

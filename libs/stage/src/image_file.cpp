@@ -92,17 +92,13 @@ std::optional<std::string> png_chunk_error(std::span<const std::byte> bytes) {
 }
 
 // The formats stb_image reads but Orrery does not: none is a texture format of OBJ/MTL or glTF,
-// and stb_image's loaders for them are its least exercised (fuzz_image found its PNM loader
-// reading past its buffer on a 16-bit PGM with its pixels missing). Each is recognised by the
-// magic number stb_image's own test looks for, so with these refused stb_image never runs them.
+// and stb_image's loaders for them are its least exercised. Each is recognised by the magic
+// number stb_image's own test looks for, so with these refused stb_image never runs them.
 std::optional<std::string_view> refused_format(std::span<const std::byte> bytes) {
     const auto starts = [&](std::string_view magic) {
         return bytes.size() >= magic.size() &&
                std::memcmp(bytes.data(), magic.data(), magic.size()) == 0;
     };
-    if (starts("P5") || starts("P6")) {
-        return "PNM";
-    }
     if (starts("8BPS")) {
         return "Photoshop (PSD)";
     }
@@ -111,6 +107,64 @@ std::optional<std::string_view> refused_format(std::span<const std::byte> bytes)
     }
     if (starts("#?RADIANCE\n") || starts("#?RGBE\n")) {
         return "Radiance HDR";
+    }
+    return std::nullopt;
+}
+
+// A binary PNM (P5 grey, P6 RGB), checked before stb_image decodes it: 8 bits a sample only, and
+// every pixel present. fuzz_image found stb_image's PNM loader reading past its buffer on a 16-bit
+// PGM whose pixels are missing. The header is read as stb_image reads it: whitespace and '#'
+// comments between the magic number, the width, the height and the largest value.
+std::optional<std::string> pnm_error(std::span<const std::byte> bytes) {
+    if (bytes.size() < 2 || std::to_integer<char>(bytes[0]) != 'P' ||
+        (std::to_integer<char>(bytes[1]) != '5' && std::to_integer<char>(bytes[1]) != '6')) {
+        return std::nullopt;
+    }
+    const int channels = std::to_integer<char>(bytes[1]) == '5' ? 1 : 3;
+    std::size_t at = 2;
+    const auto skip = [&] {
+        while (at < bytes.size()) {
+            const char c = std::to_integer<char>(bytes[at]);
+            if (c == '#') {
+                while (at < bytes.size() && std::to_integer<char>(bytes[at]) != '\n') {
+                    ++at;
+                }
+            } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f') {
+                ++at;
+            } else {
+                break;
+            }
+        }
+    };
+    const auto number = [&]() -> std::optional<std::uint64_t> {
+        skip();
+        std::uint64_t value = 0;
+        const std::size_t first = at;
+        while (at < bytes.size() && std::to_integer<char>(bytes[at]) >= '0' &&
+               std::to_integer<char>(bytes[at]) <= '9' && at - first < 9) {
+            value = value * 10 + static_cast<std::uint64_t>(std::to_integer<char>(bytes[at]) - '0');
+            ++at;
+        }
+        return at > first ? std::optional(value) : std::nullopt;
+    };
+    const auto width = number();
+    const auto height = number();
+    const auto max_value = number();
+    if (!width || !height || !max_value || at >= bytes.size()) {
+        return std::string("malformed PNM header (expected P5 or P6, the width, the height and "
+                           "the largest sample value)");
+    }
+    if (*max_value > 255) {
+        return fmt::format("the PNM image's largest sample value is {}: only 8-bit PNM images "
+                           "(at most 255) are read",
+                           *max_value);
+    }
+    ++at; // the one whitespace byte before the pixels
+    const std::uint64_t needed = *width * *height * static_cast<std::uint64_t>(channels);
+    if (needed > bytes.size() - at) {
+        return fmt::format("truncated PNM: a {}x{} image needs {} bytes of pixels, and {} follow "
+                           "its header",
+                           *width, *height, needed, bytes.size() - at);
     }
     return std::nullopt;
 }
@@ -144,9 +198,12 @@ Result<render::Image> decode_image(std::span<const std::byte> bytes, std::string
     }
     if (const auto format = refused_format(bytes)) {
         return Error{file, 0,
-                     fmt::format("{} images are not read (textures may be PNG, JPEG, BMP, TGA or "
-                                 "GIF)",
+                     fmt::format("{} images are not read (textures may be PNG, JPEG, BMP, TGA, "
+                                 "GIF or 8-bit PNM)",
                                  *format)};
+    }
+    if (const auto pnm = pnm_error(bytes)) {
+        return Error{file, 0, *pnm};
     }
     if (const auto chunk_error = png_chunk_error(bytes)) {
         return Error{file, 0, *chunk_error};

@@ -351,7 +351,7 @@ TEST_CASE("engine: hostile input, class 5: --check means it will render") {
                  {"a truncated PNG texture",
                   {"@/cut_png.xml", "--check"},
                   2,
-                  {"cut_png.xml:8: error: texture 'cut.png': ", "cannot decode image"}},
+                  {"cut_png.xml:8: error: texture 'cut.png': ", "truncated PNG"}},
                  {"a truncated JPEG texture",
                   {"@/cut_jpg.xml", "--check"},
                   2,

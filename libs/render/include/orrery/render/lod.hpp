@@ -4,8 +4,11 @@
 // with hysteresis so that a draw near a threshold does not flicker between two levels.
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include <orrery/geometry/mesh.hpp>
 
@@ -50,5 +53,19 @@ struct LodChainOptions {
 /// it. Precondition: max_error_pixels > 0, hysteresis in [0, 1).
 [[nodiscard]] int select_lod(std::span<const float> errors, float pixels_per_unit,
                              float max_error_pixels, int previous, float hysteresis) noexcept;
+
+/// The sphere of a closed mesh's volume, centred on its centroid: what a sphere impostor
+/// (ViewOptions::impostor_pixels) draws in its place when it covers a few pixels, so that the blob
+/// on screen has the mesh's area on average over its orientations (exactly for a sphere).
+struct VolumeSphere {
+    glm::vec3 center{0.0f};
+    float radius = 0.0f; ///< (3 V / 4 pi)^(1/3), model units
+};
+
+/// The volume sphere of `mesh` (the divergence theorem over its counter-clockwise triangles), or
+/// none when the mesh encloses less than 1/20 of its bounding sphere's volume: an open or flat
+/// mesh (a plane, a ring of one side), an inside-out one, or a thin one, which a sphere would
+/// misrepresent. Precondition: as lod_chain().
+[[nodiscard]] std::optional<VolumeSphere> volume_sphere(const geometry::MeshData& mesh);
 
 } // namespace orrery::render

@@ -188,7 +188,14 @@ struct ViewOptions {
     /// changes (by about lod_error_pixels at silhouettes); stage::default_view() turns it on.
     bool lod = false;
     float lod_error_pixels = 0.5f; ///< > 0, target pixels
-    bool sky = true;               ///< draw the sky (Renderer::set_sky()) behind everything
+    /// With `lod`: a draw whose bounding sphere is less than this many pixels across (entered
+    /// below (1 - lod_hysteresis) of it) is drawn as a sphere impostor: one point sprite, shaded
+    /// per pixel as the sphere of its mesh's volume (render::volume_sphere(); meshes without a
+    /// volume keep their triangles), its texture's mean colour, lit, shadowed and casting as the
+    /// mesh. Only pixels whose centre lies inside the sphere's outline are drawn, as a
+    /// triangle's. 0 = never. Not with explode or the normals view (they need triangles).
+    float impostor_pixels = 4.0f;
+    bool sky = true; ///< draw the sky (Renderer::set_sky()) behind everything
     /// Shadows of the lights that cast them (PointLight::shadows, ...); false: none at all, and
     /// no shadow pass runs.
     bool shadows = true;
@@ -212,7 +219,8 @@ struct RendererOptions {
     /// Side of each face of a shadowed point light's cube depth map, pixels (>= 16).
     int point_shadow_map_size = 1024;
     /// Coarser levels add_mesh() makes of each mesh (render::lod_chain(), halving the triangles
-    /// each time), in [0, 7]; 0: none.
+    /// each time), in [0, 6]; 0: none, and no sphere impostors either (ViewOptions::
+    /// impostor_pixels; the impostor is level 7).
     int lod_levels = 3;
     /// Meshes with more triangles get no coarser levels (simplifying them would take long at
     /// start-up: about a second per million triangles).
@@ -228,6 +236,7 @@ struct RenderStats {
     std::size_t triangles_culled = 0;    ///< their triangles
     std::size_t lod_objects = 0;         ///< drawn draws at a coarser level than the full mesh
     std::size_t lod_triangles_saved = 0; ///< their full meshes' triangles minus those drawn
+    std::size_t impostors = 0; ///< of lod_objects, those drawn as sphere impostors (points)
     /// Depth maps the frame's shadows use (a point light's cube counts 6), drawn or reused.
     std::size_t shadow_maps = 0;
     /// Of those, the maps kept from the frame before, not drawn: every map looks the same way at
