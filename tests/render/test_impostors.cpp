@@ -104,7 +104,7 @@ TEST_CASE("impostors: the pixels inside the sphere's outline, each lit as the sp
     CHECK(std::abs(mesh_drawn - drawn) < drawn * 3 / 100);
 }
 
-TEST_CASE("impostors: chosen below the size with hysteresis; never flat, exploded or without LOD") {
+TEST_CASE("impostors: chosen below the size with hysteresis, never flat, exploded or without LOD") {
     GlFixture gl(size);
     const MeshId ball = gl.renderer.add_mesh(geometry::sphere(1.0f, 48, 24), "ball");
     const MeshId flat = gl.renderer.add_mesh(xz_plane(4), "plane");

@@ -131,7 +131,7 @@ TEST_CASE("select_lod: the coarsest level within the pixel error, entered with a
     CHECK(select_lod(errors, 9.0f, 1.0f, 3, 0.0f) == 1);
 }
 
-TEST_CASE("volume_sphere: the sphere of a closed mesh's volume; none for a flat or open mesh") {
+TEST_CASE("volume_sphere: the sphere of a closed mesh's volume, none for a flat or open mesh") {
     // A fine sphere: nearly the unit sphere (the polyhedron inside it has a little less volume).
     const auto ball = volume_sphere(geometry::sphere(1.0f, 48, 24));
     REQUIRE(ball.has_value());

@@ -250,7 +250,7 @@ TEST_CASE("PSD, PIC and HDR images are refused by name, before stb_image decodes
     }
 }
 
-TEST_CASE("8-bit PNM images decode; 16-bit, truncated and malformed ones are refused first") {
+TEST_CASE("8-bit PNM images decode, 16-bit, truncated and malformed ones are refused first") {
     using namespace std::string_view_literals;
     // As netpbm's tools write them (a comment after the magic number, as pnmtools and GIMP add).
     const auto ppm =

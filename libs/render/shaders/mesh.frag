@@ -55,15 +55,6 @@ vec4 sample_layer(sampler2DArray textures, float layer) {
 #endif
 }
 
-// The emission: the factor alone (added before the texture modulation, which dims it too: the
-// fixed-function rule), or with an emissive texture the factor times it, added after.
-vec3 emission(vec3 factor, float layer, bool after_texture) {
-    if ((layer >= 0.0) != after_texture) {
-        return vec3(0.0);
-    }
-    return layer >= 0.0 ? factor * sample_layer(u_EmissiveTextures, layer).rgb : factor;
-}
-
 // Everything in view space; colours linear. std140, mirrored by LightBlock in renderer.cpp.
 struct PointLight {
     vec4 position;    // xyz
@@ -199,15 +190,25 @@ void main() {
                  attenuation(light.attenuation, d);
     }
 
+    // The emission: without an emissive texture the factor, added before the texture modulation
+    // (which dims it too: the fixed-function rule); with one, the factor times it, added after.
+    // Textures are sampled whether the material has one or not and the result selected, not
+    // branched on (llvmpipe runs both sides of a branch anyway); layer -1 reads layer 0, unused.
+    // Variant EMISSIVE_TEXTURES: some material of the frame has an emissive texture.
+#ifdef EMISSIVE_TEXTURES
     float emissive_layer = texelFetch(u_Materials, base + 4).y;
-    color += emission(m.emissive, emissive_layer, false);
-    float alpha = t2.w;
-    if (m.layer >= 0.0) {
-        vec4 texel = sample_layer(u_Textures, m.layer);
-        color *= texel.rgb;
-        alpha *= texel.a;
-    }
-    color += emission(m.emissive, emissive_layer, true);
+    bool emissive_textured = emissive_layer >= 0.0;
+    vec3 emissive_texel = sample_layer(u_EmissiveTextures, max(emissive_layer, 0.0)).rgb;
+#else
+    const bool emissive_textured = false;
+    const vec3 emissive_texel = vec3(0.0);
+#endif
+    color += emissive_textured ? vec3(0.0) : m.emissive;
+    vec4 sampled = sample_layer(u_Textures, max(m.layer, 0.0));
+    vec4 texel = m.layer >= 0.0 ? sampled : vec4(1.0);
+    color *= texel.rgb;
+    float alpha = t2.w * texel.a;
+    color += emissive_textured ? m.emissive * emissive_texel : vec3(0.0);
     // The alpha rule (renderer.cpp): a mask drops what is below its cutoff, a blend keeps alpha.
     if (t3.w >= 0.0 && alpha < t3.w) {
         discard;

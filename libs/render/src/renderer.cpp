@@ -136,11 +136,8 @@ enum class MeshPass { Opaque, Blended };
 // The shader programs, compiled at their first use: a frame that shows no wireframe, explode,
 // normals or lines compiles only the lit mesh program.
 enum class ProgramKind {
-    Lit,
-    LitShadows,
-    LitImpostor,
-    LitImpostorShadows,
-    LitExplode,
+    Lit, // Lit + LitFeature bits: 8 variants
+    LitExplode = Lit + 8,
     Unlit,
     UnlitExplode,
     Normals,
@@ -149,6 +146,20 @@ enum class ProgramKind {
     CourseExplode,
     Count
 };
+
+// The lit mesh program's features, compiled in as variants (mesh.frag's defines) rather than
+// branched on: llvmpipe runs both sides of an `if` under a mask, so an untaken shadow lookup
+// still costs its nine taps (the demo's frame without shadows: 26 ms with the lookups' code in
+// the shader, 21 ms without). Each variant is compiled at its first use.
+enum LitFeature : int {
+    lit_shadows = 1,           // SHADOWS: the frame has shadow maps (shadows.frag linked)
+    lit_impostor = 2,          // IMPOSTOR: sphere impostors (points)
+    lit_emissive_textures = 4, // EMISSIVE_TEXTURES: some drawn material has an emissive texture
+};
+
+ProgramKind lit_kind(int features) {
+    return static_cast<ProgramKind>(static_cast<int>(ProgramKind::Lit) + features);
+}
 
 struct Renderer::Impl {
     RendererOptions options;
@@ -200,7 +211,9 @@ struct Renderer::Impl {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> caster_keys;
     RenderStats stats;
     PassTimer* timer = nullptr;
-    float point_scale = 0.0f; // the target's pixels per clip-space unit (select_levels())
+    float point_scale = 0.0f;       // the target's pixels per clip-space unit (select_levels())
+    bool emissive_textures = false; // a drawn material has one (pack_objects())
+    std::string lit_label;          // program()'s label of a lit variant
 
     [[nodiscard]] Result<const Program*> program(ProgramKind kind);
     [[nodiscard]] Status validate(const FrameInput& frame) const;
@@ -244,19 +257,8 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
     };
     const std::string max_lights = define_max_lights();
     const Variant variants[] = {
-        // Features as variants, not as branches on uniforms: llvmpipe runs both sides of an
-        // `if` under a mask, so an untaken shadow lookup still costs its nine taps (the demo's
-        // frame without shadows: 26 ms with the lookups' code in the shader, 21 ms without).
-        {{"mesh.vert", "mesh.frag"}, {max_lights}, "mesh (lit)"},
-        {{"mesh.vert", "mesh.frag", "shadows.frag"},
-         {max_lights, "SHADOWS"},
-         "mesh (lit, shadows)"},
-        {{"mesh.vert", "mesh.frag"}, {max_lights, "IMPOSTOR"}, "mesh (lit impostors)"},
-        {{"mesh.vert", "mesh.frag", "shadows.frag"},
-         {max_lights, "IMPOSTOR", "SHADOWS"},
-         "mesh (lit impostors, shadows)"},
         {{"mesh.vert", "mesh.geom", "mesh.frag", "shadows.frag"},
-         {max_lights, "SHADOWS"},
+         {max_lights, "SHADOWS", "EMISSIVE_TEXTURES"},
          "mesh (lit, explode)"},
         {{"mesh.vert", "mesh.frag"}, {"UNLIT"}, "mesh (unlit)"},
         {{"mesh.vert", "mesh.geom", "mesh.frag"}, {"UNLIT"}, "mesh (unlit, explode)"},
@@ -267,7 +269,30 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
          {max_lights},
          "mesh (course look, explode)"},
     };
-    const Variant& variant = variants[static_cast<int>(kind)];
+    Variant lit;
+    const int index = static_cast<int>(kind);
+    if (index < static_cast<int>(ProgramKind::LitExplode)) {
+        lit.files = {"mesh.vert", "mesh.frag"};
+        lit.defines = {max_lights};
+        std::string features;
+        const auto feature = [&](int bit, const char* define, const char* name) {
+            if ((index & bit) != 0) {
+                lit.defines.emplace_back(define);
+                features += fmt::format(", {}", name);
+            }
+        };
+        feature(lit_shadows, "SHADOWS", "shadows");
+        feature(lit_impostor, "IMPOSTOR", "impostors");
+        feature(lit_emissive_textures, "EMISSIVE_TEXTURES", "emissive textures");
+        if ((index & lit_shadows) != 0) {
+            lit.files.emplace_back("shadows.frag");
+        }
+        lit_label = fmt::format("mesh (lit{})", features);
+        lit.label = lit_label;
+    }
+    const Variant& variant = index < static_cast<int>(ProgramKind::LitExplode)
+                                 ? lit
+                                 : variants[index - static_cast<int>(ProgramKind::LitExplode)];
     Result<Program> compiled =
         Program::compile(render_shaders(), variant.files, variant.defines, variant.label);
     if (!compiled) {
@@ -299,7 +324,7 @@ Result<Renderer> Renderer::create(const RendererOptions& options) {
     // The lit program with shadows now (the demo draws with it, and it links both fragment
     // shader files: a broken build fails here, not at the first frame); the others at their
     // first use.
-    if (Result<const Program*> lit = impl->program(ProgramKind::LitShadows); !lit) {
+    if (Result<const Program*> lit = impl->program(lit_kind(lit_shadows)); !lit) {
         return lit.error();
     }
     Result<detail::SkyPass> sky = detail::SkyPass::create();
@@ -467,6 +492,7 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
         std::abs(view.explode) + (view.normals ? std::abs(view.normal_length) : 0.0f);
     order.clear();
     run_keys.resize(count);
+    emissive_textures = false;
     for (std::size_t i = 0; i < count; ++i) {
         const DrawItem& draw = frame.draws[i];
         if (view.culling) {
@@ -495,6 +521,7 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
                       (static_cast<std::uint64_t>(draw.mesh) << 28) |
                       texture_groups(draw.material, encoding);
         order.push_back(static_cast<std::uint32_t>(i));
+        emissive_textures = emissive_textures || draw.material.emissive_layer >= 0;
     }
     // Sorted by blending, mesh, then texture array (stable: equal keys keep submission order),
     // so each run is one contiguous range of slots: one instanced draw per run.
@@ -838,15 +865,15 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
                                    MeshPass pass) {
     const bool explode = view.explode != 0.0f || view.force_geometry_stage;
     const bool course_look = view.look == Look::Course;
-    const bool shadowed = shadows.active();
+    const int features =
+        (shadows.active() ? lit_shadows : 0) | (emissive_textures ? lit_emissive_textures : 0);
     const ProgramKind kind =
         view.wireframe ? (explode ? ProgramKind::UnlitExplode : ProgramKind::Unlit)
         : course_look  ? (explode ? ProgramKind::CourseExplode : ProgramKind::Course)
         : explode      ? ProgramKind::LitExplode
-                       : (shadowed ? ProgramKind::LitShadows : ProgramKind::Lit);
+                       : lit_kind(features);
     // Impostor runs (only lit, never exploded: select_levels()) draw with the impostor variant.
-    const ProgramKind impostor_kind =
-        shadowed ? ProgramKind::LitImpostorShadows : ProgramKind::LitImpostor;
+    const ProgramKind impostor_kind = lit_kind(features | lit_impostor);
     const auto use = [&](ProgramKind k) -> Status {
         const Result<const Program*> compiled = program(k);
         if (!compiled) {
