@@ -62,10 +62,12 @@ TEST_CASE("level of detail: small objects draw coarser levels within the bounds 
     CHECK(all.lod_triangles_saved == 0);
     ViewOptions on;
     on.lod = true;
+    on.impostor_pixels = 0.0f; // the triangle levels alone first
     const Image coarse = gl.render_image(frame, on);
     const RenderStats lod = gl.renderer.stats();
     // The far rocks and the planets (the near rocks are large enough for their full mesh).
     CHECK(lod.lod_objects > 100);
+    CHECK(lod.impostors == 0);
     CHECK(lod.triangles + lod.lod_triangles_saved == all.triangles);
     CHECK(lod.triangles * 10 < all.triangles * 7);
     CHECK(lod.shadow_triangles < all.shadow_triangles); // the casters use the same levels
@@ -81,6 +83,19 @@ TEST_CASE("level of detail: small objects draw coarser levels within the bounds 
     CHECK(diff.over_16 <= 0.01);
     // The same frame again: the levels stay (hysteresis), the picture too.
     CHECK(gl.render_image(frame, on) == coarse);
+    // With the default sphere impostors every rock is a point: each is drawn as the sphere of
+    // its volume, not its 6 x 4 polyhedron (whose outline is up to 13 % wider), shaded with the
+    // texture's mean colour and one shadow tap, so single outline pixels differ more. Bound:
+    // mean <= 0.75, <= 1 % over 16 (measured: max 220, mean 0.54, 0.80 % over 16, Mesa 22.3).
+    ViewOptions impostors = on;
+    impostors.impostor_pixels = ViewOptions{}.impostor_pixels;
+    const Image points = gl.render_image(frame, impostors);
+    CHECK(gl.renderer.stats().impostors >= 300); // of 400 rocks (measured: 383)
+    const orrery::testing::ImageDiff point_diff = orrery::testing::compare_images(full, points);
+    MESSAGE("impostors vs off: max ", point_diff.max, ", mean ", point_diff.mean,
+            ", over 16: ", point_diff.over_16);
+    CHECK(point_diff.mean <= 0.75);
+    CHECK(point_diff.over_16 <= 0.01);
     // Views that draw full meshes whatever the switch says.
     ViewOptions course = on;
     course.look = Look::Course;

@@ -2,7 +2,9 @@
 // Shadow lookups for mesh.frag, linked into the lit mesh program as a second fragment shader
 // object (a library of functions, no main). Each returns the fraction of light that reaches the
 // fragment, 1 for a light without a shadow map (exactly 1: a scene without shadows is lit as
-// before). Filtered edges: 3 x 3 taps of hardware 2 x 2 percentage-closer filtering.
+// before). Filtered edges: 2 x 2 taps, half a texel either side of the lookup point, of hardware
+// 2 x 2 percentage-closer filtering (a tent 3 texels wide); one tap for sphere impostors (variant
+// IMPOSTOR), which are a few pixels wide.
 // Bias, in world units, scaled with the map's texel footprint at the fragment: the lookup point
 // moves 1.5 texels along the surface normal, and the stored depth must be nearer by one texel
 // plus 2.5 for each unit of the surface's slope seen from the light (tan of the angle between
@@ -62,14 +64,20 @@ float lookup_2d(int slot, vec3 view_position, vec3 view_normal) {
     vec3 l = perspective ? normalize(m.origin.xyz - p) : -m.axis.xyz;
     float distance = perspective ? length(q - m.origin.xyz) : dot(q - m.origin.xyz, m.axis.xyz);
     float reference = (distance - texel * slope_bias(n, l) - m.params.y) * m.params.z;
+#ifdef IMPOSTOR
+    // A sphere impostor is a few pixels wide: one tap of hardware 2 x 2 filtering.
+    return texture(u_ShadowMaps2D, vec4(uv, float(slot), reference));
+#else
     vec2 step = 1.0 / vec2(textureSize(u_ShadowMaps2D, 0).xy);
     float lit = 0.0;
-    for (int y = -1; y <= 1; ++y) {
-        for (int x = -1; x <= 1; ++x) {
-            lit += texture(u_ShadowMaps2D, vec4(uv + vec2(x, y) * step, float(slot), reference));
+    for (int y = 0; y < 2; ++y) {
+        for (int x = 0; x < 2; ++x) {
+            vec2 offset = vec2(float(x) - 0.5, float(y) - 0.5);
+            lit += texture(u_ShadowMaps2D, vec4(uv + offset * step, float(slot), reference));
         }
     }
-    return lit / 9.0;
+    return lit / 4.0;
+#endif
 }
 
 float lookup_cube(int slot, vec3 view_position, vec3 view_normal) {
@@ -80,17 +88,21 @@ float lookup_cube(int slot, vec3 view_position, vec3 view_normal) {
     vec3 q = p + n * (1.5 * texel);
     vec3 d = q - m.position.xyz;
     float reference = (length(d) - texel * slope_bias(n, normalize(m.position.xyz - p))) * m.params.x;
+#ifdef IMPOSTOR
+    return texture(u_ShadowMapsCube, vec4(d, float(slot)), reference);
+#else
     // Taps around d in the plane across it, one texel apart.
     vec3 a = normalize(cross(d, abs(d.y) < 0.9 * length(d) ? vec3(0, 1, 0) : vec3(1, 0, 0)));
     vec3 b = normalize(cross(d, a));
     float lit = 0.0;
-    for (int y = -1; y <= 1; ++y) {
-        for (int x = -1; x <= 1; ++x) {
-            vec3 tap = d + (a * float(x) + b * float(y)) * texel;
+    for (int y = 0; y < 2; ++y) {
+        for (int x = 0; x < 2; ++x) {
+            vec3 tap = d + (a * (float(x) - 0.5) + b * (float(y) - 0.5)) * texel;
             lit += texture(u_ShadowMapsCube, vec4(tap, float(slot)), reference);
         }
     }
-    return lit / 9.0;
+    return lit / 4.0;
+#endif
 }
 
 float shadow_point(int light, vec3 view_position, vec3 view_normal) {

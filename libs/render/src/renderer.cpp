@@ -149,7 +149,7 @@ enum class ProgramKind {
 
 // The lit mesh program's features, compiled in as variants (mesh.frag's defines) rather than
 // branched on: llvmpipe runs both sides of an `if` under a mask, so an untaken shadow lookup
-// still costs its nine taps (the demo's frame without shadows: 26 ms with the lookups' code in
+// still costs its taps (the demo's frame without shadows: 26 ms with the lookups' code in
 // the shader, 21 ms without). Each variant is compiled at its first use.
 enum LitFeature : int {
     lit_shadows = 1,           // SHADOWS: the frame has shadow maps (shadows.frag linked)
