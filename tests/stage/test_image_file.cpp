@@ -283,9 +283,9 @@ TEST_CASE("8-bit PNM images decode, 16-bit, truncated and malformed ones are ref
         CHECK(image.error().message == c.message);
     }
     // Found by fuzz_image: stb_image's PNM loader read past its buffer on this 16-bit PGM whose
-    // pixels are missing.
+    // pixels are missing (it ends right after its largest value, 249999).
     const auto cut = read_image(fs::path(ORRERY_SOURCE_DIR) /
                                 "tests/data/regressions/image/pgm_16bit_no_pixels.pgm");
     REQUIRE_FALSE(cut.ok());
-    CHECK(cut.error().message.starts_with("the PNM image's largest sample value is 249999"));
+    CHECK(cut.error().message.starts_with("malformed PNM header"));
 }

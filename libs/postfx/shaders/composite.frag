@@ -9,9 +9,8 @@ layout(location = 0) out vec4 o_Color;
 layout(binding = 0) uniform sampler2D u_Scene;
 layout(binding = 1) uniform sampler2D u_Bloom;
 uniform float u_Strength;   // the chain's is already divided by its level count
-uniform int u_ToneMapper;   // 0 none, 1 exposure, 2 reinhard, 3 aces (settings.hpp)
 uniform float u_Exposure;
-uniform float u_InvGamma;  // 1 / gamma; 0 = the exact sRGB curve (as render's resolve.frag)
+uniform float u_InvGamma;   // ENCODING 2: 1 / gamma
 uniform vec2 u_InvSize;     // BLOOM_CHAIN: level-0 texture coordinates per output pixel
 
 vec3 scrub(vec3 c) {
@@ -35,26 +34,24 @@ vec3 bloom() {
 void main() {
     vec3 x = (scrub(texelFetch(u_Scene, ivec2(gl_FragCoord.xy), 0).rgb) + u_Strength * bloom()) *
              u_Exposure;
-    vec3 mapped;
-    if (u_ToneMapper == 1) {
-        mapped = vec3(1.0) - exp(-x);
-    } else if (u_ToneMapper == 2) {
-        mapped = x / (vec3(1.0) + x);
-    } else if (u_ToneMapper == 3) {
-        mapped = clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
-    } else {
-        mapped = x;
-    }
-    // pow() is exp2(log2(x) y) on most drivers, approximate (llvmpipe: ~1e-4 relative for small
-    // x); gamma 1 means linear output and skips it.
-    vec3 encoded;
-    if (u_InvGamma == 0.0) {
-        vec3 c = clamp(mapped, 0.0, 1.0);
-        encoded = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-    } else if (u_InvGamma == 1.0) {
-        encoded = mapped;
-    } else {
-        encoded = pow(mapped, vec3(u_InvGamma));
-    }
+    // TONE_MAPPER (settings.hpp's ToneMapper): 0 none, 1 exposure, 2 reinhard, 3 aces.
+#if TONE_MAPPER == 1
+    vec3 mapped = vec3(1.0) - exp(-x);
+#elif TONE_MAPPER == 2
+    vec3 mapped = x / (vec3(1.0) + x);
+#elif TONE_MAPPER == 3
+    vec3 mapped = clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+#else
+    vec3 mapped = x;
+#endif
+    // ENCODING: 0 the exact sRGB curve (as render's resolve.frag), 1 none, 2 value^(1 / gamma).
+#if ENCODING == 0
+    vec3 c = clamp(mapped, 0.0, 1.0);
+    vec3 encoded = mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+#elif ENCODING == 1
+    vec3 encoded = mapped;
+#else
+    vec3 encoded = pow(mapped, vec3(u_InvGamma));
+#endif
     o_Color = vec4(encoded, 1.0);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -103,9 +104,11 @@ struct Pipeline::Impl {
     Program prefilter_karis;
     Program down;
     Program up;
-    Program composite_none;
-    Program composite_full;
-    Program composite_chain;
+    // The composite, one variant per bloom source (0 none, 1 full size, 2 chain), tone curve and
+    // output encoding (composite_variant()), compiled at its first use: composite.frag's choices
+    // as defines, not uniform branches, which llvmpipe pays for in full (both sides run under
+    // a mask: all four tone curves and three encodings per pixel, 8.4 ms at 720p).
+    std::map<int, Program> composites;
     render::GlVertexArray vao;
 
     // Created on first use at the current size (resize drops them).
@@ -130,6 +133,9 @@ struct Pipeline::Impl {
     void first_downsample(const Settings& s, const RenderTarget& scene);
     // Compiles the programs not compiled yet (each at most once).
     Status require(std::initializer_list<Program Impl::*> needed);
+    // The composite for a bloom source (0 none, 1 full size, 2 chain) and `s`'s tone curve and
+    // encoding, compiled at the first call.
+    Result<const Program*> composite(int bloom_source, const Settings& s);
     // Those resolve() uses with `s`.
     Status require_for(const Settings& s);
     void time_begin(render::Pass pass) const {
@@ -170,9 +176,6 @@ const std::vector<ProgramSpec>& program_specs() {
         {&I::prefilter_karis, "prefilter.frag", {"KARIS"}},
         {&I::down, "downsample.frag", {}},
         {&I::up, "upsample.frag", {}},
-        {&I::composite_none, "composite.frag", {}},
-        {&I::composite_full, "composite.frag", {"BLOOM_FULL"}},
-        {&I::composite_chain, "composite.frag", {"BLOOM_CHAIN"}},
     };
     return specs;
 }
@@ -198,15 +201,50 @@ Status Pipeline::Impl::require(std::initializer_list<Program Impl::*> needed) {
     return Ok{};
 }
 
+Result<const Program*> Pipeline::Impl::composite(int bloom_source, const Settings& s) {
+    // 0: the exact sRGB curve, 1: none (gamma 1), 2: value^(1 / gamma).
+    const int encoding = s.gamma == 0.0f ? 0 : s.gamma == 1.0f ? 1 : 2;
+    const int key = (bloom_source * 8 + static_cast<int>(s.tone_mapper)) * 4 + encoding;
+    if (const auto found = composites.find(key); found != composites.end()) {
+        return &found->second;
+    }
+    std::vector<std::string> defines = {
+        fmt::format("TONE_MAPPER {}", static_cast<int>(s.tone_mapper)),
+        fmt::format("ENCODING {}", encoding)};
+    if (bloom_source == 1) {
+        defines.emplace_back("BLOOM_FULL");
+    } else if (bloom_source == 2) {
+        defines.emplace_back("BLOOM_CHAIN");
+    }
+    Result<Program> compiled = fullscreen_program("composite.frag", defines);
+    if (!compiled) {
+        return compiled.error();
+    }
+    return &composites.emplace(key, std::move(compiled).value()).first->second;
+}
+
 Status Pipeline::Impl::require_for(const Settings& s) {
+    const auto composite_ready = [&](int source) -> Status {
+        if (Result<const Program*> c = composite(source, s); !c) {
+            return c.error();
+        }
+        return Ok{};
+    };
     if (s.bloom == BloomMode::Off || s.strength == 0.0f) {
-        return require({&Impl::composite_none});
+        return composite_ready(0);
     }
     if (s.bloom == BloomMode::PingPong) {
-        return require({&Impl::bright, &Impl::blur5, &Impl::blur9, &Impl::composite_full});
+        if (Status ready = require({&Impl::bright, &Impl::blur5, &Impl::blur9}); !ready) {
+            return ready;
+        }
+        return composite_ready(1);
     }
-    return require({s.karis_average ? &Impl::prefilter_karis : &Impl::prefilter, &Impl::down,
-                    &Impl::up, &Impl::composite_chain, &Impl::composite_none});
+    if (Status ready = require(
+            {s.karis_average ? &Impl::prefilter_karis : &Impl::prefilter, &Impl::down, &Impl::up});
+        !ready) {
+        return ready;
+    }
+    return composite_ready(2);
 }
 
 Result<Pipeline> Pipeline::create() {
@@ -420,9 +458,14 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
         return bloom.error();
     }
     const auto [bloom_target, levels] = bloom.value();
-    const Program& program = bloom_target == nullptr ? p.composite_none
-                             : levels > 0            ? p.composite_chain
-                                                     : p.composite_full;
+    const Result<const Program*> chosen = p.composite(bloom_target == nullptr ? 0
+                                                      : levels > 0            ? 2
+                                                                              : 1,
+                                                      s);
+    if (!chosen) {
+        return chosen.error();
+    }
+    const Program& program = **chosen;
     p.time_begin(render::Pass::Composite);
     glBindFramebuffer(GL_FRAMEBUFFER, destination);
     glViewport(0, 0, p.width, p.height);
@@ -439,9 +482,10 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
     program.set("u_InvSize", levels > 0
                                  ? inverse_size(bloom_target->width(), bloom_target->height()) / f
                                  : inverse_size(p.width, p.height));
-    program.set("u_ToneMapper", static_cast<int>(s.tone_mapper));
     program.set("u_Exposure", s.exposure);
-    program.set("u_InvGamma", s.gamma == 0.0f ? 0.0f : 1.0f / s.gamma);
+    if (s.gamma != 0.0f && s.gamma != 1.0f) {
+        program.set("u_InvGamma", 1.0f / s.gamma);
+    }
     draw_fullscreen(p.vao.id());
     p.time_end(render::Pass::Composite);
     glBindVertexArray(0);
