@@ -196,6 +196,7 @@ void BM_FrameLod(benchmark::State& state) {
     state.counters["triangles"] = double(stats.triangles);
     state.counters["lod_objects"] = double(stats.lod_objects);
     state.counters["lod_triangles_saved"] = double(stats.lod_triangles_saved);
+    state.counters["impostors"] = double(stats.impostors);
     state.SetLabel(threads_label());
 }
 

@@ -194,7 +194,7 @@ struct ViewOptions {
     /// volume keep their triangles), its texture's mean colour, lit, shadowed and casting as the
     /// mesh. Only pixels whose centre lies inside the sphere's outline are drawn, as a
     /// triangle's. 0 = never. Not with explode or the normals view (they need triangles).
-    float impostor_pixels = 6.0f;
+    float impostor_pixels = 8.0f;
     bool sky = true; ///< draw the sky (Renderer::set_sky()) behind everything
     /// Shadows of the lights that cast them (PointLight::shadows, ...); false: none at all, and
     /// no shadow pass runs.
