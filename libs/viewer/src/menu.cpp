@@ -311,8 +311,8 @@ void draw_menu(MenuState& state, CameraRig& rig, const MenuContext& context) {
                 context.stats.objects, context.stats.triangles);
     ImGui::Text("culled: %zu objects, %zu triangles", context.stats.objects_culled,
                 context.stats.triangles_culled);
-    ImGui::Text("LOD: %zu objects, %zu triangles saved", context.stats.lod_objects,
-                context.stats.lod_triangles_saved);
+    ImGui::Text("LOD: %zu objects (%zu impostors), %zu triangles saved", context.stats.lod_objects,
+                context.stats.impostors, context.stats.lod_triangles_saved);
     // GPU milliseconds per pass (timer queries); a pass this frame did not run is left out.
     std::string passes = "GPU ms:";
     for (std::size_t p = 0; p < render::pass_count; ++p) {
