@@ -19,10 +19,12 @@ inline constexpr int max_image_side = 16384;
 /// Largest image file read (a 16384 x 16384 RGBA PNG stored without compression is 1 GiB).
 inline constexpr std::uint64_t max_image_file_bytes = std::uint64_t{1} << 30;
 
-/// Decodes an image held in memory (PNG, JPEG, BMP, TGA or GIF, with stb_image; its other formats,
-/// PNM, PSD, PIC and HDR, are refused) into RGBA8, rows top to bottom. `name` is the file the bytes came from, for messages.
-/// A truncated or malformed image, or one larger than max_image_side a side, is an Error naming
-/// `name` and saying what is wrong.
+/// Decodes an image held in memory (PNG, JPEG, BMP, TGA, GIF or 8-bit binary PNM, with
+/// stb_image; its other formats, PSD, PIC and HDR, and 16-bit PNM are refused) into RGBA8, rows
+/// top to bottom. `name` is the file the bytes came from, for messages. A truncated or malformed
+/// image (a PNG chunk or PNM pixels past the end are caught before stb_image allocates for
+/// them), or one larger than max_image_side a side, is an Error naming `name` and saying what is
+/// wrong.
 [[nodiscard]] Result<render::Image> decode_image(std::span<const std::byte> bytes,
                                                  std::string_view name);
 
