@@ -92,6 +92,24 @@ TEST_CASE("impostors: the pixels inside the sphere's outline, each lit as the sp
     CHECK(inside > 760);
     CHECK(std::abs(drawn - inside) < 30);
 
+    // Lit from above and from the right, the impostor's top and right pixels are the lit ones
+    // (the point's coordinates run down the image: the shading must not be mirrored), as the
+    // mesh's.
+    for (const glm::vec3 towards : {glm::vec3(0, 1, 0.2f), glm::vec3(1, 0, 0.2f)}) {
+        CAPTURE(towards.x);
+        frame.directional_lights = {{towards}};
+        for (const float limit : {1000.0f, 0.0f}) {
+            const std::vector<glm::vec4> side = gl.render_hdr(frame, impostors_at(limit));
+            const bool up = towards.y > 0.0f;
+            // 12 pixels from the centre towards the light, and away from it.
+            const glm::vec4 near = up ? gl.hdr_at(side, 32, 20) : gl.hdr_at(side, 44, 32);
+            const glm::vec4 far = up ? gl.hdr_at(side, 32, 43) : gl.hdr_at(side, 19, 32);
+            CHECK(near.r > 0.2f);
+            CHECK(far.r < 0.05f);
+        }
+    }
+    frame.directional_lights = {{{0, 0, 1}}};
+
     // The mesh at the same size covers about the same pixels: its outline, a polygon through
     // points of the unit sphere, is a little larger than its volume sphere's (r_v = 0.997):
     // 18 pixels of 800 here, within 3 %.
