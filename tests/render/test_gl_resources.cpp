@@ -130,7 +130,13 @@ TEST_CASE("every embedded render shader compiles and every program links") {
         const auto program = Program::compile(library, files);
         CHECK_MESSAGE(program.ok(), (program.ok() ? "" : program.error().describe()));
     }
-    // The lit mesh program's variants (renderer.cpp): shadows.frag is linked with SHADOWS.
+    // The lit mesh program's variants (renderer.cpp): shadows.frag is linked with SHADOWS; the
+    // light counts compiled in.
+    const std::vector<std::string_view> lit{"mesh.vert", "mesh.frag", "shadows.frag"};
+    const std::vector<std::string> counts{"SHADOWS", "EMISSIVE_TEXTURES", "POINT_LIGHTS 2",
+                                          "DIRECTIONAL_LIGHTS 0", "SPOT_LIGHTS 16"};
+    const auto counted = Program::compile(library, std::span(lit), std::span(counts));
+    CHECK_MESSAGE(counted.ok(), (counted.ok() ? "" : counted.error().describe()));
     for (const std::vector<std::string>& defines : std::vector<std::vector<std::string>>{
              {"SHADOWS"}, {"IMPOSTOR"}, {"IMPOSTOR", "SHADOWS"}}) {
         const std::vector<std::string_view> linked{"mesh.vert", "mesh.frag", "shadows.frag"};

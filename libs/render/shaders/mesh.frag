@@ -87,6 +87,19 @@ layout(std140, binding = 0) uniform Lights {
     SpotLight u_SpotLights[MAX_LIGHTS];
 };
 
+// The number of lights of each kind: compiled in by the renderer's lit variants (POINT_LIGHTS,
+// DIRECTIONAL_LIGHTS, SPOT_LIGHTS: the frame's), so that the loops below unroll and the empty ones
+// vanish; else (the explode variant) read from the block.
+#ifdef POINT_LIGHTS
+#define POINT_COUNT POINT_LIGHTS
+#define DIRECTIONAL_COUNT DIRECTIONAL_LIGHTS
+#define SPOT_COUNT SPOT_LIGHTS
+#else
+#define POINT_COUNT u_LightCounts.x
+#define DIRECTIONAL_COUNT u_LightCounts.y
+#define SPOT_COUNT u_LightCounts.z
+#endif
+
 struct Material {
     vec3 diffuse;
     vec3 ambient;
@@ -155,7 +168,7 @@ void main() {
     vec3 v = normalize(-position);
     vec3 color = u_GlobalAmbient.rgb * m.ambient;
 
-    for (int i = 0; i < u_LightCounts.x; ++i) {
+    for (int i = 0; i < POINT_COUNT; ++i) {
         PointLight light = u_PointLights[i];
         vec3 to_light = light.position.xyz - position;
         float d = length(to_light);
@@ -165,14 +178,14 @@ void main() {
                       shadow_point(i, position, n)) *
                  attenuation(light.attenuation, d);
     }
-    for (int i = 0; i < u_LightCounts.y; ++i) {
+    for (int i = 0; i < DIRECTIONAL_COUNT; ++i) {
         DirectionalLight light = u_DirectionalLights[i];
         color += light.ambient.rgb * m.ambient +
                  diffuse_specular(n, light.direction.xyz, v, light.diffuse.rgb,
                                   light.specular.rgb, m) *
                      shadow_directional(i, position, n);
     }
-    for (int i = 0; i < u_LightCounts.z; ++i) {
+    for (int i = 0; i < SPOT_COUNT; ++i) {
         SpotLight light = u_SpotLights[i];
         vec3 to_light = light.position.xyz - position;
         float d = length(to_light);
