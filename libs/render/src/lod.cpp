@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
+#include <string_view>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -71,6 +73,22 @@ bool smooth(const geometry::MeshData& mesh) {
     return true;
 }
 
+// The precondition of lod_chain() and volume_sphere(): indices form triangles within the
+// positions.
+void require_triangles(const geometry::MeshData& mesh, std::string_view function) {
+    if (mesh.indices.size() % 3 != 0) {
+        throw PreconditionError(fmt::format("{}: expected a multiple of 3 indices, got {}",
+                                            function, mesh.indices.size()));
+    }
+    for (const std::uint32_t i : mesh.indices) {
+        if (i >= mesh.vertex_count()) {
+            throw PreconditionError(
+                fmt::format("{}: expected indices below the {} vertices, got {}", function,
+                            mesh.vertex_count(), i));
+        }
+    }
+}
+
 } // namespace
 
 std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOptions& options) {
@@ -81,17 +99,7 @@ std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOp
                                             options.max_levels, options.ratio,
                                             options.min_triangles));
     }
-    if (mesh.indices.size() % 3 != 0) {
-        throw PreconditionError(fmt::format(
-            "render::lod_chain(): expected a multiple of 3 indices, got {}", mesh.indices.size()));
-    }
-    for (const std::uint32_t i : mesh.indices) {
-        if (i >= mesh.vertex_count()) {
-            throw PreconditionError(
-                fmt::format("render::lod_chain(): expected indices below the {} vertices, got {}",
-                            mesh.vertex_count(), i));
-        }
-    }
+    require_triangles(mesh, "render::lod_chain()");
     std::vector<LodLevel> chain;
     if (mesh.indices.empty()) {
         return chain;
@@ -131,11 +139,7 @@ std::vector<LodLevel> lod_chain(const geometry::MeshData& mesh, const LodChainOp
 }
 
 std::optional<VolumeSphere> volume_sphere(const geometry::MeshData& mesh) {
-    if (mesh.indices.size() % 3 != 0) {
-        throw PreconditionError(
-            fmt::format("render::volume_sphere(): expected a multiple of 3 indices, got {}",
-                        mesh.indices.size()));
-    }
+    require_triangles(mesh, "render::volume_sphere()");
     if (mesh.positions.empty()) {
         return std::nullopt;
     }
@@ -151,13 +155,6 @@ std::optional<VolumeSphere> volume_sphere(const geometry::MeshData& mesh) {
     double volume = 0.0;
     glm::dvec3 moment(0.0);
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-        for (std::size_t k = 0; k < 3; ++k) {
-            if (mesh.indices[t + k] >= mesh.vertex_count()) {
-                throw PreconditionError(fmt::format(
-                    "render::volume_sphere(): expected indices below the {} vertices, got {}",
-                    mesh.vertex_count(), mesh.indices[t + k]));
-            }
-        }
         const glm::dvec3 a = glm::dvec3(mesh.positions[mesh.indices[t]]) - origin;
         const glm::dvec3 b = glm::dvec3(mesh.positions[mesh.indices[t + 1]]) - origin;
         const glm::dvec3 c = glm::dvec3(mesh.positions[mesh.indices[t + 2]]) - origin;
@@ -169,7 +166,7 @@ std::optional<VolumeSphere> volume_sphere(const geometry::MeshData& mesh) {
     for (const glm::vec3& p : mesh.positions) {
         reach = std::max(reach, glm::length(glm::dvec3(p) - origin));
     }
-    const double pi = 3.14159265358979323846;
+    const double pi = std::numbers::pi;
     const double bounding_volume = 4.0 / 3.0 * pi * reach * reach * reach;
     if (!(volume > bounding_volume / 20.0)) {
         return std::nullopt;
