@@ -105,7 +105,7 @@ struct Pipeline::Impl {
     Program down;
     Program up;
     // The composite, one variant per bloom source (0 none, 1 full size, 2 chain), tone curve and
-    // output encoding (composite_variant()), compiled at its first use: composite.frag's choices
+    // output encoding (composite()), compiled at its first use: composite.frag's choices
     // as defines, not uniform branches, which llvmpipe pays for in full (both sides run under
     // a mask: all four tone curves and three encodings per pixel, 8.4 ms at 720p).
     std::map<int, Program> composites;

@@ -179,8 +179,8 @@ struct Renderer::Impl {
     Program programs[static_cast<int>(ProgramKind::Count)];
     // The lit variants (ProgramKind::Lit + LitFeature bits) per number of point, directional
     // and spot lights, compiled in so that mesh.frag's light loops unroll: the demo's scene pass
-    // takes 17 ms with its one point light compiled in, 24 ms with the count read from the
-    // block. Keyed by lit_key().
+    // takes 19 ms with its one point light compiled in, 24 ms with the count read from the
+    // block. Keyed as program() computes it.
     std::map<std::uint32_t, Program> lit_programs;
     TextureBuffer materials;
     Buffer instances;
@@ -219,7 +219,6 @@ struct Renderer::Impl {
     PassTimer* timer = nullptr;
     float point_scale = 0.0f;       // the target's pixels per clip-space unit (select_levels())
     bool emissive_textures = false; // a drawn material has one (pack_objects())
-    std::string lit_label;          // program()'s label of a lit variant
     glm::ivec3 light_counts{0};     // the frame's point, directional, spot lights (pack_lights())
 
     [[nodiscard]] Result<const Program*> program(ProgramKind kind);
@@ -285,6 +284,7 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
          "mesh (course look, explode)"},
     };
     Variant lit;
+    std::string lit_label; // lit.label's text
     if (lit_variant) {
         lit.files = {"mesh.vert", "mesh.frag"};
         lit.defines = {max_lights, fmt::format("POINT_LIGHTS {}", light_counts.x),

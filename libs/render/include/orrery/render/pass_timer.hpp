@@ -47,7 +47,6 @@ public:
     [[nodiscard]] static PassTimer create(int frames = 3, PassClock clock = PassClock::Gpu);
 
     [[nodiscard]] bool enabled() const noexcept { return !frames_.empty(); }
-    [[nodiscard]] PassClock clock() const noexcept { return clock_; }
     /// Starts a frame: reuses the oldest set of queries, reading its results first (waiting for
     /// them only if the GL has not finished that frame yet).
     void begin_frame();
