@@ -14,6 +14,7 @@
 #include <new>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -35,25 +36,33 @@ std::string stb_reason() {
     return text == "outofmem" ? "out of memory" : geometry::printable(text, 80);
 }
 
+bool starts_with(std::span<const std::byte> bytes, std::string_view magic) {
+    return bytes.size() >= magic.size() &&
+           std::memcmp(bytes.data(), magic.data(), magic.size()) == 0;
+}
+
+// The big-endian 32-bit number at `at` (at + 4 <= bytes.size()).
+std::uint32_t be32(std::span<const std::byte> bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        v = (v << 8) | std::to_integer<std::uint32_t>(bytes[at + k]);
+    }
+    return v;
+}
+
+constexpr std::string_view png_signature{"\x89PNG\r\n\x1a\n", 8};
+
 // The size in a PNG's IHDR chunk, when `bytes` start with the PNG signature and an IHDR chunk.
 // stb_image refuses a PNG of more than 2^30 bytes of pixels ("too large") in its header pass, and
 // stbi_info() then tries every other format and reports the last one's "unknown image type"; the
 // size read here names the real reason.
 std::optional<std::pair<std::uint32_t, std::uint32_t>> png_size(std::span<const std::byte> bytes) {
-    static constexpr unsigned char signature[] = {0x89, 'P', 'N', 'G',  0x0d, 0x0a, 0x1a, 0x0a,
-                                                  0,    0,   0,   0x0d, 'I',  'H',  'D',  'R'};
-    if (bytes.size() < sizeof signature + 8 ||
-        std::memcmp(bytes.data(), signature, sizeof signature) != 0) {
+    // The signature, then IHDR's length (13) and type, then its width and height.
+    if (bytes.size() < 24 || !starts_with(bytes, png_signature) || be32(bytes, 8) != 13 ||
+        !starts_with(bytes.subspan(12), "IHDR")) {
         return std::nullopt;
     }
-    const auto be32 = [&](std::size_t at) {
-        std::uint32_t v = 0;
-        for (std::size_t k = 0; k < 4; ++k) {
-            v = (v << 8) | std::to_integer<std::uint32_t>(bytes[at + k]);
-        }
-        return v;
-    };
-    return std::pair{be32(16), be32(20)};
+    return std::pair{be32(bytes, 16), be32(bytes, 20)};
 }
 
 // A PNG's chunks, walked before stb_image sees them: each chunk's declared length must fit in the
@@ -62,17 +71,12 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> png_size(std::span<const 
 // allocate 2 GiB only to find the data missing. The walk stops at IEND, and where fewer bytes
 // remain than a chunk header needs (stb_image then reports the truncation itself).
 std::optional<std::string> png_chunk_error(std::span<const std::byte> bytes) {
-    static constexpr unsigned char signature[] = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a};
-    if (bytes.size() < sizeof signature ||
-        std::memcmp(bytes.data(), signature, sizeof signature) != 0) {
+    if (!starts_with(bytes, png_signature)) {
         return std::nullopt;
     }
-    std::size_t at = sizeof signature;
+    std::size_t at = png_signature.size();
     while (bytes.size() - at >= 12) {
-        std::uint32_t length = 0;
-        for (std::size_t k = 0; k < 4; ++k) {
-            length = (length << 8) | std::to_integer<std::uint32_t>(bytes[at + k]);
-        }
+        const std::uint32_t length = be32(bytes, at);
         std::string type(4, ' ');
         for (std::size_t k = 0; k < 4; ++k) {
             type[k] = static_cast<char>(bytes[at + 4 + k]);
@@ -95,10 +99,7 @@ std::optional<std::string> png_chunk_error(std::span<const std::byte> bytes) {
 // and stb_image's loaders for them are its least exercised. Each is recognised by the magic
 // number stb_image's own test looks for, so with these refused stb_image never runs them.
 std::optional<std::string_view> refused_format(std::span<const std::byte> bytes) {
-    const auto starts = [&](std::string_view magic) {
-        return bytes.size() >= magic.size() &&
-               std::memcmp(bytes.data(), magic.data(), magic.size()) == 0;
-    };
+    const auto starts = [&](std::string_view magic) { return starts_with(bytes, magic); };
     if (starts("8BPS")) {
         return "Photoshop (PSD)";
     }
