@@ -13,8 +13,12 @@
 #   ("UNLIT;A=1+B" -> one run per entry, defines within an entry joined by '+').
 
 find_program(ORRERY_GLSLANG_VALIDATOR glslangValidator DOC "Khronos GLSL validator (glslang-tools)")
-set(_orrery_shaders_script "${CMAKE_CURRENT_LIST_DIR}/OrreryShadersEmbed.cmake")
-set(_orrery_shaders_validate "${CMAKE_CURRENT_LIST_DIR}/OrreryShadersValidate.cmake")
+# Cache entries, not plain variables: orrery_add_shader_tests() is called from tests/, a directory
+# that does not inherit the variables of the one that included this file (with a plain variable
+# its tests ran `cmake -P ""`, which validates nothing and passes).
+set(_orrery_shaders_script "${CMAKE_CURRENT_LIST_DIR}/OrreryShadersEmbed.cmake" CACHE INTERNAL "")
+set(_orrery_shaders_validate "${CMAKE_CURRENT_LIST_DIR}/OrreryShadersValidate.cmake"
+    CACHE INTERNAL "")
 
 function(orrery_embed_shaders)
     cmake_parse_arguments(ARG "" "TARGET;NAMESPACE;FUNCTION;LIBRARY_NAME;DIR" "FILES;VARIANTS" ${ARGN})

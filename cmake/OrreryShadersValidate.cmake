@@ -2,8 +2,9 @@
 # entry of VARIANTS (defines joined by '+', e.g. "EXPLODE+UNLIT").
 # A file without `main(` is a library of functions linked into programs next to another shader of
 # its stage (render's shadows.frag): it is validated plain only, since the variant runs link and a
-# library has no entry point; every other file of its stage and folder is linked with the
-# libraries in the variant runs, so the functions it declares resolve.
+# library has no entry point. Every other file of its stage and folder is linked with a library in
+# the variant runs that define the library's name in capitals (shadows.frag with SHADOWS), as the
+# renderer links it, so the functions it declares resolve.
 file(READ "${FILE}" text)
 string(FIND "${text}" "main(" has_main)
 get_filename_component(dir "${FILE}" DIRECTORY)
@@ -32,7 +33,14 @@ foreach(variant IN LISTS runs)
         foreach(name IN LISTS names)
             list(APPEND defines "-D${name}")
         endforeach()
-        set(linked ${libraries})
+        foreach(library IN LISTS libraries)
+            get_filename_component(stem "${library}" NAME_WE)
+            string(TOUPPER "${stem}" define)
+            list(FIND names "${define}" named)
+            if(NOT named EQUAL -1)
+                list(APPEND linked "${library}")
+            endif()
+        endforeach()
     endif()
     if(defines)
         list(PREPEND defines "-l") # glslangValidator takes -D only when linking

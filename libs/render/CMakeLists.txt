@@ -70,4 +70,6 @@ orrery_embed_shaders(TARGET orrery_render
           fullscreen.vert resolve.frag sky.vert sky.frag
           shadow_depth.vert shadow_depth.frag shadows.frag
           course.vert course.geom course.frag
-    VARIANTS UNLIT "MAX_LIGHTS=8" EQUIRECT LINEAR_DEPTH)
+    VARIANTS UNLIT "MAX_LIGHTS=8" SHADOWS IMPOSTOR "IMPOSTOR+SHADOWS"
+             "EMISSIVE_TEXTURES+POINT_LIGHTS=2+DIRECTIONAL_LIGHTS=0+SPOT_LIGHTS=1+SHADOWS"
+             EQUIRECT LINEAR_DEPTH)
