@@ -68,7 +68,7 @@ orrery_embed_shaders(TARGET orrery_render
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
     FILES mesh.vert mesh.geom mesh.frag normals.vert normals.geom color.frag lines.vert lines.frag
           fullscreen.vert resolve.frag sky.vert sky.frag
-          shadow_depth.vert shadow_depth.frag shadows.frag
+          shadow_depth.vert shadow_depth.frag shadows.frag impostor.vert
           course.vert course.geom course.frag
     VARIANTS UNLIT "MAX_LIGHTS=8" SHADOWS IMPOSTOR "IMPOSTOR+SHADOWS"
              "EMISSIVE_TEXTURES+POINT_LIGHTS=2+DIRECTIONAL_LIGHTS=0+SPOT_LIGHTS=1+SHADOWS"

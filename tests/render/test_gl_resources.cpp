@@ -130,6 +130,12 @@ TEST_CASE("every embedded render shader compiles and every program links") {
         const auto program = Program::compile(library, files);
         CHECK_MESSAGE(program.ok(), (program.ok() ? "" : program.error().describe()));
     }
+    // The shadow pass's depth programs, which can draw impostors (impostor.vert linked in).
+    const std::vector<std::string_view> depth{"shadow_depth.vert", "impostor.vert",
+                                              "shadow_depth.frag"};
+    const std::vector<std::string> depth_defines{"IMPOSTOR", "LINEAR_DEPTH"};
+    const auto shadow_depth = Program::compile(library, std::span(depth), std::span(depth_defines));
+    CHECK_MESSAGE(shadow_depth.ok(), (shadow_depth.ok() ? "" : shadow_depth.error().describe()));
     // The lit mesh program's variants (renderer.cpp): shadows.frag is linked with SHADOWS; the
     // light counts compiled in.
     const std::vector<std::string_view> lit{"mesh.vert", "mesh.frag", "shadows.frag"};
@@ -139,8 +145,13 @@ TEST_CASE("every embedded render shader compiles and every program links") {
     CHECK_MESSAGE(counted.ok(), (counted.ok() ? "" : counted.error().describe()));
     for (const std::vector<std::string>& defines : std::vector<std::vector<std::string>>{
              {"SHADOWS"}, {"IMPOSTOR"}, {"IMPOSTOR", "SHADOWS"}}) {
-        const std::vector<std::string_view> linked{"mesh.vert", "mesh.frag", "shadows.frag"};
-        const std::vector<std::string_view> alone{"mesh.vert", "mesh.frag"};
+        // impostor.vert with IMPOSTOR, as the renderer links it.
+        std::vector<std::string_view> linked{"mesh.vert", "mesh.frag", "shadows.frag"};
+        std::vector<std::string_view> alone{"mesh.vert", "mesh.frag"};
+        if (defines.front() == "IMPOSTOR") {
+            linked.emplace_back("impostor.vert");
+            alone.emplace_back("impostor.vert");
+        }
         const auto program = Program::compile(library, std::span(linked), std::span(defines));
         const auto without = Program::compile(library, std::span(alone), std::span(defines));
         const bool shadows = defines.back() == "SHADOWS";

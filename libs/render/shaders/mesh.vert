@@ -15,10 +15,10 @@ layout(location = 10) in int a_Object;
 uniform mat4 u_View;
 uniform mat4 u_Projection;
 #ifdef IMPOSTOR
-// Sphere impostors (renderer.cpp, impostor_level): the mesh is one vertex, the centre of the
-// volume sphere, with its radius in model units in a_TexCoord.x; drawn as a point as wide as the
-// sphere (at least a pixel). u_PointScale: the target's pixels per clip-space unit.
+// Sphere impostors: one point as wide as the mesh's volume sphere (impostor.vert, linked in).
+// u_PointScale: the target's pixels per clip-space unit.
 uniform float u_PointScale;
+vec3 impostor_point(float model_radius, mat4 world, float pixels_per_clip_unit, float clip_w);
 #endif
 
 layout(location = 0) out vec3 v_Position; // view space
@@ -37,11 +37,9 @@ void main() {
     v_Object = a_Object;
     gl_Position = u_Projection * view_position;
 #ifdef IMPOSTOR
-    // The radius scaled as the volume (the view matrix is rigid).
-    float radius = a_TexCoord.x * pow(abs(determinant(mat3(a_World))), 1.0 / 3.0);
-    float diameter = max(2.0 * radius * u_PointScale / gl_Position.w, 1e-6);
-    gl_PointSize = max(diameter, 1.0);
-    v_Impostor = vec2(radius, gl_PointSize / diameter);
+    vec3 point = impostor_point(a_TexCoord.x, a_World, u_PointScale, gl_Position.w);
+    gl_PointSize = point.y;
+    v_Impostor = point.xz;
 #else
     v_Impostor = vec2(0.0);
 #endif

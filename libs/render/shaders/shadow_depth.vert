@@ -8,9 +8,13 @@ layout(location = 2) in vec2 a_TexCoord;
 layout(location = 3) in mat4 a_World;
 
 uniform mat4 u_LightViewProjection; // world -> the light's clip space
-// Sphere impostors (as mesh.vert): one point as wide as the volume sphere, at least a texel.
+#ifdef IMPOSTOR
+// The programs can draw sphere impostors (the shadow pass compiles them so): where u_Impostor is
+// 1 the vertex is one, a point sized as mesh.vert's (impostor.vert, linked in).
 layout(location = 20) uniform int u_Impostor;
 uniform float u_PointScale; // the map's texels per clip-space unit
+vec3 impostor_point(float model_radius, mat4 world, float pixels_per_clip_unit, float clip_w);
+#endif
 
 layout(location = 0) out vec3 v_World;
 layout(location = 1) flat out float v_Ratio; // impostors: the point's size over the diameter
@@ -20,10 +24,11 @@ void main() {
     v_World = p.xyz;
     gl_Position = u_LightViewProjection * p;
     v_Ratio = 1.0;
+#ifdef IMPOSTOR
     if (u_Impostor != 0) {
-        float radius = a_TexCoord.x * pow(abs(determinant(mat3(a_World))), 1.0 / 3.0);
-        float diameter = max(2.0 * radius * u_PointScale / gl_Position.w, 1e-6);
-        gl_PointSize = max(diameter, 1.0);
-        v_Ratio = gl_PointSize / diameter;
+        vec3 point = impostor_point(a_TexCoord.x, a_World, u_PointScale, gl_Position.w);
+        gl_PointSize = point.y;
+        v_Ratio = point.z;
     }
+#endif
 }

@@ -50,8 +50,9 @@ constexpr std::size_t material_texels = 5; // mesh.frag's layout
 // The level of detail of a sphere impostor (ViewOptions::impostor_pixels): the mesh's volume
 // sphere drawn as one point. Its GPU mesh is one vertex (the sphere's centre, its radius in the
 // texture coordinate u) drawn as GL_POINTS by the IMPOSTOR variant of mesh.vert and mesh.frag,
-// which size the point and shade it as the sphere, and in the shadow pass by shadow_depth.vert
-// and shadow_depth.frag where u_Impostor (at this location) is 1.
+// which size the point (impostor.vert) and shade it as the sphere, and in the shadow pass by
+// shadow_depth.vert (impostor.vert too) and shadow_depth.frag where u_Impostor (at this
+// location) is 1.
 constexpr int impostor_level = 7;
 constexpr int impostor_uniform = 20;
 
@@ -302,6 +303,9 @@ Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
         feature(lit_emissive_textures, "EMISSIVE_TEXTURES", "emissive textures");
         if ((index & lit_shadows) != 0) {
             lit.files.emplace_back("shadows.frag");
+        }
+        if ((index & lit_impostor) != 0) {
+            lit.files.emplace_back("impostor.vert");
         }
         lit_label = fmt::format("mesh (lit{}; {}, {}, {} lights)", features, light_counts.x,
                                 light_counts.y, light_counts.z);

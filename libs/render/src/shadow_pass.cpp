@@ -60,13 +60,16 @@ Result<ShadowPass> ShadowPass::create(const RendererOptions& options) {
     ShadowPass pass;
     pass.options_ = options;
     const ShaderLibrary& library = render_shaders();
+    // Both can draw sphere impostors (IMPOSTOR, impostor.vert), switched per run by u_Impostor.
     auto depth =
-        Program::compile(library, {"shadow_depth.vert", "shadow_depth.frag"}, {}, "shadow depth");
+        Program::compile(library, {"shadow_depth.vert", "impostor.vert", "shadow_depth.frag"},
+                         {"IMPOSTOR"}, "shadow depth");
     if (!depth) {
         return depth.error();
     }
-    auto linear = Program::compile(library, {"shadow_depth.vert", "shadow_depth.frag"},
-                                   {"LINEAR_DEPTH"}, "shadow depth (distance)");
+    auto linear =
+        Program::compile(library, {"shadow_depth.vert", "impostor.vert", "shadow_depth.frag"},
+                         {"IMPOSTOR", "LINEAR_DEPTH"}, "shadow depth (distance)");
     if (!linear) {
         return linear.error();
     }
