@@ -203,8 +203,33 @@ TEST_CASE("a PNG chunk declaring more bytes than follow it is refused before stb
     const auto image = read_image(fs::path(ORRERY_SOURCE_DIR) /
                                   "tests/data/regressions/image/idat_declares_2gib.png");
     REQUIRE_FALSE(image.ok());
-    CHECK(image.error().message == "truncated PNG: the 'IDAT' chunk at byte 53 declares "
-                                   "2147479552 bytes of data, and only 1 follow it");
+    CHECK(image.error().message ==
+          "truncated PNG: the 'IDAT' chunk at byte 53 needs 2147479552 bytes of data and a "
+          "4-byte CRC, and only 5 bytes follow its header");
+}
+
+TEST_CASE("a PNG ending in a chunk header alone is walked too") {
+    // Found by fuzz_image in CI after the walk above: the file ends with the 8-byte header of an
+    // IDAT chunk declaring 2 GiB and no CRC after it. The first walk stopped where fewer than
+    // 12 bytes remained, and stb_image, which never reads the CRC, allocated the 2 GiB.
+    const auto image =
+        read_image(fs::path(ORRERY_SOURCE_DIR) /
+                   "tests/data/regressions/image/idat_header_only_declares_2gib.png");
+    REQUIRE_FALSE(image.ok());
+    CHECK(image.error().message ==
+          "truncated PNG: the 'IDAT' chunk at byte 53 needs 2147479552 bytes of data and a "
+          "4-byte CRC, and only 0 bytes follow its header");
+}
+
+TEST_CASE("a PNG cut inside a chunk header is named as such") {
+    auto png = encode_png(Image(2, 2));
+    REQUIRE(png.ok());
+    // Keep the signature, IHDR (25 bytes) and 5 bytes of the next chunk's header.
+    png->resize(8 + 25 + 5);
+    const auto image = decode_image(*png, "cut.png");
+    REQUIRE_FALSE(image.ok());
+    CHECK(image.error().message == "truncated PNG: the file ends 5 bytes into a chunk header at "
+                                   "byte 33 (before an IEND chunk)");
 }
 
 TEST_CASE("bytes after a PNG's IEND chunk are not walked") {
@@ -288,4 +313,74 @@ TEST_CASE("8-bit PNM images decode, 16-bit, truncated and malformed ones are ref
                                 "tests/data/regressions/image/pgm_16bit_no_pixels.pgm");
     REQUIRE_FALSE(cut.ok());
     CHECK(cut.error().message.starts_with("malformed PNM header"));
+    // Found by fuzz_image from an empty corpus: a width of 117 digits. The header check read nine
+    // of them and took the rest for the height, while stb_image read them all (and overflowed),
+    // so the check passed a header stb_image then read past its buffer for.
+    const auto wide = read_image(fs::path(ORRERY_SOURCE_DIR) /
+                                 "tests/data/regressions/image/pgm_width_of_117_digits.pgm");
+    REQUIRE_FALSE(wide.ok());
+    CHECK(wide.error().message == "malformed PNM header: a number of more than 9 digits");
+}
+
+TEST_CASE("a JPEG, BMP, TGA or GIF too small for the size its header declares is refused "
+          "before it is decoded") {
+    // stb_image's loaders for these formats allocate the whole declared picture and decode
+    // zeros once the data runs out: a 242-byte JPEG declaring 16384 x 16384 pixels took 9 s and
+    // 2 GiB. Each header below declares 16384 x 16384; the bound each message gives is one every
+    // valid file of that size meets (image_file.cpp, pixel_data_error()).
+    using namespace std::string_view_literals;
+    const auto le16 = [](std::string& s, unsigned v) {
+        s += static_cast<char>(v & 0xff);
+        s += static_cast<char>(v >> 8);
+    };
+    const auto le32 = [&](std::string& s, unsigned v) {
+        le16(s, v & 0xffff);
+        le16(s, v >> 16);
+    };
+    std::string bmp = "BM";
+    le32(bmp, 54);
+    le32(bmp, 0);
+    le32(bmp, 54);
+    le32(bmp, 40); // BITMAPINFOHEADER
+    le32(bmp, 16384);
+    le32(bmp, 16384);
+    le16(bmp, 1);
+    le16(bmp, 24); // bits per pixel
+    for (int k = 0; k < 6; ++k) {
+        le32(bmp, 0);
+    }
+    std::string tga("\0\0\x02\0\0\0\0\0\0\0\0\0"sv); // uncompressed true colour
+    le16(tga, 16384);
+    le16(tga, 16384);
+    tga += "\x18\x20"sv; // 24 bits, top-left origin
+    std::string rle_tga = tga;
+    rle_tga[2] = 10; // run-length true colour
+    std::string gif = "GIF89a";
+    le16(gif, 16384);
+    le16(gif, 16384);
+    gif += "\0\0\0"sv;
+    // A baseline JPEG's start (SOI, a quantisation table, SOF0 of 16384 x 16384, 3 components).
+    std::string jpeg("\xff\xd8\xff\xdb\x00\x43\x00"sv);
+    jpeg += std::string(64, '\x01');
+    jpeg += "\xff\xc0\x00\x11\x08\x40\x00\x40\x00\x03\x01\x22\x00\x02\x11\x00\x03\x11\x00"sv;
+    const struct {
+        std::string bytes;
+        std::string message;
+    } cases[] = {
+        {bmp, "truncated BMP: a 16384x16384 image needs at least 805306368 bytes (rows of "
+              "4-byte-aligned pixels), and the file has 54"},
+        {tga, "truncated TGA: a 16384x16384 image needs at least 805306368 bytes (uncompressed "
+              "pixels), and the file has 18"},
+        {rle_tga, "truncated TGA: a 16384x16384 image needs at least 8388608 bytes (a run packet "
+                  "for each 128 pixels), and the file has 18"},
+        {gif, "truncated GIF: a 16384x16384 image needs at least 98304 bytes (12 bits for each "
+              "4096 pixels), and the file has 13"},
+        {jpeg, "truncated JPEG: a 16384x16384 image needs at least 131072 bytes (a bit for each "
+               "256 pixels), and the file has 90"}};
+    for (const auto& c : cases) {
+        CAPTURE(c.message);
+        const auto image = decode_image(std::as_bytes(std::span(c.bytes)), "big");
+        REQUIRE_FALSE(image.ok());
+        CHECK(image.error().message == c.message);
+    }
 }

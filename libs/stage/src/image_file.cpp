@@ -65,32 +65,41 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> png_size(std::span<const 
     return std::pair{be32(bytes, 16), be32(bytes, 20)};
 }
 
-// A PNG's chunks, walked before stb_image sees them: each chunk's declared length must fit in the
-// bytes that follow it. stb_image grows its IDAT buffer to the declared length before it reads a
-// byte of it (doubling, up to 2 GiB), so a 60-byte file declaring a 2 GiB IDAT chunk would
-// allocate 2 GiB only to find the data missing. The walk stops at IEND, and where fewer bytes
-// remain than a chunk header needs (stb_image then reports the truncation itself).
+// A PNG's chunks, walked before stb_image sees them: each chunk's declared length, and its 4-byte
+// CRC, must fit in the bytes that follow its header. stb_image grows its IDAT buffer to the
+// declared length before it reads a byte of it (doubling, up to 2 GiB), so a 60-byte file
+// declaring a 2 GiB IDAT chunk would allocate 2 GiB only to find the data missing; it does so
+// whether or not the CRC is there (it never reads it), so the last chunk's header alone is
+// enough. The walk stops at IEND; bytes after it are not read by anyone.
 std::optional<std::string> png_chunk_error(std::span<const std::byte> bytes) {
     if (!starts_with(bytes, png_signature)) {
         return std::nullopt;
     }
+    constexpr std::size_t header_size = 8; // length and type
+    constexpr std::size_t crc_size = 4;
     std::size_t at = png_signature.size();
-    while (bytes.size() - at >= 12) {
+    while (at < bytes.size()) {
+        const std::size_t left = bytes.size() - at;
+        if (left < header_size) {
+            return fmt::format("truncated PNG: the file ends {} bytes into a chunk header at "
+                               "byte {} (before an IEND chunk)",
+                               left, at);
+        }
         const std::uint32_t length = be32(bytes, at);
         std::string type(4, ' ');
         for (std::size_t k = 0; k < 4; ++k) {
             type[k] = static_cast<char>(bytes[at + 4 + k]);
         }
-        const std::size_t remaining = bytes.size() - at - 12; // after length, type and CRC
-        if (length > remaining) {
-            return fmt::format("truncated PNG: the '{}' chunk at byte {} declares {} bytes of "
-                               "data, and only {} follow it",
-                               geometry::printable(type, 16), at, length, remaining);
+        const std::size_t after_header = left - header_size;
+        if (std::uint64_t{length} + crc_size > after_header) {
+            return fmt::format("truncated PNG: the '{}' chunk at byte {} needs {} bytes of data "
+                               "and a 4-byte CRC, and only {} bytes follow its header",
+                               geometry::printable(type, 16), at, length, after_header);
         }
         if (type == "IEND") {
             break;
         }
-        at += 12 + std::size_t{length};
+        at += header_size + std::size_t{length} + crc_size;
     }
     return std::nullopt;
 }
@@ -137,20 +146,32 @@ std::optional<std::string> pnm_error(std::span<const std::byte> bytes) {
             }
         }
     };
+    bool too_long = false; // a number of more than 9 digits
     const auto number = [&]() -> std::optional<std::uint64_t> {
         skip();
+        // Every digit is read, as stb_image reads them: stopping early would read the rest of a
+        // long number as the next one, and the two readings of the header would disagree.
         std::uint64_t value = 0;
         const std::size_t first = at;
         while (at < bytes.size() && std::to_integer<char>(bytes[at]) >= '0' &&
-               std::to_integer<char>(bytes[at]) <= '9' && at - first < 9) {
-            value = value * 10 + static_cast<std::uint64_t>(std::to_integer<char>(bytes[at]) - '0');
+               std::to_integer<char>(bytes[at]) <= '9') {
+            if (at - first < 9) {
+                value =
+                    value * 10 + static_cast<std::uint64_t>(std::to_integer<char>(bytes[at]) - '0');
+            }
             ++at;
+        }
+        if (at - first > 9) {
+            too_long = true;
         }
         return at > first ? std::optional(value) : std::nullopt;
     };
     const auto width = number();
     const auto height = number();
     const auto max_value = number();
+    if (too_long) {
+        return std::string("malformed PNM header: a number of more than 9 digits");
+    }
     if (!width || !height || !max_value || at >= bytes.size()) {
         return std::string("malformed PNM header (expected P5 or P6, the width, the height and "
                            "the largest sample value)");
@@ -166,6 +187,67 @@ std::optional<std::string> pnm_error(std::span<const std::byte> bytes) {
         return fmt::format("truncated PNM: a {}x{} image needs {} bytes of pixels, and {} follow "
                            "its header",
                            *width, *height, needed, bytes.size() - at);
+    }
+    return std::nullopt;
+}
+
+std::uint32_t le16(std::span<const std::byte> bytes, std::size_t at) {
+    return std::to_integer<std::uint32_t>(bytes[at]) |
+           (std::to_integer<std::uint32_t>(bytes[at + 1]) << 8);
+}
+
+// A file too small for the pixels its header declares, for the formats whose decoders stb_image
+// runs to the end of the declared size whatever the data: its JPEG, BMP, TGA and GIF loaders
+// allocate the whole picture and, when the data runs out, go on decoding zeros. A 242-byte JPEG
+// declaring 16384 x 16384 pixels took 9 s and 2 GiB that way. Each bound is one every valid file
+// meets: uncompressed rows need their bytes; a JPEG codes the DC value of every 8x8 block of
+// every component with a Huffman code of at least one bit, and whatever its sampling factors
+// (1 to 4) its blocks cover the picture at least once per 256 pixels; a TGA run packet holds at
+// most 128 pixels; an LZW code of a GIF stands for at most 4096 pixels of its screen (a GIF whose
+// one small frame sits on a huge screen is refused too: stb_image fills the whole screen). (PNG
+// needs no bound: stb_image inflates into a growing buffer and checks the row count before it
+// allocates the picture; PNM is checked by pnm_error().) `width` and `height` are the header's, at
+// most max_image_side.
+std::optional<std::string> pixel_data_error(std::span<const std::byte> bytes, int width,
+                                            int height) {
+    const auto w = static_cast<std::uint64_t>(width);
+    const auto h = static_cast<std::uint64_t>(height);
+    const std::uint64_t size = bytes.size();
+    const auto short_file = [&](std::string_view format, std::uint64_t needed,
+                                std::string_view why) -> std::optional<std::string> {
+        if (size >= needed) {
+            return std::nullopt;
+        }
+        return fmt::format("truncated {}: a {}x{} image needs at least {} bytes ({}), and the "
+                           "file has {}",
+                           format, width, height, needed, why, size);
+    };
+    if (starts_with(bytes, "\xff\xd8")) {
+        return short_file("JPEG", ((w * h + 255) / 256 + 7) / 8, "a bit for each 256 pixels");
+    }
+    if (starts_with(bytes, "GIF8")) {
+        return short_file("GIF", (w * h + 4095) / 4096 * 12 / 8, "12 bits for each 4096 pixels");
+    }
+    if (starts_with(bytes, "BM") && bytes.size() >= 30) {
+        // BITMAPCOREHEADER (12 bytes) has the bits per pixel at byte 24, the later headers at 28.
+        const std::uint32_t info_size =
+            static_cast<std::uint32_t>(le16(bytes, 14)) | (le16(bytes, 16) << 16);
+        const std::uint32_t bits = le16(bytes, info_size == 12 ? 24 : 28);
+        return short_file("BMP", (w * bits + 31) / 32 * 4 * h, "rows of 4-byte-aligned pixels");
+    }
+    if (starts_with(bytes, png_signature) || starts_with(bytes, "P5") || starts_with(bytes, "P6") ||
+        bytes.size() < 18) {
+        return std::nullopt;
+    }
+    // What is left is TGA (stb_image recognises it last, by its header's values).
+    const auto type = std::to_integer<std::uint32_t>(bytes[2]);
+    const std::uint64_t pixel_bytes = (std::to_integer<std::uint64_t>(bytes[16]) + 7) / 8;
+    if (type == 1 || type == 2 || type == 3) {
+        return short_file("TGA", w * h * pixel_bytes, "uncompressed pixels");
+    }
+    if (type == 9 || type == 10 || type == 11) {
+        return short_file("TGA", (w * h + 127) / 128 * (1 + pixel_bytes),
+                          "a run packet for each 128 pixels");
     }
     return std::nullopt;
 }
@@ -215,6 +297,9 @@ Result<render::Image> decode_image(std::span<const std::byte> bytes, std::string
     if (width < 1 || height < 1 || width > max_image_side || height > max_image_side) {
         return too_large(file, static_cast<std::uint64_t>(std::max(width, 0)),
                          static_cast<std::uint64_t>(std::max(height, 0)));
+    }
+    if (const auto data_error = pixel_data_error(bytes, width, height)) {
+        return Error{file, 0, *data_error};
     }
     const auto memory_error = [&] {
         return Error{file, 0,

@@ -22,9 +22,10 @@ inline constexpr std::uint64_t max_image_file_bytes = std::uint64_t{1} << 30;
 /// Decodes an image held in memory (PNG, JPEG, BMP, TGA, GIF or 8-bit binary PNM, with
 /// stb_image; its other formats, PSD, PIC and HDR, and 16-bit PNM are refused) into RGBA8, rows
 /// top to bottom. `name` is the file the bytes came from, for messages. A truncated or malformed
-/// image (a PNG chunk or PNM pixels past the end are caught before stb_image allocates for
-/// them), or one larger than max_image_side a side, is an Error naming `name` and saying what is
-/// wrong.
+/// image, or one larger than max_image_side a side, is an Error naming `name` and saying what is
+/// wrong. A file too short for what its header declares (a PNG chunk past the end, missing PNM
+/// pixels, a JPEG, BMP, TGA or GIF smaller than any valid file of its size) is caught before
+/// stb_image allocates for it.
 [[nodiscard]] Result<render::Image> decode_image(std::span<const std::byte> bytes,
                                                  std::string_view name);
 
