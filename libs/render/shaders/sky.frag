@@ -1,9 +1,7 @@
 #version 450 core
 // The sky seen along each pixel's view direction, with the camera's rotation only (the sky is
 // infinitely far away). Writes linear colour: the images are sRGB textures, decoded by sampling.
-// Variant EQUIRECT: one equirectangular image; otherwise a cube map. Variant CACHED: the sky
-// picture an earlier frame drew with one of those into a texture of the target's size, copied
-// pixel for pixel (sky_pass.cpp: while the camera does not turn).
+// Variant EQUIRECT: one equirectangular image; otherwise a cube map.
 
 layout(location = 0) out vec4 o_Color;
 
@@ -11,7 +9,7 @@ layout(location = 0) out vec4 o_Color;
 uniform mat4 u_InverseRotationProjection;
 uniform vec2 u_Viewport; // pixels
 
-#if defined(EQUIRECT) || defined(CACHED)
+#ifdef EQUIRECT
 layout(binding = 3) uniform sampler2D u_Sky;
 #else
 layout(binding = 3) uniform samplerCube u_Sky;
@@ -19,11 +17,6 @@ layout(binding = 3) uniform samplerCube u_Sky;
 
 const float PI = 3.14159265358979;
 
-#ifdef CACHED
-void main() {
-    o_Color = texelFetch(u_Sky, ivec2(gl_FragCoord.xy), 0);
-}
-#else
 void main() {
     vec2 ndc = gl_FragCoord.xy / u_Viewport * 2.0 - 1.0;
     vec4 far_point = u_InverseRotationProjection * vec4(ndc, 1.0, 1.0);
@@ -38,4 +31,3 @@ void main() {
     o_Color = vec4(texture(u_Sky, dir).rgb, 1.0);
 #endif
 }
-#endif

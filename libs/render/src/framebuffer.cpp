@@ -138,8 +138,8 @@ void RenderTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
-void RenderTarget::clear(glm::vec4 color) const {
-    for (std::size_t i = 0; i < colors_.size(); ++i) {
+void RenderTarget::clear(glm::vec4 color, bool first_color) const {
+    for (std::size_t i = first_color ? 0 : 1; i < colors_.size(); ++i) {
         if (formats_[i] == ColorFormat::R32Ui) {
             const GLuint zero[4] = {0, 0, 0, 0};
             glClearNamedFramebufferuiv(framebuffer_.id(), GL_COLOR, static_cast<GLint>(i), zero);

@@ -231,7 +231,7 @@ struct Renderer::Impl {
         return !order.empty() && (run_keys[order.back()] >> 63) != 0;
     }
     void pack_lights(const FrameInput& frame);
-    void begin_target(const FrameInput& frame, const RenderTarget& target) const;
+    void begin_target(const FrameInput& frame, const RenderTarget& target, bool sky_copied) const;
     template <class DrawRun>
     void for_each_run(const FrameInput& frame, DrawRun&& draw_run) const;
     [[nodiscard]] Status draw_meshes(const FrameInput& frame, const ViewOptions& view,
@@ -664,9 +664,10 @@ void Renderer::Impl::pack_lights(const FrameInput& frame) {
     lights.write(std::as_bytes(std::span(&lb, 1)));
 }
 
-void Renderer::Impl::begin_target(const FrameInput& frame, const RenderTarget& target) const {
+void Renderer::Impl::begin_target(const FrameInput& frame, const RenderTarget& target,
+                                  bool sky_copied) const {
     target.bind();
-    target.clear(frame.clear_color);
+    target.clear(frame.clear_color, !sky_copied);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -1083,12 +1084,19 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     r.pack_objects(frame, view);
     r.pack_lights(frame);
     r.draw_shadow_maps(frame, shadow_view);
-    r.begin_target(frame, target);
+    // A still camera's sky is copied into the target before the meshes (SkyPass::prepare()),
+    // else drawn behind them after the opaque ones.
+    const bool sky_copied = view.sky && r.sky.prepare(frame.camera, target);
+    r.stats.sky_cached = sky_copied;
+    r.begin_target(frame, target, sky_copied);
     // The query starts after every upload and the target's binding: llvmpipe loses a
     // time-elapsed query's start when the GL flushes its work in between (a texture upload, a
     // new framebuffer), and would report the time since boot.
     if (r.timer != nullptr) {
         r.timer->begin(Pass::Scene);
+    }
+    if (sky_copied) {
+        r.sky.copy_into(target);
     }
     Status drawn = r.draw_meshes(frame, view, MeshPass::Opaque);
     // Later passes write colour only: the object ids stay the meshes'.
@@ -1098,8 +1106,8 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
     if (has_ids) {
         glNamedFramebufferDrawBuffers(target.framebuffer(), 1, color_only);
     }
-    if (drawn && view.sky) {
-        r.stats.sky_cached = r.sky.draw(frame.camera, target.width(), target.height());
+    if (drawn && view.sky && !sky_copied) {
+        r.sky.draw_behind(target.width(), target.height());
     }
     // The blended draws after the sky, which would otherwise cover them where no opaque draw
     // wrote depth (blended draws write none); they write object ids as the opaque ones do.

@@ -39,11 +39,6 @@ Result<SkyPass> SkyPass::create() {
     if (!equirect) {
         return equirect.error();
     }
-    auto cached = Program::compile(library, {"sky.vert", "sky.frag"}, {"CACHED"}, "sky (cached)");
-    if (!cached) {
-        return cached.error();
-    }
-    pass.cached_ = std::move(*cached);
     pass.cube_ = std::move(*cube);
     pass.equirect_ = std::move(*equirect);
     pass.vertex_array_ = GlVertexArray::create("sky");
@@ -129,58 +124,65 @@ void SkyPass::draw_sky(const glm::mat4& inverse_rotation_projection, int width, 
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-bool SkyPass::draw(const Camera& camera, int width, int height) {
-    if (!texture_) {
-        return false;
-    }
+bool SkyPass::prepare(const Camera& camera, const RenderTarget& target) {
     // The view's rotation alone: the sky does not move when the camera does.
     const glm::mat4 rotation(glm::mat3(camera.view));
     const glm::mat4 key = glm::inverse(camera.projection * rotation);
+    const int width = target.width();
+    const int height = target.height();
     const bool still = key == last_key_ && width == last_width_ && height == last_height_;
     last_key_ = key;
     last_width_ = width;
     last_height_ = height;
+    if (!texture_ || !still) {
+        return false;
+    }
+    const bool fits = cache_.framebuffer() != 0 && cache_.width() == width &&
+                      cache_.height() == height && cache_.color_format(0) == target.color_format(0);
+    if (!fits) {
+        Result<RenderTarget> cache = RenderTarget::create({.width = width,
+                                                           .height = height,
+                                                           .colors = {target.color_format(0)},
+                                                           .depth = false,
+                                                           .label = "sky (cache)"});
+        if (!cache) {
+            return false; // out of memory for the cache: drawn behind the meshes as when turning
+        }
+        cache_ = std::move(*cache);
+        cache_valid_ = false;
+    }
+    if (!cache_valid_ || cache_key_ != key) {
+        // A second frame with the same view of the sky: drawn whole into the cache (no depth
+        // there, every pixel), then copied now and while the view stays.
+        cache_.bind();
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_BLEND);
+        glBindVertexArray(vertex_array_.id());
+        draw_sky(key, width, height);
+        cache_key_ = key;
+        cache_valid_ = true;
+    }
+    return true;
+}
+
+void SkyPass::copy_into(const RenderTarget& target) const {
+    glCopyImageSubData(cache_.color_texture(0), GL_TEXTURE_2D, 0, 0, 0, 0, target.color_texture(0),
+                       GL_TEXTURE_2D, 0, 0, 0, 0, target.width(), target.height(), 1);
+}
+
+void SkyPass::draw_behind(int width, int height) const {
+    if (!texture_) {
+        return;
+    }
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
     glBindVertexArray(vertex_array_.id());
-    const bool cached = still && cache_valid_ && cache_key_ == key && cache_width_ == width &&
-                        cache_height_ == height;
-    bool from_cache = cached;
-    if (!cached && still) {
-        // A second frame with the same view of the sky: draw it whole into the cache (no depth
-        // there), then copy it from there now and while the view stays.
-        if (!cache_ || cache_width_ != width || cache_height_ != height) {
-            cache_ = GlTexture::create("sky (cache)", GL_TEXTURE_2D);
-            glTextureStorage2D(cache_.id(), 1, GL_RGBA32F, width, height);
-            cache_framebuffer_ = GlFramebuffer::create("sky (cache)");
-            glNamedFramebufferTexture(cache_framebuffer_.id(), GL_COLOR_ATTACHMENT0, cache_.id(),
-                                      0);
-            cache_width_ = width;
-            cache_height_ = height;
-        }
-        GLint target = 0;
-        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-        glBindFramebuffer(GL_FRAMEBUFFER, cache_framebuffer_.id());
-        glViewport(0, 0, width, height);
-        draw_sky(key, width, height);
-        glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
-        glViewport(0, 0, width, height);
-        cache_key_ = key;
-        cache_valid_ = true;
-        from_cache = true;
-    }
-    if (from_cache) {
-        cached_.use();
-        glBindTextureUnit(unit_sky, cache_.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    } else {
-        draw_sky(key, width, height);
-    }
+    draw_sky(last_key_, width, height);
     glEnable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
-    return from_cache;
 }
 
 } // namespace orrery::render::detail

@@ -53,8 +53,10 @@ public:
 
     /// Binds as GL_FRAMEBUFFER and sets the viewport to the whole target.
     void bind() const;
-    /// Clears every colour attachment to `color` (integer attachments to 0) and depth to 1.
-    void clear(glm::vec4 color = {0, 0, 0, 1}) const;
+    /// Clears every colour attachment to `color` (integer attachments to 0) and depth to 1;
+    /// with `first_color` false, colour attachment 0 keeps what it holds (the renderer copies
+    /// the sky into it).
+    void clear(glm::vec4 color = {0, 0, 0, 1}, bool first_color = true) const;
 
     /// Reads colour attachment `index` as floats (RGBA, rows top to bottom).
     [[nodiscard]] std::vector<glm::vec4> read_float(std::size_t index = 0) const;
