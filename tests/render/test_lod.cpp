@@ -13,6 +13,7 @@
 
 #include <orrery/geometry/primitives.hpp>
 #include <orrery/geometry/result.hpp>
+#include <orrery/render/culling.hpp>
 #include <orrery/render/lod.hpp>
 
 using namespace orrery;
@@ -157,4 +158,32 @@ TEST_CASE("volume_sphere: the sphere of a closed mesh's volume, none for a flat 
     geometry::MeshData broken = geometry::sphere(1.0f, 8, 4);
     broken.indices.pop_back();
     CHECK_THROWS_AS((void)volume_sphere(broken), PreconditionError);
+}
+
+TEST_CASE("inner_radius: the ball seeing only back faces, none for open, concave or inverted "
+          "meshes") {
+    // A sphere of 48 x 24 quads (two triangles each): every plane is at least cos(pi / 48)^2 from
+    // the centre (the nearest corner of a quad is within pi / 48 of its centre in both angles).
+    const float ball = inner_radius(geometry::sphere(1.0f, 48, 24), glm::vec3(0.0f));
+    CHECK(ball > 0.9957f);
+    CHECK(ball < 1.0f);
+    // A box of side 2: its faces are 1 from the centre; half a unit off centre, 0.5 from one.
+    const geometry::MeshData box = geometry::box(2.0f, 3);
+    CHECK(inner_radius(box, glm::vec3(0.0f)) == doctest::Approx(1.0f).epsilon(1e-5));
+    CHECK(inner_radius(box, glm::vec3(0.5f, 0.0f, 0.0f)) == doctest::Approx(0.5f).epsilon(1e-5));
+    // Outside the box some face turns its front to the point. A plane (facing +Y) shows its
+    // back to a point below it, as far as the plane is; to a point on it or above, its front.
+    CHECK(inner_radius(box, glm::vec3(2.0f, 0.0f, 0.0f)) == 0.0f);
+    CHECK(inner_radius(geometry::plane(2.0f, 3), glm::vec3(0.0f, -1.0f, 0.0f)) ==
+          doctest::Approx(1.0f));
+    CHECK(inner_radius(geometry::plane(2.0f, 3), glm::vec3(0.0f)) == 0.0f);
+    CHECK(inner_radius(geometry::plane(2.0f, 3), glm::vec3(0.0f, 1.0f, 0.0f)) == 0.0f);
+    // A torus around its centre shows its inner faces to it; inside out, the sphere shows all.
+    CHECK(inner_radius(geometry::torus(0.5f, 1.0f, 16, 8), glm::vec3(0.0f)) == 0.0f);
+    geometry::MeshData inside_out = geometry::sphere(1.0f, 16, 8);
+    for (std::size_t t = 0; t < inside_out.indices.size(); t += 3) {
+        std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
+    }
+    CHECK(inner_radius(inside_out, glm::vec3(0.0f)) == 0.0f);
+    CHECK(inner_radius(geometry::MeshData{}, glm::vec3(0.0f)) == 0.0f);
 }

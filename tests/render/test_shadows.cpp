@@ -288,6 +288,56 @@ TEST_CASE("shadow maps are re-used while no light and no caster moves, redrawn w
     CHECK(fresh_picture(moved) == redrawn);
 }
 
+TEST_CASE("a caster wholly facing away from the light inside it casts nothing, empty faces "
+          "stay cleared") {
+    GlFixture gl(size);
+    const Setup s = add_meshes(gl.renderer);
+    const MeshId ring = gl.renderer.add_mesh(geometry::torus(0.3f, 0.4f, 16, 8), "ring");
+    // The point light of the tests above, 3 above the ground: its casters are below it, so
+    // the faces looking up and sideways (4 of the 6, by the casters' bounding spheres) are empty.
+    const glm::vec3 light(1.0f, 3.0f, 0.0f);
+    FrameInput frame = ground_and_square(s, 0.75f);
+    frame.point_lights.push_back({light, {}, {}, true});
+    const auto without = gl.render_hdr(frame);
+    const RenderStats base = gl.renderer.stats();
+    CHECK(base.shadow_maps == 6);
+    CHECK(base.shadow_maps_empty == 4);
+    // A sun around the light (the sphere, 0.5 wide, scaled 0.4) is seen from behind by it
+    // everywhere: no triangle of it in any face, and the empty faces stay empty and undrawn.
+    const glm::mat4 around = glm::scale(glm::translate(glm::mat4(1.0f), light), glm::vec3(0.4f));
+    frame.draws.push_back({s.sphere, around, matte()});
+    CHECK(gl.render_hdr(frame) == without); // the sun is at the camera's height, unseen
+    CHECK(gl.renderer.stats().shadow_triangles == base.shadow_triangles);
+    CHECK(gl.renderer.stats().shadow_maps_empty == 4);
+    // Mirrored, the same sphere turns its inner faces to the front: it is drawn into every face.
+    frame.draws.back().world = glm::scale(around, glm::vec3(-1.0f, 1.0f, 1.0f));
+    (void)gl.render_hdr(frame);
+    const std::size_t sphere_triangles = 32u * 16u * 2u - 2u * 32u;
+    CHECK(gl.renderer.stats().shadow_triangles >= base.shadow_triangles + 6 * sphere_triangles);
+    CHECK(gl.renderer.stats().shadow_maps_empty == 0);
+    // A ring around the light is not convex around it: its inner faces cast.
+    frame.draws.back() = {ring, glm::translate(glm::mat4(1.0f), light), matte()};
+    (void)gl.render_hdr(frame);
+    CHECK(gl.renderer.stats().shadow_triangles > base.shadow_triangles);
+    // Without the ring those faces are empty again: cleared once more, then left; the picture
+    // is the first one, and after the occluder moves a fresh renderer's.
+    frame.draws.pop_back();
+    CHECK(gl.render_hdr(frame) == without);
+    CHECK(gl.renderer.stats().shadow_maps_empty == 4);
+    frame.draws[1].world = glm::translate(glm::mat4(1.0f), glm::vec3(0.1f, 0.75f, 0.0f));
+    const auto moved = gl.render_hdr(frame);
+    CHECK(gl.renderer.stats().shadow_maps_empty == 4);
+    CHECK(gl.renderer.stats().shadow_maps_reused == 0);
+    std::vector<glm::vec4> fresh_pixels;
+    {
+        GlFixture fresh(size);
+        (void)add_meshes(fresh.renderer);
+        fresh_pixels = fresh.render_hdr(frame);
+    }
+    gl.context.make_current();
+    CHECK(fresh_pixels == moved);
+}
+
 TEST_CASE("more shadowed lights than shadow maps are refused") {
     GlFixture gl(16);
     const Setup s = add_meshes(gl.renderer);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -25,6 +26,31 @@ BoundingSphere bounding_sphere(const geometry::MeshData& mesh) noexcept {
     }
     // A float ulp of headroom so a vertex exactly on the sphere is inside it after rounding.
     return {center, std::sqrt(radius2) * (1.0f + 1e-6f)};
+}
+
+float inner_radius(const geometry::MeshData& mesh, glm::vec3 center) noexcept {
+    const std::size_t count = mesh.indices.size() / 3;
+    if (count == 0) {
+        return 0.0f;
+    }
+    float nearest = std::numeric_limits<float>::max();
+    for (std::size_t t = 0; t < count; ++t) {
+        const glm::vec3& a = mesh.positions[mesh.indices[3 * t]];
+        const glm::vec3& b = mesh.positions[mesh.indices[3 * t + 1]];
+        const glm::vec3& c = mesh.positions[mesh.indices[3 * t + 2]];
+        const glm::vec3 normal = glm::cross(b - a, c - a);
+        const float length = glm::length(normal);
+        if (!(length > 0.0f)) {
+            continue; // degenerate: no fragments
+        }
+        // Behind the plane: the front side's normal points from `center` towards the plane.
+        const float distance = glm::dot(normal, a - center) / length;
+        if (!(distance > 0.0f)) {
+            return 0.0f;
+        }
+        nearest = std::min(nearest, distance);
+    }
+    return nearest == std::numeric_limits<float>::max() ? 0.0f : nearest;
 }
 
 BoundingSphere transform_sphere(const BoundingSphere& sphere, const glm::mat4& world) noexcept {

@@ -172,6 +172,10 @@ struct Renderer::Impl {
         std::vector<GpuMesh> meshes;
         std::vector<float> errors;
         std::optional<GpuMesh> impostor; // a mesh with a volume (volume_sphere())
+        // Per level (0: the mesh itself; impostor_level: its volume sphere), model space: the
+        // ball from which every triangle is seen from behind (inner_radius()); radius 0: none.
+        std::vector<BoundingSphere> inner;
+        BoundingSphere impostor_inner;
     };
     std::vector<Lods> lods;
 
@@ -245,6 +249,15 @@ struct Renderer::Impl {
                : level == impostor_level ? *lods[mesh].impostor
                                          : lods[mesh].meshes[static_cast<std::size_t>(level - 1)];
     }
+    [[nodiscard]] const BoundingSphere& inner_ball(MeshId mesh, int level) const {
+        return level == impostor_level ? lods[mesh].impostor_inner
+                                       : lods[mesh].inner[static_cast<std::size_t>(level)];
+    }
+    // Whether the light at `light` (world) sees only the back of `draw` at `level`: it is inside
+    // the draw's inner ball, through a world matrix that keeps the winding (a mirroring one
+    // turns the back faces to the front).
+    [[nodiscard]] bool faces_away(const DrawItem& draw, int level, const BoundingSphere& sphere,
+                                  glm::vec3 light) const;
     [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
     void pack_shadow_casters(const FrameInput& frame,
                              std::span<const detail::ShadowPass::View> maps);
@@ -379,6 +392,8 @@ MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label
     impl_->bounds.push_back(bounding_sphere(mesh));
     add_instance_attributes(impl_->meshes.back().vertex_array());
     Impl::Lods& lods = impl_->lods.emplace_back();
+    const glm::vec3 center = impl_->bounds.back().center;
+    lods.inner.push_back({center, inner_radius(mesh, center)});
     if (impl_->options.lod_levels > 0 &&
         mesh.triangle_count() <= impl_->options.lod_max_triangles) {
         for (LodLevel& level :
@@ -387,6 +402,7 @@ MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label
                 upload_mesh(level.mesh, fmt::format("{} LOD {}", label, lods.meshes.size() + 1)));
             add_instance_attributes(lods.meshes.back().vertex_array());
             lods.errors.push_back(level.error);
+            lods.inner.push_back({center, inner_radius(level.mesh, center)});
         }
     }
     if (const std::optional<VolumeSphere> sphere =
@@ -397,6 +413,8 @@ MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label
         point.uvs = {glm::vec2(sphere->radius, 0.0f)};
         point.indices = {0, 0, 0}; // drawn as one point: the first index
         lods.impostor = upload_mesh(point, fmt::format("{} impostor", label));
+        // An impostor is drawn as its solid sphere: a light inside it lights none of it.
+        lods.impostor_inner = {sphere->center, sphere->radius};
         add_instance_attributes(lods.impostor->vertex_array());
     }
     return static_cast<MeshId>(impl_->meshes.size() - 1);
@@ -769,11 +787,28 @@ detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
     return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
 }
 
+bool Renderer::Impl::faces_away(const DrawItem& draw, int level, const BoundingSphere& sphere,
+                                glm::vec3 light) const {
+    const BoundingSphere& ball = inner_ball(draw.mesh, level);
+    if (ball.radius <= 0.0f || glm::distance(sphere.center, light) >= sphere.radius) {
+        return false; // no inner ball, or the light outside the bounding sphere
+    }
+    const glm::mat3 linear(draw.world);
+    if (glm::determinant(linear) <= 0.0f) {
+        return false;
+    }
+    const glm::vec3 local = glm::vec3(glm::inverse(draw.world) * glm::vec4(light, 1.0f));
+    return glm::distance(local, ball.center) < ball.radius;
+}
+
 void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
                                          std::span<const detail::ShadowPass::View> maps) {
     // Each map draws only the casters whose bounding sphere touches its frustum (conservative,
     // as the camera's culling): a point light's caster lands in one or two of the six faces,
     // not in all of them. Casters outside the camera's view are kept: they may cast into it.
+    // A caster that wholly faces away from a spot or point light inside it (the demo's sun
+    // around its light) is left out of that light's maps: the pass draws front faces only, so
+    // it would draw nothing there but cost its vertices, and keep every face of the cube busy.
     shadow_instance_data.clear();
     shadow_runs.clear();
     view_runs.clear();
@@ -782,7 +817,9 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
         const Frustum frustum(map.view_projection);
         caster_keys.clear();
         for (std::size_t i = 0; i < frame.draws.size(); ++i) {
-            if (!frustum.outside(spheres[i])) {
+            if (!frustum.outside(spheres[i]) &&
+                !(map.linear &&
+                  faces_away(frame.draws[i], draw_levels[i], spheres[i], map.light_position))) {
                 caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 3 |
                                              draw_levels[i],
                                          static_cast<std::uint32_t>(i));
@@ -839,7 +876,7 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
     const std::span<const detail::ShadowPass::View> maps =
         shadows.prepare(frame, view, world_bounds(frame));
     if (maps.empty()) {
-        shadows.draw({}, false, stats);
+        shadows.draw({}, {}, false, stats);
         return;
     }
     if (timer != nullptr) {
@@ -877,7 +914,7 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
             }
             return calls;
         },
-        reuse, stats);
+        [&](std::size_t map) { return view_runs[map + 1] > view_runs[map]; }, reuse, stats);
     if (timer != nullptr) {
         timer->end(Pass::Shadow);
     }

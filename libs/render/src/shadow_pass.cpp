@@ -116,11 +116,13 @@ void ShadowPass::ensure_capacity(int maps_2d, int maps_cube) {
         maps_2d_ = depth_array(GL_TEXTURE_2D_ARRAY, options_.shadow_map_size, maps_2d,
                                "shadow maps (directional, spot)");
         capacity_2d_ = maps_2d;
+        empty_2d_.assign(static_cast<std::size_t>(maps_2d), 0);
     }
     if (maps_cube > capacity_cube_) {
         maps_cube_ = depth_array(GL_TEXTURE_CUBE_MAP_ARRAY, options_.point_shadow_map_size,
                                  6 * maps_cube, "shadow maps (point)");
         capacity_cube_ = maps_cube;
+        empty_cube_.assign(static_cast<std::size_t>(6 * maps_cube), 0);
     }
 }
 
@@ -217,7 +219,8 @@ ShadowPass::prepare(const FrameInput& frame, const ViewOptions& view, const Boun
     return views_;
 }
 
-void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view, bool reuse,
+void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view,
+                      const std::function<bool(std::size_t)>& has_casters, bool reuse,
                       RenderStats& stats) {
     if (views_.empty()) {
         // Nothing to draw: the block says so (every slot -1), written once until shadows return.
@@ -245,6 +248,14 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view, 
         const Program* bound = nullptr;
         for (std::size_t v = 0; v < views_.size(); ++v) {
             const View& map = views_[v];
+            std::vector<char>& empty = map.texture == maps_cube_.id() ? empty_cube_ : empty_2d_;
+            char& layer_empty = empty[static_cast<std::size_t>(map.layer)];
+            const bool casts = has_casters(v);
+            stats.shadow_maps_empty += casts ? 0 : 1;
+            if (!casts && layer_empty != 0) {
+                continue; // cleared before, and nothing drawn into it since
+            }
+            layer_empty = casts ? 0 : 1;
             const Program& program = map.linear ? linear_depth_ : depth_;
             if (&program != bound) {
                 program.use();
@@ -265,7 +276,9 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view, 
             const glm::mat4& vp = map.view_projection;
             program.set("u_PointScale", 0.5f * static_cast<float>(map.size) *
                                             glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])));
-            stats.shadow_draw_calls += draw_view(v);
+            if (casts) {
+                stats.shadow_draw_calls += draw_view(v);
+            }
         }
         maps_new_ = false;
     }

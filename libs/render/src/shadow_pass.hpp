@@ -70,10 +70,13 @@ public:
     /// Draws the views prepare() planned, each with `draw_view(index)` (which draws the casters
     /// of that view, their world matrices as instance attributes, and returns the draw calls it
     /// made), or none of them when `reuse` (the maps already hold this frame's depths: neither
-    /// the lights nor their casters moved), then writes the block. Leaves the framebuffer
+    /// the lights nor their casters moved), then writes the block. A view for which
+    /// `has_casters(index)` is false is cleared and not drawn, and not even cleared while its map
+    /// stays empty from one frame to the next (a clear of a 1024 x 1024 face costs llvmpipe
+    /// about 0.8 ms; the demo's sun has nothing above or below it). Leaves the framebuffer
     /// binding to the caller.
-    void draw(const std::function<std::size_t(std::size_t)>& draw_view, bool reuse,
-              RenderStats& stats);
+    void draw(const std::function<std::size_t(std::size_t)>& draw_view,
+              const std::function<bool(std::size_t)>& has_casters, bool reuse, RenderStats& stats);
     /// Binds the block (binding 1) and the two map arrays (units 4 and 5) for the mesh pass.
     void bind() const;
     /// Whether the frame prepare() planned has shadow maps (drawn or kept).
@@ -90,6 +93,8 @@ private:
     Buffer block_;
     bool block_empty_ = true;
     bool maps_new_ = true;
+    // Per layer of maps_2d_ and maps_cube_: cleared, and nothing drawn into it since.
+    std::vector<char> empty_2d_, empty_cube_;
     std::vector<View> views_;
     ShadowBlock pending_{}; // prepare()'s block, written by draw()
 };

@@ -23,6 +23,14 @@ struct BoundingSphere {
 /// the largest distance from that centre. An empty mesh gives radius 0 at the origin.
 [[nodiscard]] BoundingSphere bounding_sphere(const geometry::MeshData& mesh) noexcept;
 
+/// The radius of the largest ball around `center` (model space) from whose every point each
+/// triangle of `mesh` is seen from behind (its counter-clockwise side facing away): the
+/// distance from `center` to the nearest triangle's plane when `center` is behind every one,
+/// else 0 (also for a mesh without triangles). Degenerate triangles, which draw nothing, are
+/// skipped. A light inside that ball lights none of the mesh's front faces: a closed convex mesh
+/// around its light, such as a sun, casts no shadow into that light's maps.
+[[nodiscard]] float inner_radius(const geometry::MeshData& mesh, glm::vec3 center) noexcept;
+
 /// `sphere` through `world`: the centre transformed, the radius scaled by the longest of the
 /// matrix's three axis columns (so it holds for any scale and shear of an affine matrix).
 [[nodiscard]] BoundingSphere transform_sphere(const BoundingSphere& sphere,

@@ -242,6 +242,10 @@ struct RenderStats {
     /// Of those, the maps kept from the frame before, not drawn: every map looks the same way at
     /// the same casters (no light and no caster moved).
     std::size_t shadow_maps_reused = 0;
+    /// Of the drawn ones, the maps no caster reaches (a cube face with nothing in it; casters
+    /// wholly facing away from a light inside them, such as a sun around its light, are not
+    /// casters of that light): cleared once, then neither cleared nor drawn while they stay so.
+    std::size_t shadow_maps_empty = 0;
     std::size_t shadow_draw_calls = 0; ///< draw calls of the shadow passes
     /// The sky came from its cached picture (drawn once the camera's rotation, projection and
     /// the target's size stayed the same for two frames; the same pixels as drawing it).
