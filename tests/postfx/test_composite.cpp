@@ -82,6 +82,72 @@ TEST_CASE("bloom off, no tone curve, exposure 1 and gamma 0 reproduce render's s
     }
 }
 
+TEST_CASE("into an sRGB target the GL applies the sRGB curve: the formula's bytes, as the "
+          "shader's") {
+    // The resolve and the composite (gamma 0) write linear values into a destination that
+    // stores sRGB, with GL_FRAMEBUFFER_SRGB on, and the curve with pow() into one that does
+    // not. Both give the CPU formula's bytes to within one step (the two roundings of a value
+    // on a step's edge), the curve's linear toe and the clamps included.
+    const int w = 64;
+    const int h = 8;
+    PostfxFixture gl(w, h);
+    Hdr scene(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            // Dark values on the left rows (the toe below 0.0031308), then up past 1.
+            const float t = static_cast<float>(y * w + x) / static_cast<float>(w * h - 1);
+            scene.at(x, y) = glm::vec3(0.01f * t, t, 1.3f * t * t);
+        }
+    }
+    scene.at(0, 0) = glm::vec3(-0.5f, 0.0f, 2.0f);
+    const Hdr stored = gl.upload(scene);
+    auto created =
+        orrery::render::RenderTarget::create({.width = w,
+                                              .height = h,
+                                              .colors = {orrery::render::ColorFormat::Srgb8Alpha8},
+                                              .depth = false,
+                                              .label = "srgb"});
+    REQUIRE(created.ok());
+    const orrery::render::RenderTarget& srgb_target = *created;
+    REQUIRE(orrery::render::stores_srgb(srgb_target.framebuffer()));
+    REQUIRE_FALSE(orrery::render::stores_srgb(gl.output8.framebuffer()));
+    const auto check_bytes = [&](const orrery::render::Image& image) {
+        int worst = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const glm::vec3 want = encode_gamma(
+                    glm::clamp(stored.at(x, y), glm::vec3(0.0f), glm::vec3(1.0f)), 0.0f);
+                const auto got = image.at(x, y);
+                const int channels[3] = {got.r, got.g, got.b};
+                for (int c = 0; c < 3; ++c) {
+                    const int expected = static_cast<int>(std::lround(want[c] * 255.0f));
+                    worst = std::max(worst, std::abs(channels[c] - expected));
+                }
+            }
+        }
+        CHECK(worst <= 1);
+    };
+    auto resolve = orrery::render::SrgbResolve::create();
+    REQUIRE(resolve.ok());
+    REQUIRE(resolve->resolve(gl.hdr, srgb_target.framebuffer(), w, h).ok());
+    const orrery::render::Image by_gl = srgb_target.read_rgba8();
+    check_bytes(by_gl);
+    REQUIRE(resolve->resolve(gl.hdr, gl.output8.framebuffer(), w, h).ok());
+    const orrery::render::Image by_shader = gl.output8.read_rgba8();
+    check_bytes(by_shader);
+    CHECK(by_gl.rgba != by_shader.rgba); // the two paths ran (they round a few values apart)
+    // The composite with the sRGB curve takes the same path into each.
+    Settings s;
+    s.bloom = BloomMode::Off;
+    s.tone_mapper = ToneMapper::None;
+    s.exposure = 1.0f;
+    s.gamma = 0.0f;
+    REQUIRE(gl.pipeline.apply(s, gl.hdr, srgb_target.framebuffer()).ok());
+    CHECK(srgb_target.read_rgba8().rgba == by_gl.rgba);
+    REQUIRE(gl.pipeline.apply(s, gl.hdr, gl.output8.framebuffer()).ok());
+    CHECK(gl.output8.read_rgba8().rgba == by_shader.rgba);
+}
+
 TEST_CASE("a scene without bright pixels is unchanged by either bloom") {
     PostfxFixture gl(40, 32);
     const Hdr scene = gl.upload(gradient(40, 32, 0.9f)); // luminance < 0.9 < threshold 1

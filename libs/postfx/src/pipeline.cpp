@@ -135,7 +135,8 @@ struct Pipeline::Impl {
     Status require(std::initializer_list<Program Impl::*> needed);
     // The composite for a bloom source (0 none, 1 full size, 2 chain) and `s`'s tone curve and
     // encoding, compiled at the first call.
-    Result<const Program*> composite(int bloom_source, const Settings& s);
+    Result<const Program*> composite(int bloom_source, const Settings& s,
+                                     bool srgb_destination = false);
     // Those resolve() uses with `s`.
     Status require_for(const Settings& s);
     void time_begin(render::Pass pass) const {
@@ -201,9 +202,11 @@ Status Pipeline::Impl::require(std::initializer_list<Program Impl::*> needed) {
     return Ok{};
 }
 
-Result<const Program*> Pipeline::Impl::composite(int bloom_source, const Settings& s) {
-    // 0: the exact sRGB curve, 1: none (gamma 1), 2: value^(1 / gamma).
-    const int encoding = s.gamma == 0.0f ? 0 : s.gamma == 1.0f ? 1 : 2;
+Result<const Program*> Pipeline::Impl::composite(int bloom_source, const Settings& s,
+                                                 bool srgb_destination) {
+    // 0: the exact sRGB curve, 1: none (gamma 1, or the sRGB curve applied by the GL as it
+    // writes into a destination that stores sRGB), 2: value^(1 / gamma).
+    const int encoding = s.gamma == 0.0f ? (srgb_destination ? 1 : 0) : s.gamma == 1.0f ? 1 : 2;
     const int key = (bloom_source * 8 + static_cast<int>(s.tone_mapper)) * 4 + encoding;
     if (const auto found = composites.find(key); found != composites.end()) {
         return &found->second;
@@ -458,10 +461,13 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
         return bloom.error();
     }
     const auto [bloom_target, levels] = bloom.value();
+    // The sRGB curve into a destination that stores sRGB is the GL's, applied as it writes
+    // (GL_FRAMEBUFFER_SRGB): llvmpipe's encoding costs 2 ms less at 720p than pow() per pixel.
+    const bool hardware_srgb = s.gamma == 0.0f && render::stores_srgb(destination);
     const Result<const Program*> chosen = p.composite(bloom_target == nullptr ? 0
                                                       : levels > 0            ? 2
                                                                               : 1,
-                                                      s);
+                                                      s, hardware_srgb);
     if (!chosen) {
         return chosen.error();
     }
@@ -486,7 +492,13 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
     if (s.gamma != 0.0f && s.gamma != 1.0f) {
         program.set("u_InvGamma", 1.0f / s.gamma);
     }
+    if (hardware_srgb) {
+        glEnable(GL_FRAMEBUFFER_SRGB);
+    }
     draw_fullscreen(p.vao.id());
+    if (hardware_srgb) {
+        glDisable(GL_FRAMEBUFFER_SRGB);
+    }
     p.time_end(render::Pass::Composite);
     glBindVertexArray(0);
     return Ok{};

@@ -133,6 +133,16 @@ ColorFormat RenderTarget::color_format(std::size_t index) const {
     return formats_[index];
 }
 
+bool stores_srgb(unsigned framebuffer) {
+    if (framebuffer == 0) {
+        return false;
+    }
+    GLint encoding = GL_LINEAR;
+    glGetNamedFramebufferAttachmentParameteriv(framebuffer, GL_COLOR_ATTACHMENT0,
+                                               GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, &encoding);
+    return encoding == GL_SRGB;
+}
+
 void RenderTarget::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glViewport(0, 0, width_, height_);
@@ -170,9 +180,11 @@ std::vector<glm::vec4> RenderTarget::read_float(std::size_t index) const {
 }
 
 Image RenderTarget::read_rgba8(std::size_t index) const {
-    if (color_format(index) == ColorFormat::Rgba8) {
-        // The stored bytes as they are, flipped in place: no float copy (at 720p that was 29 MB
-        // of fresh pages and 3.7 M lround() calls per frame of a sequence).
+    if (color_format(index) == ColorFormat::Rgba8 ||
+        color_format(index) == ColorFormat::Srgb8Alpha8) {
+        // The stored bytes as they are (an sRGB texture's encoded bytes: reading a texture
+        // decodes nothing), flipped in place: no float copy (at 720p that was 29 MB of fresh
+        // pages and 3.7 M lround() calls per frame of a sequence).
         Image image(width_, height_);
         glFinish();
         glGetTextureImage(color_texture(index), 0, GL_RGBA, GL_UNSIGNED_BYTE,

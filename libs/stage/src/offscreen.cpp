@@ -13,7 +13,9 @@ Result<OffscreenRenderer> OffscreenRenderer::create(const LoadedScene& scene, in
     }
     auto display = render::RenderTarget::create({.width = width,
                                                  .height = height,
-                                                 .colors = {render::ColorFormat::Rgba8},
+                                                 // sRGB storage: the resolve passes' sRGB
+                                                 // curve is the GL's, as it writes.
+                                                 .colors = {render::ColorFormat::Srgb8Alpha8},
                                                  .depth = false,
                                                  .label = "offscreen display colour"});
     if (!display) {

@@ -73,6 +73,11 @@ private:
     GlRenderbuffer depth_;
 };
 
+/// Whether `framebuffer` (not the default one, 0) stores sRGB-encoded colour in its colour
+/// attachment 0 (a ColorFormat::Srgb8Alpha8 target): with GL_FRAMEBUFFER_SRGB on, the GL encodes
+/// the linear values written there, which the resolve passes then need not do.
+[[nodiscard]] bool stores_srgb(unsigned framebuffer);
+
 /// Binds the default framebuffer (0) as GL_FRAMEBUFFER with a width x height viewport.
 void bind_default_framebuffer(int width, int height);
 
