@@ -309,8 +309,17 @@ TEST_CASE("a caster wholly facing away from the light inside it casts nothing, e
     CHECK(gl.render_hdr(frame) == without); // the sun is at the camera's height, unseen
     CHECK(gl.renderer.stats().shadow_triangles == base.shadow_triangles);
     CHECK(gl.renderer.stats().shadow_maps_empty == 4);
-    // Mirrored, the same sphere turns its inner faces to the front: it is drawn into every face.
+    // Mirrored, the same sphere still faces away from the light (the passes cull mirrored draws
+    // by their clockwise winding); inside out (its triangles reversed, as a mesh) it would not.
+    // The casters are those of the frame before: the maps are kept, not even redrawn.
     frame.draws.back().world = glm::scale(around, glm::vec3(-1.0f, 1.0f, 1.0f));
+    CHECK(gl.render_hdr(frame) == without);
+    CHECK(gl.renderer.stats().shadow_maps_reused == 6);
+    geometry::MeshData inside_out = geometry::sphere(0.5f, 32, 16);
+    for (std::size_t t = 0; t < inside_out.indices.size(); t += 3) {
+        std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
+    }
+    frame.draws.back() = {gl.renderer.add_mesh(inside_out, "inside out"), around, matte()};
     (void)gl.render_hdr(frame);
     const std::size_t sphere_triangles = 32u * 16u * 2u - 2u * 32u;
     CHECK(gl.renderer.stats().shadow_triangles >= base.shadow_triangles + 6 * sphere_triangles);

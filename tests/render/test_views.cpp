@@ -164,6 +164,40 @@ TEST_CASE("wireframe culls back faces: a box seen along an axis shows one square
     CHECK(white_row > 30); // the front square's top edge
 }
 
+TEST_CASE("a mirroring world matrix draws the outside: a box scaled by -1 is the same box") {
+    // scale(-1, 1, 1) maps the box onto itself but turns its triangles clockwise: drawn with
+    // counter-clockwise front faces its inside would show (dark, lit from behind). With a
+    // shadowed point light above a ground plane the shadow must be the same too.
+    GlFixture gl(96);
+    const MeshId box = gl.renderer.add_mesh(geometry::box(1.0f, 2), "box");
+    const MeshId ground = gl.renderer.add_mesh(geometry::plane(6.0f, 2), "ground");
+    FrameInput frame;
+    frame.camera.view =
+        glm::lookAt(glm::vec3(2.5f, 2.0f, 3.5f), glm::vec3(0.0f, -0.3f, 0.0f), glm::vec3(0, 1, 0));
+    frame.camera.projection = glm::perspective(glm::radians(45.0f), 1.0f, 0.5f, 20.0f);
+    Material orange;
+    orange.diffuse = glm::vec3(0.8f, 0.45f, 0.2f);
+    frame.draws.push_back({box, glm::mat4(1.0f), orange});
+    frame.draws.push_back(
+        {ground, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -0.5f, 0.0f)), {}});
+    frame.point_lights.push_back({{1.2f, 2.5f, 0.8f}, {}, {}, true});
+    const auto plain = gl.render_hdr(frame);
+    for (const glm::vec3 mirror :
+         {glm::vec3(-1, 1, 1), glm::vec3(1, 1, -1), glm::vec3(-1, -1, -1)}) {
+        CAPTURE(mirror);
+        frame.draws[0].world = glm::scale(glm::mat4(1.0f), mirror);
+        const auto mirrored = gl.render_hdr(frame);
+        REQUIRE(mirrored.size() == plain.size());
+        float worst = 0.0f;
+        for (std::size_t i = 0; i < plain.size(); ++i) {
+            worst = std::max(worst, glm::length(glm::vec3(mirrored[i] - plain[i])));
+        }
+        // The faces' quads split along the other diagonal: the same colours to float rounding
+        // of the interpolation (the inside would differ by the whole lit colour, about 0.5).
+        CHECK(worst < 2e-3f);
+    }
+}
+
 TEST_CASE("axes are red X, green Y, blue Z, unlit, through the origin") {
     GlFixture gl(64);
     FrameInput frame;

@@ -159,6 +159,12 @@ enum LitFeature : int {
     lit_emissive_textures = 4, // EMISSIVE_TEXTURES: some drawn material has an emissive texture
 };
 
+// Whether `world` mirrors (a negative determinant: an odd number of negative scales), which
+// reverses the winding of every triangle it draws.
+bool mirrors(const glm::mat4& world) {
+    return glm::determinant(glm::mat3(world)) < 0.0f;
+}
+
 ProgramKind lit_kind(int features) {
     return static_cast<ProgramKind>(static_cast<int>(ProgramKind::Lit) + features);
 }
@@ -210,6 +216,7 @@ struct Renderer::Impl {
     struct ShadowRun {
         MeshId mesh = 0;
         int level = 0;
+        bool mirrored = false; // drawn with clockwise front faces (mirrors())
         std::uint32_t begin = 0, end = 0;
         bool operator==(const ShadowRun&) const = default;
     };
@@ -254,8 +261,7 @@ struct Renderer::Impl {
                                        : lods[mesh].inner[static_cast<std::size_t>(level)];
     }
     // Whether the light at `light` (world) sees only the back of `draw` at `level`: it is inside
-    // the draw's inner ball, through a world matrix that keeps the winding (a mirroring one
-    // turns the back faces to the front).
+    // the draw's inner ball (in model space, through an invertible world matrix).
     [[nodiscard]] bool faces_away(const DrawItem& draw, int level, const BoundingSphere& sphere,
                                   glm::vec3 light) const;
     [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
@@ -553,10 +559,12 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
                 (meshes[draw.mesh].index_count() - level_mesh(draw.mesh, level).index_count()) / 3;
         }
         // Blended objects go after all the others (bit 63), then by LOD level (bits 60-62),
-        // mesh (28-59), then texture arrays (0-27: texture_groups()).
+        // winding (59: a mirroring world matrix), mesh (28-58; a renderer holds far fewer than
+        // 2^31 meshes), then texture arrays (0-27: texture_groups()).
         run_keys[i] = (static_cast<std::uint64_t>(blended(draw) ? 1 : 0) << 63) |
                       (static_cast<std::uint64_t>(level) << 60) |
-                      (static_cast<std::uint64_t>(draw.mesh) << 28) |
+                      (static_cast<std::uint64_t>(mirrors(draw.world) ? 1 : 0) << 59) |
+                      (static_cast<std::uint64_t>(draw.mesh & 0x7FFFFFFFu) << 28) |
                       texture_groups(draw.material, encoding);
         order.push_back(static_cast<std::uint32_t>(i));
         emissive_textures = emissive_textures || draw.material.emissive_layer >= 0;
@@ -711,9 +719,13 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
         const GpuMesh& gpu = level_mesh(mesh, level);
         glVertexArrayVertexBuffer(gpu.vertex_array(), instance_binding, instances.id(), 0,
                                   sizeof(Instance));
+        // A mirroring world matrix turns counter-clockwise triangles clockwise on screen: their
+        // front faces are the clockwise ones, or the back-face culling would show the inside.
+        glFrontFace(((key >> 59) & 1u) != 0 ? GL_CW : GL_CCW);
         draw_run(gpu, static_cast<int>(key & 0x0FFFFFFFu), begin, end, level == impostor_level);
         begin = end;
     }
+    glFrontFace(GL_CCW);
 }
 
 void Renderer::Impl::compute_spheres(const FrameInput& frame) {
@@ -793,8 +805,10 @@ bool Renderer::Impl::faces_away(const DrawItem& draw, int level, const BoundingS
     if (ball.radius <= 0.0f || glm::distance(sphere.center, light) >= sphere.radius) {
         return false; // no inner ball, or the light outside the bounding sphere
     }
-    const glm::mat3 linear(draw.world);
-    if (glm::determinant(linear) <= 0.0f) {
+    // The passes cull by the winding the world matrix leaves (mirrored draws take clockwise
+    // front faces), so a triangle seen from behind in model space is culled for any invertible
+    // matrix.
+    if (glm::determinant(glm::mat3(draw.world)) == 0.0f) {
         return false;
     }
     const glm::vec3 local = glm::vec3(glm::inverse(draw.world) * glm::vec4(light, 1.0f));
@@ -820,7 +834,8 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
             if (!frustum.outside(spheres[i]) &&
                 !(map.linear &&
                   faces_away(frame.draws[i], draw_levels[i], spheres[i], map.light_position))) {
-                caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 3 |
+                caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
+                                             (mirrors(frame.draws[i].world) ? 8u : 0u) |
                                              draw_levels[i],
                                          static_cast<std::uint32_t>(i));
             }
@@ -829,10 +844,11 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
         for (const auto& [mesh_level, index] : caster_keys) {
             const DrawItem& draw = frame.draws[index];
             const int level = draw_levels[index];
+            const bool mirrored = (mesh_level & 8u) != 0;
             const auto slot = static_cast<std::uint32_t>(shadow_instance_data.size());
             if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh ||
-                shadow_runs.back().level != level) {
-                shadow_runs.push_back({draw.mesh, level, slot, slot});
+                shadow_runs.back().level != level || shadow_runs.back().mirrored != mirrored) {
+                shadow_runs.push_back({draw.mesh, level, mirrored, slot, slot});
             }
             ++shadow_runs.back().end;
             Instance& instance = shadow_instance_data.emplace_back();
@@ -902,6 +918,7 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
                                           shadow_instances.id(), 0, sizeof(Instance));
                 glBindVertexArray(mesh.vertex_array());
                 glUniform1i(impostor_uniform, impostor ? 1 : 0);
+                glFrontFace(run.mirrored ? GL_CW : GL_CCW); // as for_each_run()
                 glDrawElementsInstancedBaseInstance(
                     impostor ? GL_POINTS : GL_TRIANGLES,
                     static_cast<GLsizei>(impostor ? 1 : mesh.index_count()), GL_UNSIGNED_INT,
@@ -915,6 +932,7 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
             return calls;
         },
         [&](std::size_t map) { return view_runs[map + 1] > view_runs[map]; }, reuse, stats);
+    glFrontFace(GL_CCW);
     if (timer != nullptr) {
         timer->end(Pass::Shadow);
     }
