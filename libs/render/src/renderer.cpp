@@ -208,8 +208,9 @@ struct Renderer::Impl {
     std::vector<glm::vec4> material_data; // per slot of `order`
     std::vector<float> view_depth;        // per draw: sort_blended()'s key
     std::vector<LineVertex> line_data;
-    std::vector<BoundingSphere> spheres;   // per draw, world space
-    std::vector<std::uint8_t> draw_levels; // per draw: its LOD level, kept for the hysteresis
+    std::vector<BoundingSphere> spheres;     // per draw, world space
+    std::vector<std::uint8_t> draw_mirrored; // per draw: mirrors(world), for both passes' runs
+    std::vector<std::uint8_t> draw_levels;   // per draw: its LOD level, kept for the hysteresis
     LightBlock light_block{};
     // The shadow pass's casters: per depth map (ShadowPass::View), the draws whose bounding
     // sphere touches that map's frustum, as runs of one mesh over shadow_instance_data.
@@ -563,7 +564,7 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
         // 2^31 meshes), then texture arrays (0-27: texture_groups()).
         run_keys[i] = (static_cast<std::uint64_t>(blended(draw) ? 1 : 0) << 63) |
                       (static_cast<std::uint64_t>(level) << 60) |
-                      (static_cast<std::uint64_t>(mirrors(draw.world) ? 1 : 0) << 59) |
+                      (static_cast<std::uint64_t>(draw_mirrored[i]) << 59) |
                       (static_cast<std::uint64_t>(draw.mesh & 0x7FFFFFFFu) << 28) |
                       texture_groups(draw.material, encoding);
         order.push_back(static_cast<std::uint32_t>(i));
@@ -730,8 +731,10 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
 
 void Renderer::Impl::compute_spheres(const FrameInput& frame) {
     spheres.resize(frame.draws.size());
+    draw_mirrored.resize(frame.draws.size());
     for (std::size_t i = 0; i < frame.draws.size(); ++i) {
         spheres[i] = transform_sphere(bounds[frame.draws[i].mesh], frame.draws[i].world);
+        draw_mirrored[i] = mirrors(frame.draws[i].world) ? 1 : 0;
     }
 }
 
@@ -835,8 +838,7 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
                 !(map.linear &&
                   faces_away(frame.draws[i], draw_levels[i], spheres[i], map.light_position))) {
                 caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
-                                             (mirrors(frame.draws[i].world) ? 8u : 0u) |
-                                             draw_levels[i],
+                                             (draw_mirrored[i] != 0 ? 8u : 0u) | draw_levels[i],
                                          static_cast<std::uint32_t>(i));
             }
         }
