@@ -51,6 +51,15 @@ Image gradient(int w, int h) {
     return image;
 }
 
+// The message read_image() refuses tests/data/regressions/image/`name` with (the test stops if
+// the file is read).
+std::string regression_error(std::string_view name) {
+    const auto image =
+        read_image(fs::path(ORRERY_SOURCE_DIR) / "tests/data/regressions/image" / name);
+    REQUIRE_FALSE(image.ok());
+    return image.error().message;
+}
+
 } // namespace
 
 TEST_CASE("PNG write and read round-trip exactly, and leave no temporary file") {
@@ -190,20 +199,14 @@ TEST_CASE("regressions: every image under tests/data/regressions/image/ is refus
 }
 
 TEST_CASE("a PNG header too large for stb_image's own check is named by its size") {
-    const auto image = read_image(fs::path(ORRERY_SOURCE_DIR) /
-                                  "tests/data/regressions/image/100000x100000_header.png");
-    REQUIRE_FALSE(image.ok());
-    CHECK(image.error().message ==
+    CHECK(regression_error("100000x100000_header.png") ==
           "image is 100000x100000; at most 16384 pixels a side are supported");
 }
 
 TEST_CASE("a PNG chunk declaring more bytes than follow it is refused before stb_image sees it") {
     // Found by fuzz_image: a second IDAT chunk declaring 2 GiB made stb_image allocate 2 GiB
     // before reading it. The walk names the chunk, where it starts and what is missing.
-    const auto image = read_image(fs::path(ORRERY_SOURCE_DIR) /
-                                  "tests/data/regressions/image/idat_declares_2gib.png");
-    REQUIRE_FALSE(image.ok());
-    CHECK(image.error().message ==
+    CHECK(regression_error("idat_declares_2gib.png") ==
           "truncated PNG: the 'IDAT' chunk at byte 53 needs 2147479552 bytes of data and a "
           "4-byte CRC, and only 5 bytes follow its header");
 }
@@ -212,11 +215,7 @@ TEST_CASE("a PNG ending in a chunk header alone is walked too") {
     // Found by fuzz_image in CI after the walk above: the file ends with the 8-byte header of an
     // IDAT chunk declaring 2 GiB and no CRC after it. The first walk stopped where fewer than
     // 12 bytes remained, and stb_image, which never reads the CRC, allocated the 2 GiB.
-    const auto image =
-        read_image(fs::path(ORRERY_SOURCE_DIR) /
-                   "tests/data/regressions/image/idat_header_only_declares_2gib.png");
-    REQUIRE_FALSE(image.ok());
-    CHECK(image.error().message ==
+    CHECK(regression_error("idat_header_only_declares_2gib.png") ==
           "truncated PNG: the 'IDAT' chunk at byte 53 needs 2147479552 bytes of data and a "
           "4-byte CRC, and only 0 bytes follow its header");
 }
@@ -309,17 +308,12 @@ TEST_CASE("8-bit PNM images decode, 16-bit, truncated and malformed ones are ref
     }
     // Found by fuzz_image: stb_image's PNM loader read past its buffer on this 16-bit PGM whose
     // pixels are missing (it ends right after its largest value, 249999).
-    const auto cut = read_image(fs::path(ORRERY_SOURCE_DIR) /
-                                "tests/data/regressions/image/pgm_16bit_no_pixels.pgm");
-    REQUIRE_FALSE(cut.ok());
-    CHECK(cut.error().message.starts_with("malformed PNM header"));
+    CHECK(regression_error("pgm_16bit_no_pixels.pgm").starts_with("malformed PNM header"));
     // Found by fuzz_image from an empty corpus: a width of 117 digits. The header check read nine
     // of them and took the rest for the height, while stb_image read them all (and overflowed),
     // so the check passed a header stb_image then read past its buffer for.
-    const auto wide = read_image(fs::path(ORRERY_SOURCE_DIR) /
-                                 "tests/data/regressions/image/pgm_width_of_117_digits.pgm");
-    REQUIRE_FALSE(wide.ok());
-    CHECK(wide.error().message == "malformed PNM header: a number of more than 9 digits");
+    CHECK(regression_error("pgm_width_of_117_digits.pgm") ==
+          "malformed PNM header: a number of more than 9 digits");
 }
 
 TEST_CASE("a JPEG, BMP, TGA or GIF too small for the size its header declares is refused "

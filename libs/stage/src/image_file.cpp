@@ -126,11 +126,10 @@ std::optional<std::string_view> refused_format(std::span<const std::byte> bytes)
 // PGM whose pixels are missing. The header is read as stb_image reads it: whitespace and '#'
 // comments between the magic number, the width, the height and the largest value.
 std::optional<std::string> pnm_error(std::span<const std::byte> bytes) {
-    if (bytes.size() < 2 || std::to_integer<char>(bytes[0]) != 'P' ||
-        (std::to_integer<char>(bytes[1]) != '5' && std::to_integer<char>(bytes[1]) != '6')) {
+    if (!starts_with(bytes, "P5") && !starts_with(bytes, "P6")) {
         return std::nullopt;
     }
-    const int channels = std::to_integer<char>(bytes[1]) == '5' ? 1 : 3;
+    const int channels = starts_with(bytes, "P5") ? 1 : 3;
     std::size_t at = 2;
     const auto skip = [&] {
         while (at < bytes.size()) {
