@@ -129,6 +129,25 @@ TEST_CASE("reading a file that is not an image, or is missing, or is a folder, n
     CHECK(folder.error().message == "cannot read image: is a directory, not a file");
 }
 
+TEST_CASE("an empty image file, and one over the size limit, are refused naming the file") {
+    const fs::path dir = scratch("empty_and_huge");
+    std::ofstream(dir / "empty.png").close();
+    const auto empty = read_image(dir / "empty.png");
+    REQUIRE_FALSE(empty.ok());
+    CHECK(empty.error().file == (dir / "empty.png").string());
+    CHECK(empty.error().message == "not a readable image: unknown image type");
+    // A sparse file one byte over max_image_file_bytes: refused by its size, never read.
+    const fs::path huge = dir / "huge.png";
+    std::ofstream(huge).close();
+    fs::resize_file(huge, max_image_file_bytes + 1);
+    const auto over = read_image(huge);
+    REQUIRE_FALSE(over.ok());
+    CHECK(over.error().file == huge.string());
+    CHECK(over.error().message.starts_with("cannot read image: the file is "));
+    CHECK(over.error().message.ends_with(", more than the 1 GiB limit for this kind of file"));
+    fs::remove(huge);
+}
+
 TEST_CASE("a truncated PNG is refused, not decoded into a partial picture") {
     const fs::path dir = scratch("truncated");
     REQUIRE(write_png(gradient(64, 64), dir / "whole.png").ok());
