@@ -3,7 +3,8 @@
 // point light; the course's plane and a sphere lit without occluders show no acne; switching
 // shadows off, or a frame without shadowed lights after a shadowed one, draws exactly the
 // unshadowed picture; the camera's pass culls with shadows on while each map draws the casters
-// in its frustum; unchanged maps are re-used; too many shadowed lights are refused.
+// in its frustum; unchanged maps are re-used, a drawn one clears only what its casters could
+// have written; too many shadowed lights are refused.
 
 #include "gl_fixture.hpp"
 
@@ -345,6 +346,49 @@ TEST_CASE("a caster wholly facing away from the light inside it casts nothing, e
     }
     gl.context.make_current();
     CHECK(fresh_pixels == moved);
+}
+
+TEST_CASE("a drawn shadow map clears only where its casters of the frame before could reach") {
+    constexpr int faces = 128; // the point light's cube faces, texels a side
+    RendererOptions options;
+    options.point_shadow_map_size = faces;
+    GlFixture gl(size, options);
+    const Setup s = add_meshes(gl.renderer);
+    FrameInput frame = ground_and_square(s, 0.75f);
+    frame.point_lights.push_back({{1.0f, 3.0f, 0.0f}, {}, {}, true});
+    const auto fresh_picture = [&](const FrameInput& f) {
+        std::vector<glm::vec4> pixels;
+        {
+            GlFixture fresh(size, options);
+            (void)add_meshes(fresh.renderer);
+            pixels = fresh.render_hdr(f);
+        }
+        gl.context.make_current();
+        return pixels;
+    };
+    // A new cube holds zeros (everything in shadow): its first drawing clears all six faces.
+    (void)gl.render_hdr(frame);
+    const std::size_t face = static_cast<std::size_t>(faces) * faces;
+    CHECK(gl.renderer.stats().shadow_texels_cleared == 6 * face);
+    CHECK(gl.renderer.stats().shadow_maps_empty == 4);
+    // The square moves away across the face below the light: what its depth and the ground's
+    // could have reached is cleared (more than nothing, less than the two faces they are in),
+    // and no shadow stays where the square was.
+    frame.draws[1].world = glm::translate(glm::mat4(1.0f), glm::vec3(-0.6f, 0.75f, 0.5f));
+    const auto moved = gl.render_hdr(frame);
+    const std::size_t after_move = gl.renderer.stats().shadow_texels_cleared;
+    CHECK(after_move > 0);
+    CHECK(after_move < 2 * face);
+    CHECK(fresh_picture(frame) == moved);
+    // Without the square, and with the light moved a little (so the maps are drawn again):
+    // the texels the square could have reached are cleared with the rest.
+    frame.draws.pop_back();
+    frame.point_lights[0].position.x = 1.01f;
+    const auto without = gl.render_hdr(frame);
+    CHECK(gl.renderer.stats().shadow_maps_reused == 0);
+    CHECK(gl.renderer.stats().shadow_texels_cleared > 0);
+    CHECK(gl.renderer.stats().shadow_texels_cleared < 2 * face);
+    CHECK(fresh_picture(frame) == without);
 }
 
 TEST_CASE("more shadowed lights than shadow maps are refused") {

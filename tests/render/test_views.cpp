@@ -7,6 +7,9 @@
 #include <orrery/geometry/primitives.hpp>
 #include <orrery/render/culling.hpp>
 
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/gtc/constants.hpp>
+
 using namespace orrery;
 using namespace orrery::render;
 using namespace orrery::render::testing;
@@ -327,6 +330,67 @@ TEST_CASE("bounding spheres hold every vertex and follow the world matrix") {
     CHECK(frustum.outside({{0, 0, -200}, 1.0f}));      // beyond far = 100
     CHECK(frustum.outside({{20, 0, 0}, 1.0f}));        // far to the right
     CHECK_FALSE(frustum.outside({{20, 0, 0}, 18.0f})); // its edge reaches into the view
+}
+
+TEST_CASE("projected_rect holds every point of the sphere, and the whole view behind the eye") {
+    const Camera camera = perspective_camera({0.0f, 0.0f, 5.0f});
+    const glm::mat4 clip_from_world = camera.projection * camera.view;
+    const auto ndc = [&](glm::vec3 p) {
+        const glm::vec4 q = clip_from_world * glm::vec4(p, 1.0f);
+        return glm::vec2(q) / q.w;
+    };
+    for (const BoundingSphere sphere :
+         {BoundingSphere{{0.0f, 0.0f, 0.0f}, 1.0f}, BoundingSphere{{1.5f, -0.7f, -3.0f}, 0.4f},
+          BoundingSphere{{-0.3f, 0.9f, 3.5f}, 0.2f}}) {
+        CAPTURE(sphere.center);
+        const NdcRect rect = projected_rect(sphere, clip_from_world);
+        REQUIRE_FALSE(rect.empty());
+        // Points all over the sphere (a latitude-longitude grid) project inside the rectangle,
+        // and the rectangle is not much bigger than their box (the cube's corners reach at most
+        // sqrt(3) radii out, nearer the eye).
+        glm::vec2 lo(1e9f), hi(-1e9f);
+        for (int i = 0; i <= 32; ++i) {
+            for (int j = 0; j < 64; ++j) {
+                const float theta = glm::pi<float>() * static_cast<float>(i) / 32.0f;
+                const float phi = glm::two_pi<float>() * static_cast<float>(j) / 64.0f;
+                const glm::vec3 on =
+                    sphere.center + sphere.radius * glm::vec3(std::sin(theta) * std::cos(phi),
+                                                              std::cos(theta),
+                                                              std::sin(theta) * std::sin(phi));
+                const glm::vec2 p = glm::clamp(ndc(on), glm::vec2(-1.0f), glm::vec2(1.0f));
+                CHECK(p.x >= rect.lo.x);
+                CHECK(p.y >= rect.lo.y);
+                CHECK(p.x <= rect.hi.x);
+                CHECK(p.y <= rect.hi.y);
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+        }
+        CHECK((rect.hi.x - rect.lo.x) * (rect.hi.y - rect.lo.y) <
+              4.0f * (hi.x - lo.x) * (hi.y - lo.y));
+    }
+    // A sphere around the eye, or one reaching behind it, has no bound: the whole view.
+    for (const BoundingSphere sphere :
+         {BoundingSphere{{0.0f, 0.0f, 5.0f}, 0.1f}, BoundingSphere{{0.0f, 0.0f, 4.0f}, 1.5f}}) {
+        const NdcRect rect = projected_rect(sphere, clip_from_world);
+        CHECK(rect.lo == glm::vec2(-1.0f));
+        CHECK(rect.hi == glm::vec2(1.0f));
+    }
+    // Orthographic: exactly the sphere's box, clamped to the view.
+    const glm::mat4 ortho = glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 0.0f, 10.0f);
+    const NdcRect square = projected_rect({{1.0f, 0.0f, -5.0f}, 0.5f}, ortho);
+    CHECK(square.lo.x == doctest::Approx(0.25f));
+    CHECK(square.hi.x == doctest::Approx(0.75f));
+    CHECK(square.lo.y == doctest::Approx(-0.25f));
+    const NdcRect edge = projected_rect({{2.0f, 0.0f, -5.0f}, 0.5f}, ortho);
+    CHECK(edge.hi.x == 1.0f);
+    CHECK(projected_rect({{4.0f, 0.0f, -5.0f}, 0.5f}, ortho).empty()); // wholly to the right
+    NdcRect both = square;
+    both.unite(NdcRect{});
+    CHECK(both.lo == square.lo);
+    both.unite(edge);
+    CHECK(both.hi.x == 1.0f);
+    CHECK(both.lo.x == doctest::Approx(0.25f));
 }
 
 TEST_CASE("frustum culling leaves out objects outside the view and changes no pixel") {

@@ -83,4 +83,40 @@ bool Frustum::outside(const BoundingSphere& sphere) const noexcept {
     return false;
 }
 
+void NdcRect::unite(const NdcRect& other) noexcept {
+    if (other.empty()) {
+        return;
+    }
+    if (empty()) {
+        *this = other;
+        return;
+    }
+    lo = glm::min(lo, other.lo);
+    hi = glm::max(hi, other.hi);
+}
+
+NdcRect projected_rect(const BoundingSphere& sphere, const glm::mat4& clip_from_world) noexcept {
+    // A corner centre + r (+-x +-y +-z) is, in clip space, the centre's image plus r times the
+    // matrix's first three columns with those signs.
+    const glm::vec4 center = clip_from_world * glm::vec4(sphere.center, 1.0f);
+    const glm::vec4 ax = sphere.radius * clip_from_world[0];
+    const glm::vec4 ay = sphere.radius * clip_from_world[1];
+    const glm::vec4 az = sphere.radius * clip_from_world[2];
+    NdcRect rect{glm::vec2(std::numeric_limits<float>::max()),
+                 glm::vec2(std::numeric_limits<float>::lowest())};
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec4 q = center + ((corner & 1) != 0 ? ax : -ax) +
+                            ((corner & 2) != 0 ? ay : -ay) + ((corner & 4) != 0 ? az : -az);
+        if (!(q.w > 0.0f)) {
+            return {glm::vec2(-1.0f), glm::vec2(1.0f)};
+        }
+        const glm::vec2 p = glm::vec2(q) / q.w;
+        rect.lo = glm::min(rect.lo, p);
+        rect.hi = glm::max(rect.hi, p);
+    }
+    rect.lo = glm::clamp(rect.lo, glm::vec2(-1.0f), glm::vec2(1.0f));
+    rect.hi = glm::clamp(rect.hi, glm::vec2(-1.0f), glm::vec2(1.0f));
+    return rect;
+}
+
 } // namespace orrery::render

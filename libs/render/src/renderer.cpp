@@ -225,6 +225,7 @@ struct Renderer::Impl {
     std::vector<Instance> shadow_instance_data, previous_shadow_instance_data;
     std::vector<ShadowRun> shadow_runs, previous_shadow_runs;
     std::vector<std::uint32_t> view_runs; // per map: its first run; one past the last at the end
+    std::vector<NdcRect> view_covers;     // per map: where its casters' bounding spheres land
     std::vector<detail::ShadowPass::View> previous_shadow_views;
     // One map's casters: (mesh << 3 | LOD level, draw index).
     std::vector<std::pair<std::uint64_t, std::uint32_t>> caster_keys;
@@ -829,10 +830,12 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
     shadow_instance_data.clear();
     shadow_runs.clear();
     view_runs.clear();
+    view_covers.clear();
     for (const detail::ShadowPass::View& map : maps) {
         view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
         const Frustum frustum(map.view_projection);
         caster_keys.clear();
+        NdcRect& cover = view_covers.emplace_back();
         for (std::size_t i = 0; i < frame.draws.size(); ++i) {
             if (!frustum.outside(spheres[i]) &&
                 !(map.linear &&
@@ -840,6 +843,15 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
                 caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
                                              (draw_mirrored[i] != 0 ? 8u : 0u) | draw_levels[i],
                                          static_cast<std::uint32_t>(i));
+                // Where it can write: its bounding sphere, and an impostor's point is as wide
+                // as the volume sphere it is drawn as (which need not lie inside).
+                cover.unite(projected_rect(spheres[i], map.view_projection));
+                if (draw_levels[i] == impostor_level) {
+                    cover.unite(
+                        projected_rect(transform_sphere(lods[frame.draws[i].mesh].impostor_inner,
+                                                        frame.draws[i].world),
+                                       map.view_projection));
+                }
             }
         }
         std::sort(caster_keys.begin(), caster_keys.end());
@@ -933,7 +945,7 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
             }
             return calls;
         },
-        [&](std::size_t map) { return view_runs[map + 1] > view_runs[map]; }, reuse, stats);
+        [&](std::size_t map) { return view_covers[map]; }, reuse, stats);
     glFrontFace(GL_CCW);
     if (timer != nullptr) {
         timer->end(Pass::Shadow);

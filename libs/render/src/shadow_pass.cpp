@@ -50,6 +50,19 @@ GlTexture depth_array(GLenum target, int size, int layers, std::string_view labe
 
 } // namespace
 
+TexelRect texel_rect(const NdcRect& rect, int size) noexcept {
+    if (rect.empty()) {
+        return {};
+    }
+    const auto texel = [&](float ndc, bool upper) {
+        const float t = (ndc * 0.5f + 0.5f) * static_cast<float>(size);
+        const float edge = upper ? std::ceil(t) + 1.0f : std::floor(t) - 1.0f;
+        return static_cast<int>(std::clamp(edge, 0.0f, static_cast<float>(size)));
+    };
+    return {texel(rect.lo.x, false), texel(rect.lo.y, false), texel(rect.hi.x, true),
+            texel(rect.hi.y, true)};
+}
+
 Result<ShadowPass> ShadowPass::create(const RendererOptions& options) {
     if (options.shadow_map_size < 16 || options.point_shadow_map_size < 16) {
         throw PreconditionError(fmt::format("render::Renderer::create(): expected shadow map sizes "
@@ -116,13 +129,15 @@ void ShadowPass::ensure_capacity(int maps_2d, int maps_cube) {
         maps_2d_ = depth_array(GL_TEXTURE_2D_ARRAY, options_.shadow_map_size, maps_2d,
                                "shadow maps (directional, spot)");
         capacity_2d_ = maps_2d;
-        empty_2d_.assign(static_cast<std::size_t>(maps_2d), 0);
+        dirty_2d_.assign(static_cast<std::size_t>(maps_2d),
+                         {0, 0, options_.shadow_map_size, options_.shadow_map_size});
     }
     if (maps_cube > capacity_cube_) {
         maps_cube_ = depth_array(GL_TEXTURE_CUBE_MAP_ARRAY, options_.point_shadow_map_size,
                                  6 * maps_cube, "shadow maps (point)");
         capacity_cube_ = maps_cube;
-        empty_cube_.assign(static_cast<std::size_t>(6 * maps_cube), 0);
+        dirty_cube_.assign(static_cast<std::size_t>(6 * maps_cube),
+                           {0, 0, options_.point_shadow_map_size, options_.point_shadow_map_size});
     }
 }
 
@@ -220,7 +235,7 @@ ShadowPass::prepare(const FrameInput& frame, const ViewOptions& view, const Boun
 }
 
 void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view,
-                      const std::function<bool(std::size_t)>& has_casters, bool reuse,
+                      const std::function<NdcRect(std::size_t)>& cover, bool reuse,
                       RenderStats& stats) {
     if (views_.empty()) {
         // Nothing to draw: the block says so (every slot -1), written once until shadows return.
@@ -235,6 +250,27 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view,
     if (reuse && !maps_new_) {
         stats.shadow_maps_reused += views_.size();
     } else {
+        // First every clear, then every draw: a clear of part of a texture waits (under
+        // llvmpipe) for the work queued on that texture, which would otherwise be the face
+        // drawn just before.
+        const float one = 1.0f;
+        covers_.clear();
+        for (std::size_t v = 0; v < views_.size(); ++v) {
+            const View& map = views_[v];
+            std::vector<TexelRect>& dirty =
+                map.texture == maps_cube_.id() ? dirty_cube_ : dirty_2d_;
+            TexelRect& written = dirty[static_cast<std::size_t>(map.layer)];
+            const TexelRect now = texel_rect(cover(v), map.size);
+            stats.shadow_maps_empty += now.empty() ? 1u : 0u;
+            if (!written.empty()) {
+                glClearTexSubImage(map.texture, 0, written.x0, written.y0, map.layer,
+                                   written.x1 - written.x0, written.y1 - written.y0, 1,
+                                   GL_DEPTH_COMPONENT, GL_FLOAT, &one);
+                stats.shadow_texels_cleared += written.area();
+            }
+            written = now;
+            covers_.push_back(now);
+        }
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
@@ -245,17 +281,15 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view,
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
         glEnable(GL_PROGRAM_POINT_SIZE);
+        // Nothing may be written outside a view's cover: the next frame clears only that.
+        glEnable(GL_SCISSOR_TEST);
         const Program* bound = nullptr;
         for (std::size_t v = 0; v < views_.size(); ++v) {
             const View& map = views_[v];
-            std::vector<char>& empty = map.texture == maps_cube_.id() ? empty_cube_ : empty_2d_;
-            char& layer_empty = empty[static_cast<std::size_t>(map.layer)];
-            const bool casts = has_casters(v);
-            stats.shadow_maps_empty += casts ? 0 : 1;
-            if (!casts && layer_empty != 0) {
-                continue; // cleared before, and nothing drawn into it since
+            const TexelRect& now = covers_[v];
+            if (now.empty()) {
+                continue;
             }
-            layer_empty = casts ? 0 : 1;
             const Program& program = map.linear ? linear_depth_ : depth_;
             if (&program != bound) {
                 program.use();
@@ -268,18 +302,16 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view,
             glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, map.texture, 0,
                                            map.layer);
             glViewport(0, 0, map.size, map.size);
-            const float one = 1.0f;
-            glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &one);
+            glScissor(now.x0, now.y0, now.x1 - now.x0, now.y1 - now.y0);
             program.set("u_LightViewProjection", map.view_projection);
             // Pixels of the map per clip-space unit, for impostors' points: the projection's y
             // scale (the length of the view-projection's second row, the view being rigid).
             const glm::mat4& vp = map.view_projection;
             program.set("u_PointScale", 0.5f * static_cast<float>(map.size) *
                                             glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])));
-            if (casts) {
-                stats.shadow_draw_calls += draw_view(v);
-            }
+            stats.shadow_draw_calls += draw_view(v);
         }
+        glDisable(GL_SCISSOR_TEST);
         maps_new_ = false;
     }
     block_.write(std::as_bytes(std::span(&pending_, 1)));

@@ -14,6 +14,7 @@
 
 #include <orrery/geometry/result.hpp>
 #include <orrery/render/buffer.hpp>
+#include <orrery/render/culling.hpp>
 #include <orrery/render/gl_object.hpp>
 #include <orrery/render/renderer.hpp>
 #include <orrery/render/shader.hpp>
@@ -40,6 +41,20 @@ struct ShadowBlock {
     Map2DStd140 maps_2d[max_shadow_maps];
     MapCubeStd140 maps_cube[max_shadow_maps];
 };
+
+/// Texels [x0, x1) x [y0, y1) of a depth map; empty when either side has none.
+struct TexelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    [[nodiscard]] bool empty() const noexcept { return x1 <= x0 || y1 <= y0; }
+    [[nodiscard]] std::size_t area() const noexcept {
+        return empty() ? 0 : static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0);
+    }
+};
+
+/// The texels of a size x size map that geometry inside `rect` can write: those whose centre or
+/// whose point (an impostor of one texel) lies within it, and one more on every side; none for
+/// an empty rect.
+[[nodiscard]] TexelRect texel_rect(const NdcRect& rect, int size) noexcept;
 
 class ShadowPass {
 public:
@@ -70,13 +85,16 @@ public:
     /// Draws the views prepare() planned, each with `draw_view(index)` (which draws the casters
     /// of that view, their world matrices as instance attributes, and returns the draw calls it
     /// made), or none of them when `reuse` (the maps already hold this frame's depths: neither
-    /// the lights nor their casters moved), then writes the block. A view for which
-    /// `has_casters(index)` is false is cleared and not drawn, and not even cleared while its map
-    /// stays empty from one frame to the next (a clear of a 1024 x 1024 face costs llvmpipe
-    /// about 0.8 ms; the demo's sun has nothing above or below it). Leaves the framebuffer
-    /// binding to the caller.
+    /// the lights nor their casters moved), then writes the block. `cover(index)` bounds where
+    /// that view's casters land (projected_rect() of their bounding spheres; empty: it has
+    /// none, and is not drawn). A map is not cleared whole: each remembers the texels its last
+    /// drawing could have written, and only those are cleared (glClearTexSubImage, all before
+    /// the first draw), so a face no caster reaches is not touched at all while it stays empty,
+    /// and the draws are scissored to their cover. A full 1024 x 1024 clear costs llvmpipe
+    /// about 0.9 ms a face; the demo's casters cover a sixth of the four faces they are in.
+    /// Leaves the framebuffer binding to the caller.
     void draw(const std::function<std::size_t(std::size_t)>& draw_view,
-              const std::function<bool(std::size_t)>& has_casters, bool reuse, RenderStats& stats);
+              const std::function<NdcRect(std::size_t)>& cover, bool reuse, RenderStats& stats);
     /// Binds the block (binding 1) and the two map arrays (units 4 and 5) for the mesh pass.
     void bind() const;
     /// Whether the frame prepare() planned has shadow maps (drawn or kept).
@@ -93,8 +111,10 @@ private:
     Buffer block_;
     bool block_empty_ = true;
     bool maps_new_ = true;
-    // Per layer of maps_2d_ and maps_cube_: cleared, and nothing drawn into it since.
-    std::vector<char> empty_2d_, empty_cube_;
+    // Per layer of maps_2d_ and maps_cube_: the texels that may hold a depth below 1 (written
+    // by the last drawing; the whole layer when the texture is new, which holds zeros).
+    std::vector<TexelRect> dirty_2d_, dirty_cube_;
+    std::vector<TexelRect> covers_; // draw()'s, per view
     std::vector<View> views_;
     ShadowBlock pending_{}; // prepare()'s block, written by draw()
 };

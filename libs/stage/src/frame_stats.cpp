@@ -60,17 +60,17 @@ Status write_frame_stats(const std::filesystem::path& path, std::string_view sce
             first = false;
         }
         const render::RenderStats& r = f.render;
-        fmt::format_to(std::back_inserter(out),
-                       "}}, \"drawCalls\": {}, \"objects\": {}, \"objectsCulled\": {}, "
-                       "\"triangles\": {}, \"trianglesCulled\": {}, \"lodObjects\": {}, "
-                       "\"lodTrianglesSaved\": {}, \"impostors\": {}, \"shadowMaps\": {}, "
-                       "\"shadowMapsReused\": {}, \"shadowMapsEmpty\": {}, "
-                       "\"shadowDrawCalls\": {}, "
-                       "\"shadowTriangles\": {}}}",
-                       r.mesh_draw_calls, r.objects, r.objects_culled, r.triangles,
-                       r.triangles_culled, r.lod_objects, r.lod_triangles_saved, r.impostors,
-                       r.shadow_maps, r.shadow_maps_reused, r.shadow_maps_empty,
-                       r.shadow_draw_calls, r.shadow_triangles);
+        fmt::format_to(
+            std::back_inserter(out),
+            "}}, \"drawCalls\": {}, \"objects\": {}, \"objectsCulled\": {}, "
+            "\"triangles\": {}, \"trianglesCulled\": {}, \"lodObjects\": {}, "
+            "\"lodTrianglesSaved\": {}, \"impostors\": {}, \"shadowMaps\": {}, "
+            "\"shadowMapsReused\": {}, \"shadowMapsEmpty\": {}, \"shadowTexelsCleared\": {}, "
+            "\"shadowDrawCalls\": {}, "
+            "\"shadowTriangles\": {}}}",
+            r.mesh_draw_calls, r.objects, r.objects_culled, r.triangles, r.triangles_culled,
+            r.lod_objects, r.lod_triangles_saved, r.impostors, r.shadow_maps, r.shadow_maps_reused,
+            r.shadow_maps_empty, r.shadow_texels_cleared, r.shadow_draw_calls, r.shadow_triangles);
     }
     out += "\n]}\n";
     return write_file_atomically(path, std::as_bytes(std::span(out)));

@@ -49,4 +49,22 @@ private:
     std::array<glm::vec4, 6> planes_{}; // xyz: inward unit normal, w: offset
 };
 
+/// An axis-aligned rectangle of a clip volume's x-y extent in normalised device coordinates
+/// ([-1, 1] on both axes). Empty unless lo is below hi on both axes.
+struct NdcRect {
+    glm::vec2 lo{1.0f};
+    glm::vec2 hi{-1.0f};
+    [[nodiscard]] bool empty() const noexcept { return !(lo.x < hi.x && lo.y < hi.y); }
+    /// Grows to cover `other` too (an empty one adds nothing).
+    void unite(const NdcRect& other) noexcept;
+};
+
+/// Where `sphere` can land when projected by `clip_from_world` (projection * view): the box
+/// around the projections of the eight corners of the cube around it, clamped to [-1, 1]; the
+/// whole extent when a corner lies on or behind the eye plane (clip w <= 0), where a
+/// perspective projection has no bound. Conservative: every point of the sphere projects inside
+/// it (the cube is the hull of its corners, and w > 0 on all of it).
+[[nodiscard]] NdcRect projected_rect(const BoundingSphere& sphere,
+                                     const glm::mat4& clip_from_world) noexcept;
+
 } // namespace orrery::render

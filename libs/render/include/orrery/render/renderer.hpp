@@ -246,6 +246,10 @@ struct RenderStats {
     /// wholly facing away from a light inside them, such as a sun around its light, are not
     /// casters of that light): cleared once, then neither cleared nor drawn while they stay so.
     std::size_t shadow_maps_empty = 0;
+    /// Texels of the drawn maps cleared before drawing: in each map only the rectangle its
+    /// casters of the last drawing could reach (their bounding spheres' projection), not the
+    /// whole map (the first drawing of a map clears it whole).
+    std::size_t shadow_texels_cleared = 0;
     std::size_t shadow_draw_calls = 0; ///< draw calls of the shadow passes
     /// The sky came from its cached picture (drawn once the camera's rotation, projection and
     /// the target's size stayed the same for two frames; the same pixels as drawing it).

@@ -25,7 +25,8 @@ struct FrameStats {
 ///                "composite": ...}, "drawCalls": 12, "objects": 5038, "objectsCulled": 40,
 ///                "triangles": 81234, "trianglesCulled": 1920, "lodObjects": 4000,
 ///                "lodTrianglesSaved": 56000, "shadowMaps": 6,
-///                "shadowMapsReused": 0, "shadowMapsEmpty": 2, "shadowDrawCalls": 14,
+///                "shadowMapsReused": 0, "shadowMapsEmpty": 2, "shadowTexelsCleared": 720000,
+///                "shadowDrawCalls": 14,
 ///                "shadowTriangles": 52000}, ...]}
 /// Times are GPU milliseconds; a pass the frame did not run is left out of passMs.
 [[nodiscard]] Status write_frame_stats(const std::filesystem::path& path, std::string_view scene,
