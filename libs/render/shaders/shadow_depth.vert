@@ -8,6 +8,12 @@ layout(location = 2) in vec2 a_TexCoord;
 layout(location = 3) in mat4 a_World;
 
 uniform mat4 u_LightViewProjection; // world -> the light's clip space
+#ifdef POINT_DEPTH
+// Impostors only, into a distance map (shadow_depth.frag's LINEAR_DEPTH): a point has one
+// distance, its centre's, given as its clip z so that it is the rasterised depth.
+uniform vec3 u_LightPosition;
+uniform float u_InverseFar;
+#endif
 #ifdef IMPOSTOR
 // The programs can draw sphere impostors (the shadow pass compiles them so): where u_Impostor is
 // 1 the vertex is one, a point sized as mesh.vert's (impostor.vert, linked in).
@@ -30,5 +36,9 @@ void main() {
         gl_PointSize = point.y;
         v_Ratio = point.z;
     }
+#endif
+#ifdef POINT_DEPTH
+    // Window depth = z / w / 2 + 1 / 2 (depth range 0..1).
+    gl_Position.z = (2.0 * length(p.xyz - u_LightPosition) * u_InverseFar - 1.0) * gl_Position.w;
 #endif
 }

@@ -921,13 +921,16 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
         shadow_instances.write(std::as_bytes(std::span(casters)));
     }
     shadows.draw(
-        [&](std::size_t map) {
+        [&](std::size_t map, detail::ShadowPass::Casters kind) {
             // The bound depth program gets the world matrices as the instance attributes.
             std::size_t calls = 0;
             for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
                 const ShadowRun& run = runs[r];
-                const GpuMesh& mesh = level_mesh(run.mesh, run.level);
                 const bool impostor = run.level == impostor_level;
+                if (impostor != (kind == detail::ShadowPass::Casters::Impostors)) {
+                    continue;
+                }
+                const GpuMesh& mesh = level_mesh(run.mesh, run.level);
                 glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
                                           shadow_instances.id(), 0, sizeof(Instance));
                 glBindVertexArray(mesh.vertex_array());

@@ -86,8 +86,17 @@ Result<ShadowPass> ShadowPass::create(const RendererOptions& options) {
     if (!linear) {
         return linear.error();
     }
+    // Impostors into distance maps: the point's one distance (its centre's) as its rasterised
+    // depth, so that the fragment shader writes no depth (POINT_DEPTH).
+    auto points = Program::compile(
+        library, {"shadow_depth.vert", "impostor.vert", "shadow_depth.frag"},
+        {"IMPOSTOR", "LINEAR_DEPTH", "POINT_DEPTH"}, "shadow depth (distance, impostors)");
+    if (!points) {
+        return points.error();
+    }
     pass.depth_ = std::move(*depth);
     pass.linear_depth_ = std::move(*linear);
+    pass.linear_points_ = std::move(*points);
     pass.framebuffer_ = GlFramebuffer::create("shadow maps");
     glNamedFramebufferDrawBuffer(pass.framebuffer_.id(), GL_NONE);
     glNamedFramebufferReadBuffer(pass.framebuffer_.id(), GL_NONE);
@@ -234,7 +243,7 @@ ShadowPass::prepare(const FrameInput& frame, const ViewOptions& view, const Boun
     return views_;
 }
 
-void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view,
+void ShadowPass::draw(const std::function<std::size_t(std::size_t, Casters)>& draw_view,
                       const std::function<NdcRect(std::size_t)>& cover, bool reuse,
                       RenderStats& stats) {
     if (views_.empty()) {
@@ -283,33 +292,35 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t)>& draw_view,
         glEnable(GL_PROGRAM_POINT_SIZE);
         // Nothing may be written outside a view's cover: the next frame clears only that.
         glEnable(GL_SCISSOR_TEST);
-        const Program* bound = nullptr;
         for (std::size_t v = 0; v < views_.size(); ++v) {
             const View& map = views_[v];
             const TexelRect& now = covers_[v];
             if (now.empty()) {
                 continue;
             }
-            const Program& program = map.linear ? linear_depth_ : depth_;
-            if (&program != bound) {
-                program.use();
-                bound = &program;
-            }
-            if (map.linear) {
-                program.set("u_LightPosition", map.light_position);
-                program.set("u_InverseFar", map.inverse_far);
-            }
             glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, map.texture, 0,
                                            map.layer);
             glViewport(0, 0, map.size, map.size);
             glScissor(now.x0, now.y0, now.x1 - now.x0, now.y1 - now.y0);
-            program.set("u_LightViewProjection", map.view_projection);
-            // Pixels of the map per clip-space unit, for impostors' points: the projection's y
-            // scale (the length of the view-projection's second row, the view being rigid).
-            const glm::mat4& vp = map.view_projection;
-            program.set("u_PointScale", 0.5f * static_cast<float>(map.size) *
-                                            glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])));
-            stats.shadow_draw_calls += draw_view(v);
+            // The meshes, then the impostors: into a distance map with a program of their own.
+            for (const Casters casters : {Casters::Meshes, Casters::Impostors}) {
+                const Program& program = !map.linear                  ? depth_
+                                         : casters == Casters::Meshes ? linear_depth_
+                                                                      : linear_points_;
+                program.use();
+                if (map.linear) {
+                    program.set("u_LightPosition", map.light_position);
+                    program.set("u_InverseFar", map.inverse_far);
+                }
+                program.set("u_LightViewProjection", map.view_projection);
+                // Pixels of the map per clip-space unit, for impostors' points: the projection's
+                // y scale (the length of the view-projection's second row, the view being rigid).
+                const glm::mat4& vp = map.view_projection;
+                program.set("u_PointScale",
+                            0.5f * static_cast<float>(map.size) *
+                                glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])));
+                stats.shadow_draw_calls += draw_view(v, casters);
+            }
         }
         glDisable(GL_SCISSOR_TEST);
         maps_new_ = false;

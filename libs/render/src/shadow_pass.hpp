@@ -82,18 +82,20 @@ public:
     /// drawing order. The caller culls its casters against each view's frustum.
     [[nodiscard]] std::span<const View> prepare(const FrameInput& frame, const ViewOptions& view,
                                                 const Bounds& bounds);
-    /// Draws the views prepare() planned, each with `draw_view(index)` (which draws the casters
-    /// of that view, their world matrices as instance attributes, and returns the draw calls it
-    /// made), or none of them when `reuse` (the maps already hold this frame's depths: neither
-    /// the lights nor their casters moved), then writes the block. `cover(index)` bounds where
-    /// that view's casters land (projected_rect() of their bounding spheres; empty: it has
-    /// none, and is not drawn). A map is not cleared whole: each remembers the texels its last
-    /// drawing could have written, and only those are cleared (glClearTexSubImage, all before
-    /// the first draw), so a face no caster reaches is not touched at all while it stays empty,
-    /// and the draws are scissored to their cover. A full 1024 x 1024 clear costs llvmpipe
-    /// about 0.9 ms a face; the demo's casters cover a sixth of the four faces they are in.
-    /// Leaves the framebuffer binding to the caller.
-    void draw(const std::function<std::size_t(std::size_t)>& draw_view,
+    /// Which of a view's casters draw_view() is to draw (each kind with its program bound).
+    enum class Casters { Meshes, Impostors };
+    /// Draws the views prepare() planned, each with `draw_view(index, Casters::Meshes)` then
+    /// `draw_view(index, Casters::Impostors)` (which draw those casters of that view, their world
+    /// matrices as instance attributes, and return the draw calls they made), or none of them when
+    /// `reuse` (the maps already hold this frame's depths: neither the lights nor their casters
+    /// moved), then writes the block. `cover(index)` bounds where that view's casters land
+    /// (projected_rect() of their bounding spheres; empty: it has none, and is not drawn). A map is
+    /// not cleared whole: each remembers the texels its last drawing could have written, and only
+    /// those are cleared (glClearTexSubImage, all before the first draw), so a face no caster
+    /// reaches is not touched at all while it stays empty, and the draws are scissored to their
+    /// cover. A full 1024 x 1024 clear costs llvmpipe about 0.9 ms a face; the demo's casters cover
+    /// a sixth of the four faces they are in. Leaves the framebuffer binding to the caller.
+    void draw(const std::function<std::size_t(std::size_t, Casters)>& draw_view,
               const std::function<NdcRect(std::size_t)>& cover, bool reuse, RenderStats& stats);
     /// Binds the block (binding 1) and the two map arrays (units 4 and 5) for the mesh pass.
     void bind() const;
@@ -104,7 +106,7 @@ private:
     void ensure_capacity(int maps_2d, int maps_cube);
 
     RendererOptions options_;
-    Program depth_, linear_depth_;
+    Program depth_, linear_depth_, linear_points_;
     GlFramebuffer framebuffer_;
     GlTexture maps_2d_, maps_cube_;
     int capacity_2d_ = 0, capacity_cube_ = 0;
