@@ -135,7 +135,7 @@ TEST_CASE("an empty image file, and one over the size limit, are refused naming 
     const auto empty = read_image(dir / "empty.png");
     REQUIRE_FALSE(empty.ok());
     CHECK(empty.error().file == (dir / "empty.png").string());
-    CHECK(empty.error().message == "not a readable image: unknown image type");
+    CHECK(empty.error().message == "not a readable image: the file is empty");
     // A sparse file one byte over max_image_file_bytes: refused by its size, never read.
     const fs::path huge = dir / "huge.png";
     std::ofstream(huge).close();

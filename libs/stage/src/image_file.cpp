@@ -261,6 +261,9 @@ Error too_large(const std::string& file, std::uint64_t width, std::uint64_t heig
 
 Result<render::Image> decode_image(std::span<const std::byte> bytes, std::string_view name) {
     const std::string file(name);
+    if (bytes.empty()) {
+        return Error{file, 0, "not a readable image: the file is empty"};
+    }
     if (bytes.size() > max_image_file_bytes) {
         return Error{file, 0,
                      fmt::format("the image file is {}, more than the {} an image may have",
