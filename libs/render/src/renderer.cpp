@@ -236,6 +236,8 @@ struct Renderer::Impl {
     glm::ivec3 light_counts{0};     // the frame's point, directional, spot lights (pack_lights())
 
     [[nodiscard]] Result<const Program*> program(ProgramKind kind);
+    /// program(kind), in use, with the camera's u_View and u_Projection set.
+    [[nodiscard]] Result<const Program*> use_with_camera(ProgramKind kind, const Camera& camera);
     [[nodiscard]] Status validate(const FrameInput& frame) const;
     void pack_objects(const FrameInput& frame, const ViewOptions& view);
     void sort_blended(const FrameInput& frame);
@@ -272,6 +274,17 @@ struct Renderer::Impl {
     [[nodiscard]] bool shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps);
     void draw_shadow_maps(const FrameInput& frame, const ViewOptions& view);
 };
+
+Result<const Program*> Renderer::Impl::use_with_camera(ProgramKind kind, const Camera& camera) {
+    const Result<const Program*> compiled = program(kind);
+    if (compiled) {
+        const Program& p = **compiled;
+        p.use();
+        p.set("u_View", camera.view);
+        p.set("u_Projection", camera.projection);
+    }
+    return compiled;
+}
 
 Result<const Program*> Renderer::Impl::program(ProgramKind kind) {
     const int index = static_cast<int>(kind);
@@ -969,14 +982,11 @@ Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& v
     // Impostor runs (only lit, never exploded: select_levels()) draw with the impostor variant.
     const ProgramKind impostor_kind = lit_kind(features | lit_impostor);
     const auto use = [&](ProgramKind k) -> Status {
-        const Result<const Program*> compiled = program(k);
+        const Result<const Program*> compiled = use_with_camera(k, frame.camera);
         if (!compiled) {
             return compiled.error();
         }
         const Program& p = **compiled;
-        p.use();
-        p.set("u_View", frame.camera.view);
-        p.set("u_Projection", frame.camera.projection);
         if (k == impostor_kind) {
             p.set("u_PointScale", point_scale);
         }
@@ -1062,14 +1072,11 @@ Status Renderer::Impl::draw_normals(const FrameInput& frame, const ViewOptions& 
     if (!view.normals || order.empty()) {
         return Ok{};
     }
-    const Result<const Program*> compiled = program(ProgramKind::Normals);
+    const Result<const Program*> compiled = use_with_camera(ProgramKind::Normals, frame.camera);
     if (!compiled) {
         return compiled.error();
     }
     const Program& np = **compiled;
-    np.use();
-    np.set("u_View", frame.camera.view);
-    np.set("u_Projection", frame.camera.projection);
     np.set("u_Length", view.normal_length);
     np.set("u_Color", view.normal_color);
     for_each_run(frame, [&](const GpuMesh& mesh, int, std::size_t begin, std::size_t end, bool) {
