@@ -43,6 +43,8 @@ orrery_add_library(render SOURCES
     src/pass_timer.cpp
     src/pixel_probe.cpp
     src/renderer.cpp
+    src/renderer_levels.cpp
+    src/renderer_shadows.cpp
     src/shader.cpp
     src/shadow_pass.cpp
     src/sky_pass.cpp

@@ -1,7 +1,7 @@
 #version 450 core
-// Sphere impostors' points (renderer.cpp, impostor_level): a library of one function, linked into
-// the programs that draw impostors (mesh.vert's IMPOSTOR variant, the shadow pass's depth
-// programs), so that the camera and the shadow maps size a point by one rule. The mesh is one
+// Sphere impostors' points (renderer_impl.hpp, impostor_level): a library of one function,
+// linked into the programs that draw impostors (mesh.vert's IMPOSTOR variant, the shadow pass's
+// depth programs), so that the camera and the shadow maps size a point by one rule. The mesh is one
 // vertex, the centre of its volume sphere, with the sphere's radius in model units in its texture
 // coordinate u.
 //

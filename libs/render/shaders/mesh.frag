@@ -55,7 +55,7 @@ vec4 sample_layer(sampler2DArray textures, float layer) {
 #endif
 }
 
-// Everything in view space; colours linear. std140, mirrored by LightBlock in renderer.cpp.
+// Everything in view space; colours linear. std140, mirrored by LightBlock in renderer_impl.hpp.
 struct PointLight {
     vec4 position;    // xyz
     vec4 ambient;     // rgb

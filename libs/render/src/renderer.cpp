@@ -8,10 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <limits>
-#include <map>
-#include <numeric>
+#include <memory>
 #include <string>
 
 #include <fmt/format.h>
@@ -24,11 +21,11 @@
 #include <orrery/render/texture_array.hpp>
 
 #include "embedded_shaders.hpp"
-#include "shadow_pass.hpp"
-#include "sky_pass.hpp"
-#include "texture_set.hpp"
+#include "renderer_impl.hpp"
 
 namespace orrery::render {
+
+using namespace detail; // renderer_impl.hpp's shared types and constants
 
 const ShaderLibrary& render_shaders() {
     return detail::render_shader_library();
@@ -46,31 +43,6 @@ constexpr unsigned texture_group_bits = 14;
 constexpr int texture_group_mask = (1 << texture_group_bits) - 1;
 
 constexpr std::size_t material_texels = 5; // mesh.frag's layout
-
-// The level of detail of a sphere impostor (ViewOptions::impostor_pixels): the mesh's volume
-// sphere drawn as one point. Its GPU mesh is one vertex (the sphere's centre, its radius in the
-// texture coordinate u) drawn as GL_POINTS by the IMPOSTOR variant of mesh.vert and mesh.frag,
-// which size the point (impostor.vert) and shade it as the sphere, and in the shadow pass by
-// shadow_depth.vert (impostor.vert too) and shadow_depth.frag where u_Impostor (at this
-// location) is 1.
-constexpr int impostor_level = 7;
-constexpr int impostor_uniform = 20;
-
-// Per-instance vertex attributes (mesh.vert, normals.vert), one Instance per drawn object in
-// slot order, read through vertex-buffer binding 1 with divisor 1: a draw of objects
-// [begin, end) is one glDrawElementsInstancedBaseInstance(count = end - begin, base = begin).
-// (Fetching the matrices with texelFetch from a buffer texture made llvmpipe's instanced draws
-// 2.7x slower than one draw per object; attributes are fetched by its vertex loader.)
-constexpr unsigned instance_binding = 1;
-constexpr unsigned attribute_world = 3;         // mat4: 3, 4, 5, 6
-constexpr unsigned attribute_normal_matrix = 7; // mat3: 7, 8, 9
-constexpr unsigned attribute_object = 10;       // int: the slot, indexes u_Materials
-struct Instance {
-    glm::vec4 world[4];
-    glm::vec3 normal_matrix[3];
-    std::int32_t object;
-};
-static_assert(sizeof(Instance) == 104);
 
 void add_instance_attributes(unsigned vao) {
     for (unsigned c = 0; c < 4; ++c) {
@@ -91,32 +63,6 @@ void add_instance_attributes(unsigned vao) {
     glVertexArrayBindingDivisor(vao, instance_binding, 1);
 }
 
-// std140 mirror of the `Lights` block in mesh.frag: every member is a vec4 (16 bytes), arrays of
-// vec4-only structs have no extra padding.
-struct PointLightStd140 {
-    glm::vec4 position, ambient, diffuse, specular, attenuation;
-};
-struct DirectionalLightStd140 {
-    glm::vec4 direction, ambient, diffuse, specular;
-};
-struct SpotLightStd140 {
-    glm::vec4 position, direction, ambient, diffuse, specular, attenuation, cutoff;
-};
-struct LightBlock {
-    glm::ivec4 counts{0};
-    glm::vec4 global_ambient{0.0f};
-    PointLightStd140 points[max_lights_per_kind];
-    DirectionalLightStd140 directionals[max_lights_per_kind];
-    SpotLightStd140 spots[max_lights_per_kind];
-};
-static_assert(sizeof(PointLightStd140) == 80 && sizeof(SpotLightStd140) == 112);
-static_assert(sizeof(LightBlock) == 32 + 16 * (80 + 64 + 112));
-
-struct LineVertex {
-    glm::vec3 position;
-    glm::vec3 color;
-};
-
 bool blended(const DrawItem& draw) {
     return draw.material.alpha_mode == AlphaMode::Blend;
 }
@@ -131,24 +77,6 @@ std::string define_max_lights() {
 
 } // namespace
 
-// The two mesh passes of a frame: the opaque and masked draws, then (after the sky) the blended
-// ones, back to front.
-enum class MeshPass { Opaque, Blended };
-
-// The shader programs, compiled at their first use: a frame that shows no wireframe, explode,
-// normals or lines compiles only the lit mesh program.
-enum class ProgramKind {
-    Lit, // Lit + LitFeature bits: 8 variants
-    LitExplode = Lit + 8,
-    Unlit,
-    UnlitExplode,
-    Normals,
-    Lines,
-    Course,
-    CourseExplode,
-    Count
-};
-
 // The lit mesh program's features, compiled in as variants (mesh.frag's defines) rather than
 // branched on: llvmpipe runs both sides of an `if` under a mask, so an untaken shadow lookup
 // still costs its taps (the demo's frame without shadows: 26 ms with the lookups' code in
@@ -159,121 +87,9 @@ enum LitFeature : int {
     lit_emissive_textures = 4, // EMISSIVE_TEXTURES: some drawn material has an emissive texture
 };
 
-// Whether `world` mirrors (a negative determinant: an odd number of negative scales), which
-// reverses the winding of every triangle it draws.
-bool mirrors(const glm::mat4& world) {
-    return glm::determinant(glm::mat3(world)) < 0.0f;
-}
-
 ProgramKind lit_kind(int features) {
     return static_cast<ProgramKind>(static_cast<int>(ProgramKind::Lit) + features);
 }
-
-struct Renderer::Impl {
-    RendererOptions options;
-    std::vector<GpuMesh> meshes;
-    std::vector<BoundingSphere> bounds; // per mesh, model space
-    // Per mesh, its coarser levels (lod_chain()): GPU meshes and their errors in model units.
-    struct Lods {
-        std::vector<GpuMesh> meshes;
-        std::vector<float> errors;
-        std::optional<GpuMesh> impostor; // a mesh with a volume (volume_sphere())
-        // Per level (0: the mesh itself; impostor_level: its volume sphere), model space: the
-        // ball from which every triangle is seen from behind (inner_radius()); radius 0: none.
-        std::vector<BoundingSphere> inner;
-        BoundingSphere impostor_inner;
-    };
-    std::vector<Lods> lods;
-
-    detail::TextureSet textures;
-
-    Program programs[static_cast<int>(ProgramKind::Count)];
-    // The lit variants (ProgramKind::Lit + LitFeature bits) per number of point, directional
-    // and spot lights, compiled in so that mesh.frag's light loops unroll: the demo's scene pass
-    // takes 19 ms with its one point light compiled in, 24 ms with the count read from the
-    // block. Keyed as program() computes it.
-    std::map<std::uint32_t, Program> lit_programs;
-    TextureBuffer materials;
-    Buffer instances;
-    Buffer lights;
-    Buffer line_vertices;
-    GlVertexArray line_vao;
-    detail::SkyPass sky;
-    detail::ShadowPass shadows;
-
-    // Reused every frame so steady-state rendering does not allocate.
-    std::vector<std::uint32_t> order;     // drawn objects (culled ones left out), by run
-    std::vector<std::uint64_t> run_keys;  // per draw: mesh << 32 | texture group
-    std::vector<Instance> instance_data;  // per slot of `order`
-    std::vector<glm::vec4> material_data; // per slot of `order`
-    std::vector<float> view_depth;        // per draw: sort_blended()'s key
-    std::vector<LineVertex> line_data;
-    std::vector<BoundingSphere> spheres;     // per draw, world space
-    std::vector<std::uint8_t> draw_mirrored; // per draw: mirrors(world), for both passes' runs
-    std::vector<std::uint8_t> draw_levels;   // per draw: its LOD level, kept for the hysteresis
-    LightBlock light_block{};
-    // The shadow pass's casters: per depth map (ShadowPass::View), the draws whose bounding
-    // sphere touches that map's frustum, as runs of one mesh over shadow_instance_data.
-    struct ShadowRun {
-        MeshId mesh = 0;
-        int level = 0;
-        bool mirrored = false; // drawn with clockwise front faces (mirrors())
-        std::uint32_t begin = 0, end = 0;
-        bool operator==(const ShadowRun&) const = default;
-    };
-    Buffer shadow_instances;
-    std::vector<Instance> shadow_instance_data, previous_shadow_instance_data;
-    std::vector<ShadowRun> shadow_runs, previous_shadow_runs;
-    std::vector<std::uint32_t> view_runs; // per map: its first run; one past the last at the end
-    std::vector<NdcRect> view_covers;     // per map: where its casters' bounding spheres land
-    std::vector<detail::ShadowPass::View> previous_shadow_views;
-    // One map's casters: (mesh << 3 | LOD level, draw index).
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> caster_keys;
-    RenderStats stats;
-    PassTimer* timer = nullptr;
-    float point_scale = 0.0f;       // the target's pixels per clip-space unit (select_levels())
-    bool emissive_textures = false; // a drawn material has one (pack_objects())
-    glm::ivec3 light_counts{0};     // the frame's point, directional, spot lights (pack_lights())
-
-    [[nodiscard]] Result<const Program*> program(ProgramKind kind);
-    /// program(kind), in use, with the camera's u_View and u_Projection set.
-    [[nodiscard]] Result<const Program*> use_with_camera(ProgramKind kind, const Camera& camera);
-    [[nodiscard]] Status validate(const FrameInput& frame) const;
-    void pack_objects(const FrameInput& frame, const ViewOptions& view);
-    void sort_blended(const FrameInput& frame);
-    [[nodiscard]] std::uint32_t texture_groups(const Material& m, TexelEncoding encoding) const;
-    [[nodiscard]] bool has_blended() const noexcept {
-        return !order.empty() && (run_keys[order.back()] >> 63) != 0;
-    }
-    void pack_lights(const FrameInput& frame);
-    void begin_target(const FrameInput& frame, const RenderTarget& target, bool sky_copied) const;
-    template <class DrawRun>
-    void for_each_run(const FrameInput& frame, DrawRun&& draw_run) const;
-    [[nodiscard]] Status draw_meshes(const FrameInput& frame, const ViewOptions& view,
-                                     MeshPass pass);
-    [[nodiscard]] Status draw_normals(const FrameInput& frame, const ViewOptions& view);
-    [[nodiscard]] Status draw_lines(const FrameInput& frame, const ViewOptions& view);
-    void compute_spheres(const FrameInput& frame);
-    void select_levels(const FrameInput& frame, const ViewOptions& view, int width, int height);
-    [[nodiscard]] const GpuMesh& level_mesh(MeshId mesh, int level) const {
-        return level == 0                ? meshes[mesh]
-               : level == impostor_level ? *lods[mesh].impostor
-                                         : lods[mesh].meshes[static_cast<std::size_t>(level - 1)];
-    }
-    [[nodiscard]] const BoundingSphere& inner_ball(MeshId mesh, int level) const {
-        return level == impostor_level ? lods[mesh].impostor_inner
-                                       : lods[mesh].inner[static_cast<std::size_t>(level)];
-    }
-    // Whether the light at `light` (world) sees only the back of `draw` at `level`: it is inside
-    // the draw's inner ball (in model space, through an invertible world matrix).
-    [[nodiscard]] bool faces_away(const DrawItem& draw, int level, const BoundingSphere& sphere,
-                                  glm::vec3 light) const;
-    [[nodiscard]] detail::Bounds world_bounds(const FrameInput& frame) const;
-    void pack_shadow_casters(const FrameInput& frame,
-                             std::span<const detail::ShadowPass::View> maps);
-    [[nodiscard]] bool shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps);
-    void draw_shadow_maps(const FrameInput& frame, const ViewOptions& view);
-};
 
 Result<const Program*> Renderer::Impl::use_with_camera(ProgramKind kind, const Camera& camera) {
     const Result<const Program*> compiled = program(kind);
@@ -741,231 +557,6 @@ void Renderer::Impl::for_each_run(const FrameInput& frame, DrawRun&& draw_run) c
         begin = end;
     }
     glFrontFace(GL_CCW);
-}
-
-void Renderer::Impl::compute_spheres(const FrameInput& frame) {
-    spheres.resize(frame.draws.size());
-    draw_mirrored.resize(frame.draws.size());
-    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
-        spheres[i] = transform_sphere(bounds[frame.draws[i].mesh], frame.draws[i].world);
-        draw_mirrored[i] = mirrors(frame.draws[i].world) ? 1 : 0;
-    }
-}
-
-void Renderer::Impl::select_levels(const FrameInput& frame, const ViewOptions& view, int width,
-                                   int height) {
-    // The level of each draw from its size on screen (select_lod()): the pixels one model unit
-    // covers at the near side of its bounding sphere (perspective: the projection's scale over
-    // the clip w there; orthographic: the same everywhere). A sphere reaching the camera plane
-    // gets the full mesh. The hysteresis remembers each draw's level by its index: a frame with
-    // another number of draws starts from the full meshes.
-    if (draw_levels.size() != frame.draws.size()) {
-        draw_levels.assign(frame.draws.size(), 0);
-    }
-    const glm::mat4& projection = frame.camera.projection;
-    const glm::mat4 clip_from_world = projection * frame.camera.view;
-    const float pixels_per_clip_unit =
-        0.5f * std::max(std::abs(projection[0][0]) * static_cast<float>(width),
-                        std::abs(projection[1][1]) * static_cast<float>(height));
-    const float w_per_distance = std::abs(projection[2][3]); // 1 perspective, 0 orthographic
-    point_scale = pixels_per_clip_unit;
-    const bool lod = view.lod && view.look == Look::Modern && !view.wireframe;
-    // Impostors are points, which the explode and normals geometry shaders do not take.
-    const bool impostors = lod && view.impostor_pixels > 0.0f && view.explode == 0.0f &&
-                           !view.force_geometry_stage && !view.normals;
-    for (std::size_t i = 0; i < frame.draws.size(); ++i) {
-        const DrawItem& draw = frame.draws[i];
-        const Lods& chain = lods[draw.mesh];
-        int level = 0;
-        if (lod && (!chain.errors.empty() || chain.impostor) && bounds[draw.mesh].radius > 0.0f) {
-            const BoundingSphere& sphere = spheres[i];
-            const float w = (clip_from_world * glm::vec4(sphere.center, 1.0f)).w -
-                            w_per_distance * sphere.radius;
-            if (w > 0.0f) {
-                const float diameter = 2.0f * sphere.radius * pixels_per_clip_unit / w;
-                const float limit = draw_levels[i] == impostor_level
-                                        ? view.impostor_pixels
-                                        : view.impostor_pixels * (1.0f - lod_hysteresis);
-                if (impostors && chain.impostor && diameter < limit) {
-                    level = impostor_level;
-                } else {
-                    const int previous = draw_levels[i] == impostor_level
-                                             ? static_cast<int>(chain.errors.size())
-                                             : draw_levels[i];
-                    const float scale = sphere.radius / bounds[draw.mesh].radius;
-                    level = select_lod(chain.errors, scale * pixels_per_clip_unit / w,
-                                       view.lod_error_pixels, previous, lod_hysteresis);
-                }
-            }
-        }
-        draw_levels[i] = static_cast<std::uint8_t>(level);
-    }
-}
-
-detail::Bounds Renderer::Impl::world_bounds(const FrameInput& frame) const {
-    // The box around every draw's bounding sphere, then the sphere around that box.
-    glm::vec3 lo(std::numeric_limits<float>::max());
-    glm::vec3 hi(std::numeric_limits<float>::lowest());
-    for (const BoundingSphere& world : spheres) {
-        lo = glm::min(lo, world.center - world.radius);
-        hi = glm::max(hi, world.center + world.radius);
-    }
-    if (frame.draws.empty()) {
-        return {};
-    }
-    return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
-}
-
-bool Renderer::Impl::faces_away(const DrawItem& draw, int level, const BoundingSphere& sphere,
-                                glm::vec3 light) const {
-    const BoundingSphere& ball = inner_ball(draw.mesh, level);
-    if (ball.radius <= 0.0f || glm::distance(sphere.center, light) >= sphere.radius) {
-        return false; // no inner ball, or the light outside the bounding sphere
-    }
-    // The passes cull by the winding the world matrix leaves (mirrored draws take clockwise
-    // front faces), so a triangle seen from behind in model space is culled for any invertible
-    // matrix.
-    if (glm::determinant(glm::mat3(draw.world)) == 0.0f) {
-        return false;
-    }
-    const glm::vec3 local = glm::vec3(glm::inverse(draw.world) * glm::vec4(light, 1.0f));
-    return glm::distance(local, ball.center) < ball.radius;
-}
-
-void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
-                                         std::span<const detail::ShadowPass::View> maps) {
-    // Each map draws only the casters whose bounding sphere touches its frustum (conservative,
-    // as the camera's culling): a point light's caster lands in one or two of the six faces,
-    // not in all of them. Casters outside the camera's view are kept: they may cast into it.
-    // A caster that wholly faces away from a spot or point light inside it (the demo's sun
-    // around its light) is left out of that light's maps: the pass draws front faces only, so
-    // it would draw nothing there but cost its vertices, and keep every face of the cube busy.
-    shadow_instance_data.clear();
-    shadow_runs.clear();
-    view_runs.clear();
-    view_covers.clear();
-    for (const detail::ShadowPass::View& map : maps) {
-        view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
-        const Frustum frustum(map.view_projection);
-        caster_keys.clear();
-        NdcRect& cover = view_covers.emplace_back();
-        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
-            if (!frustum.outside(spheres[i]) &&
-                !(map.linear &&
-                  faces_away(frame.draws[i], draw_levels[i], spheres[i], map.light_position))) {
-                caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
-                                             (draw_mirrored[i] != 0 ? 8u : 0u) | draw_levels[i],
-                                         static_cast<std::uint32_t>(i));
-                // Where it can write: its bounding sphere, and an impostor's point is as wide
-                // as the volume sphere it is drawn as (which need not lie inside).
-                cover.unite(projected_rect(spheres[i], map.view_projection));
-                if (draw_levels[i] == impostor_level) {
-                    cover.unite(
-                        projected_rect(transform_sphere(lods[frame.draws[i].mesh].impostor_inner,
-                                                        frame.draws[i].world),
-                                       map.view_projection));
-                }
-            }
-        }
-        std::sort(caster_keys.begin(), caster_keys.end());
-        for (const auto& [mesh_level, index] : caster_keys) {
-            const DrawItem& draw = frame.draws[index];
-            const int level = draw_levels[index];
-            const bool mirrored = (mesh_level & 8u) != 0;
-            const auto slot = static_cast<std::uint32_t>(shadow_instance_data.size());
-            if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh ||
-                shadow_runs.back().level != level || shadow_runs.back().mirrored != mirrored) {
-                shadow_runs.push_back({draw.mesh, level, mirrored, slot, slot});
-            }
-            ++shadow_runs.back().end;
-            Instance& instance = shadow_instance_data.emplace_back();
-            for (int c = 0; c < 4; ++c) {
-                instance.world[c] = draw.world[c];
-            }
-            for (glm::vec3& column : instance.normal_matrix) {
-                column = glm::vec3(0.0f);
-            }
-            instance.object = 0;
-        }
-    }
-    view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
-}
-
-bool Renderer::Impl::shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps) {
-    // The maps hold last frame's depths; they are still right when every map looks the same way
-    // at the same casters (meshes and world matrices, bit for bit).
-    const auto same_view = [](const detail::ShadowPass::View& a,
-                              const detail::ShadowPass::View& b) {
-        return a.view_projection == b.view_projection && a.texture == b.texture &&
-               a.layer == b.layer && a.size == b.size && a.linear == b.linear &&
-               a.light_position == b.light_position && a.inverse_far == b.inverse_far;
-    };
-    const bool same =
-        std::equal(maps.begin(), maps.end(), previous_shadow_views.begin(),
-                   previous_shadow_views.end(), same_view) &&
-        shadow_runs == previous_shadow_runs &&
-        shadow_instance_data.size() == previous_shadow_instance_data.size() &&
-        std::equal(shadow_instance_data.begin(), shadow_instance_data.end(),
-                   previous_shadow_instance_data.begin(), [](const Instance& a, const Instance& b) {
-                       return std::memcmp(&a, &b, sizeof(Instance)) == 0;
-                   });
-    previous_shadow_views.assign(maps.begin(), maps.end());
-    std::swap(shadow_runs, previous_shadow_runs);
-    std::swap(shadow_instance_data, previous_shadow_instance_data);
-    return same;
-}
-
-void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions& view) {
-    const std::span<const detail::ShadowPass::View> maps =
-        shadows.prepare(frame, view, world_bounds(frame));
-    if (maps.empty()) {
-        shadows.draw({}, {}, false, stats);
-        return;
-    }
-    if (timer != nullptr) {
-        timer->begin(Pass::Shadow); // the packing and the upload count too
-    }
-    pack_shadow_casters(frame, maps);
-    const bool reuse = shadow_casters_unchanged(maps);
-    // After the comparison the current casters are the `previous_` vectors.
-    const std::vector<Instance>& casters = previous_shadow_instance_data;
-    const std::vector<ShadowRun>& runs = previous_shadow_runs;
-    if (!reuse && !casters.empty()) {
-        shadow_instances.write(std::as_bytes(std::span(casters)));
-    }
-    shadows.draw(
-        [&](std::size_t map, detail::ShadowPass::Casters kind) {
-            // The bound depth program gets the world matrices as the instance attributes.
-            std::size_t calls = 0;
-            for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
-                const ShadowRun& run = runs[r];
-                const bool impostor = run.level == impostor_level;
-                if (impostor != (kind == detail::ShadowPass::Casters::Impostors)) {
-                    continue;
-                }
-                const GpuMesh& mesh = level_mesh(run.mesh, run.level);
-                glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
-                                          shadow_instances.id(), 0, sizeof(Instance));
-                glBindVertexArray(mesh.vertex_array());
-                glUniform1i(impostor_uniform, impostor ? 1 : 0);
-                glFrontFace(run.mirrored ? GL_CW : GL_CCW); // as for_each_run()
-                glDrawElementsInstancedBaseInstance(
-                    impostor ? GL_POINTS : GL_TRIANGLES,
-                    static_cast<GLsizei>(impostor ? 1 : mesh.index_count()), GL_UNSIGNED_INT,
-                    nullptr, static_cast<GLsizei>(run.end - run.begin),
-                    static_cast<GLuint>(run.begin));
-                if (!impostor) {
-                    stats.shadow_triangles += (run.end - run.begin) * mesh.index_count() / 3;
-                }
-                ++calls;
-            }
-            return calls;
-        },
-        [&](std::size_t map) { return view_covers[map]; }, reuse, stats);
-    glFrontFace(GL_CCW);
-    if (timer != nullptr) {
-        timer->end(Pass::Shadow);
-    }
 }
 
 Status Renderer::Impl::draw_meshes(const FrameInput& frame, const ViewOptions& view,

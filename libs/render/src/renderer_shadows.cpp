@@ -1,0 +1,173 @@
+// Renderer's shadow casters: per depth map the draws that reach it, packed as runs of one mesh,
+// compared with the frame before (to keep the maps), and drawn by ShadowPass.
+
+#include "renderer_impl.hpp"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <orrery/render/culling.hpp>
+
+namespace orrery::render {
+
+using namespace detail; // renderer_impl.hpp's shared types and constants
+
+bool Renderer::Impl::faces_away(const DrawItem& draw, int level, const BoundingSphere& sphere,
+                                glm::vec3 light) const {
+    const BoundingSphere& ball = inner_ball(draw.mesh, level);
+    if (ball.radius <= 0.0f || glm::distance(sphere.center, light) >= sphere.radius) {
+        return false; // no inner ball, or the light outside the bounding sphere
+    }
+    // The passes cull by the winding the world matrix leaves (mirrored draws take clockwise
+    // front faces), so a triangle seen from behind in model space is culled for any invertible
+    // matrix.
+    if (glm::determinant(glm::mat3(draw.world)) == 0.0f) {
+        return false;
+    }
+    const glm::vec3 local = glm::vec3(glm::inverse(draw.world) * glm::vec4(light, 1.0f));
+    return glm::distance(local, ball.center) < ball.radius;
+}
+
+void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
+                                         std::span<const detail::ShadowPass::View> maps) {
+    // Each map draws only the casters whose bounding sphere touches its frustum (conservative,
+    // as the camera's culling): a point light's caster lands in one or two of the six faces,
+    // not in all of them. Casters outside the camera's view are kept: they may cast into it.
+    // A caster that wholly faces away from a spot or point light inside it (the demo's sun
+    // around its light) is left out of that light's maps: the pass draws front faces only, so
+    // it would draw nothing there but cost its vertices, and keep every face of the cube busy.
+    shadow_instance_data.clear();
+    shadow_runs.clear();
+    view_runs.clear();
+    view_covers.clear();
+    for (const detail::ShadowPass::View& map : maps) {
+        view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
+        const Frustum frustum(map.view_projection);
+        caster_keys.clear();
+        NdcRect& cover = view_covers.emplace_back();
+        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+            if (!frustum.outside(spheres[i]) &&
+                !(map.linear &&
+                  faces_away(frame.draws[i], draw_levels[i], spheres[i], map.light_position))) {
+                caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
+                                             (draw_mirrored[i] != 0 ? 8u : 0u) | draw_levels[i],
+                                         static_cast<std::uint32_t>(i));
+                // Where it can write: its bounding sphere, and an impostor's point is as wide
+                // as the volume sphere it is drawn as (which need not lie inside).
+                cover.unite(projected_rect(spheres[i], map.view_projection));
+                if (draw_levels[i] == impostor_level) {
+                    cover.unite(
+                        projected_rect(transform_sphere(lods[frame.draws[i].mesh].impostor_inner,
+                                                        frame.draws[i].world),
+                                       map.view_projection));
+                }
+            }
+        }
+        std::sort(caster_keys.begin(), caster_keys.end());
+        for (const auto& [mesh_level, index] : caster_keys) {
+            const DrawItem& draw = frame.draws[index];
+            const int level = draw_levels[index];
+            const bool mirrored = (mesh_level & 8u) != 0;
+            const auto slot = static_cast<std::uint32_t>(shadow_instance_data.size());
+            if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh ||
+                shadow_runs.back().level != level || shadow_runs.back().mirrored != mirrored) {
+                shadow_runs.push_back({draw.mesh, level, mirrored, slot, slot});
+            }
+            ++shadow_runs.back().end;
+            Instance& instance = shadow_instance_data.emplace_back();
+            for (int c = 0; c < 4; ++c) {
+                instance.world[c] = draw.world[c];
+            }
+            for (glm::vec3& column : instance.normal_matrix) {
+                column = glm::vec3(0.0f);
+            }
+            instance.object = 0;
+        }
+    }
+    view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
+}
+
+bool Renderer::Impl::shadow_casters_unchanged(std::span<const detail::ShadowPass::View> maps) {
+    // The maps hold last frame's depths; they are still right when every map looks the same way
+    // at the same casters (meshes and world matrices, bit for bit).
+    const auto same_view = [](const detail::ShadowPass::View& a,
+                              const detail::ShadowPass::View& b) {
+        return a.view_projection == b.view_projection && a.texture == b.texture &&
+               a.layer == b.layer && a.size == b.size && a.linear == b.linear &&
+               a.light_position == b.light_position && a.inverse_far == b.inverse_far;
+    };
+    const bool same =
+        std::equal(maps.begin(), maps.end(), previous_shadow_views.begin(),
+                   previous_shadow_views.end(), same_view) &&
+        shadow_runs == previous_shadow_runs &&
+        shadow_instance_data.size() == previous_shadow_instance_data.size() &&
+        std::equal(shadow_instance_data.begin(), shadow_instance_data.end(),
+                   previous_shadow_instance_data.begin(), [](const Instance& a, const Instance& b) {
+                       return std::memcmp(&a, &b, sizeof(Instance)) == 0;
+                   });
+    previous_shadow_views.assign(maps.begin(), maps.end());
+    std::swap(shadow_runs, previous_shadow_runs);
+    std::swap(shadow_instance_data, previous_shadow_instance_data);
+    return same;
+}
+
+void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions& view) {
+    const std::span<const detail::ShadowPass::View> maps =
+        shadows.prepare(frame, view, world_bounds(frame));
+    if (maps.empty()) {
+        shadows.draw({}, {}, false, stats);
+        return;
+    }
+    if (timer != nullptr) {
+        timer->begin(Pass::Shadow); // the packing and the upload count too
+    }
+    pack_shadow_casters(frame, maps);
+    const bool reuse = shadow_casters_unchanged(maps);
+    // After the comparison the current casters are the `previous_` vectors.
+    const std::vector<Instance>& casters = previous_shadow_instance_data;
+    const std::vector<ShadowRun>& runs = previous_shadow_runs;
+    if (!reuse && !casters.empty()) {
+        shadow_instances.write(std::as_bytes(std::span(casters)));
+    }
+    shadows.draw(
+        [&](std::size_t map, detail::ShadowPass::Casters kind) {
+            // The bound depth program gets the world matrices as the instance attributes.
+            std::size_t calls = 0;
+            for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
+                const ShadowRun& run = runs[r];
+                const bool impostor = run.level == impostor_level;
+                if (impostor != (kind == detail::ShadowPass::Casters::Impostors)) {
+                    continue;
+                }
+                const GpuMesh& mesh = level_mesh(run.mesh, run.level);
+                glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
+                                          shadow_instances.id(), 0, sizeof(Instance));
+                glBindVertexArray(mesh.vertex_array());
+                glUniform1i(impostor_uniform, impostor ? 1 : 0);
+                glFrontFace(run.mirrored ? GL_CW : GL_CCW); // as for_each_run()
+                glDrawElementsInstancedBaseInstance(
+                    impostor ? GL_POINTS : GL_TRIANGLES,
+                    static_cast<GLsizei>(impostor ? 1 : mesh.index_count()), GL_UNSIGNED_INT,
+                    nullptr, static_cast<GLsizei>(run.end - run.begin),
+                    static_cast<GLuint>(run.begin));
+                if (!impostor) {
+                    stats.shadow_triangles += (run.end - run.begin) * mesh.index_count() / 3;
+                }
+                ++calls;
+            }
+            return calls;
+        },
+        [&](std::size_t map) { return view_covers[map]; }, reuse, stats);
+    glFrontFace(GL_CCW);
+    if (timer != nullptr) {
+        timer->end(Pass::Shadow);
+    }
+}
+
+} // namespace orrery::render
