@@ -2,6 +2,7 @@
 
 #include <glad/gl.h>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/trigonometric.hpp>
@@ -252,6 +253,10 @@ MeshId Renderer::add_mesh(const geometry::MeshData& mesh, std::string_view label
         lods.impostor = upload_mesh(point, fmt::format("{} impostor", label));
         // An impostor is drawn as its solid sphere: a light inside it lights none of it.
         lods.impostor_inner = {sphere->center, sphere->radius};
+        const BoundingSphere& bound = impl_->bounds.back();
+        lods.impostor_reach = {
+            bound.center,
+            std::max(bound.radius, glm::distance(sphere->center, bound.center) + sphere->radius)};
         add_instance_attributes(lods.impostor->vertex_array());
     }
     return static_cast<MeshId>(impl_->meshes.size() - 1);

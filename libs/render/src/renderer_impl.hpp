@@ -121,6 +121,10 @@ struct Renderer::Impl {
         // ball from which every triangle is seen from behind (inner_radius()); radius 0: none.
         std::vector<BoundingSphere> inner;
         BoundingSphere impostor_inner;
+        // Model space, around the bounding sphere's centre: a sphere holding both the bounding
+        // sphere and the volume sphere an impostor's point is drawn as (which need not lie
+        // inside the bounding sphere): where an impostor can write into a shadow map.
+        BoundingSphere impostor_reach;
     };
     std::vector<Lods> lods;
 

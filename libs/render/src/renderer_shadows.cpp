@@ -58,15 +58,13 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
                 caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
                                              (draw_mirrored[i] != 0 ? 8u : 0u) | draw_levels[i],
                                          static_cast<std::uint32_t>(i));
-                // Where it can write: its bounding sphere, and an impostor's point is as wide
-                // as the volume sphere it is drawn as (which need not lie inside).
-                cover.unite(projected_rect(spheres[i], map.view_projection));
-                if (draw_levels[i] == impostor_level) {
-                    cover.unite(
-                        projected_rect(transform_sphere(lods[frame.draws[i].mesh].impostor_inner,
-                                                        frame.draws[i].world),
-                                       map.view_projection));
-                }
+                // Where it can write: its bounding sphere, or an impostor's reach.
+                cover.unite(
+                    projected_rect(draw_levels[i] == impostor_level
+                                       ? transform_sphere(lods[frame.draws[i].mesh].impostor_reach,
+                                                          frame.draws[i].world)
+                                       : spheres[i],
+                                   map.view_projection));
             }
         }
         std::sort(caster_keys.begin(), caster_keys.end());

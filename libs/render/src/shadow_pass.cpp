@@ -302,6 +302,11 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t, Casters)>& dr
                                            map.layer);
             glViewport(0, 0, map.size, map.size);
             glScissor(now.x0, now.y0, now.x1 - now.x0, now.y1 - now.y0);
+            // Pixels of the map per clip-space unit, for impostors' points: the projection's y
+            // scale (the length of the view-projection's second row, the view being rigid).
+            const glm::mat4& vp = map.view_projection;
+            const float point_scale = 0.5f * static_cast<float>(map.size) *
+                                      glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1]));
             // The meshes, then the impostors: into a distance map with a program of their own.
             for (const Casters casters : {Casters::Meshes, Casters::Impostors}) {
                 const Program& program = !map.linear                  ? depth_
@@ -312,13 +317,8 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t, Casters)>& dr
                     program.set("u_LightPosition", map.light_position);
                     program.set("u_InverseFar", map.inverse_far);
                 }
-                program.set("u_LightViewProjection", map.view_projection);
-                // Pixels of the map per clip-space unit, for impostors' points: the projection's
-                // y scale (the length of the view-projection's second row, the view being rigid).
-                const glm::mat4& vp = map.view_projection;
-                program.set("u_PointScale",
-                            0.5f * static_cast<float>(map.size) *
-                                glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])));
+                program.set("u_LightViewProjection", vp);
+                program.set("u_PointScale", point_scale);
                 stats.shadow_draw_calls += draw_view(v, casters);
             }
         }
