@@ -133,10 +133,10 @@ struct Pipeline::Impl {
     void first_downsample(const Settings& s, const RenderTarget& scene);
     // Compiles the programs not compiled yet (each at most once).
     Status require(std::initializer_list<Program Impl::*> needed);
-    // The composite for a bloom source (0 none, 1 full size, 2 chain) and `s`'s tone curve and
-    // encoding, compiled at the first call.
-    Result<const Program*> composite(int bloom_source, const Settings& s,
-                                     bool srgb_destination = false);
+    // The composite for a bloom source (0 none, 1 full size, 2 chain), `s`'s tone curve and an
+    // ENCODING (render::display_encoding(): 0 the sRGB curve, 1 none, 2 a power), compiled at
+    // the first call.
+    Result<const Program*> composite(int bloom_source, const Settings& s, int encoding);
     // Those resolve() uses with `s`.
     Status require_for(const Settings& s);
     void time_begin(render::Pass pass) const {
@@ -203,10 +203,7 @@ Status Pipeline::Impl::require(std::initializer_list<Program Impl::*> needed) {
 }
 
 Result<const Program*> Pipeline::Impl::composite(int bloom_source, const Settings& s,
-                                                 bool srgb_destination) {
-    // 0: the exact sRGB curve, 1: none (gamma 1, or the sRGB curve applied by the GL as it
-    // writes into a destination that stores sRGB), 2: value^(1 / gamma).
-    const int encoding = s.gamma == 0.0f ? (srgb_destination ? 1 : 0) : s.gamma == 1.0f ? 1 : 2;
+                                                 int encoding) {
     const int key = (bloom_source * 8 + static_cast<int>(s.tone_mapper)) * 4 + encoding;
     if (const auto found = composites.find(key); found != composites.end()) {
         return &found->second;
@@ -228,7 +225,10 @@ Result<const Program*> Pipeline::Impl::composite(int bloom_source, const Setting
 
 Status Pipeline::Impl::require_for(const Settings& s) {
     const auto composite_ready = [&](int source) -> Status {
-        if (Result<const Program*> c = composite(source, s); !c) {
+        // The variant for a linear destination (the default framebuffer's).
+        if (Result<const Program*> c =
+                composite(source, s, render::display_encoding(s.gamma, 0).shader);
+            !c) {
             return c.error();
         }
         return Ok{};
@@ -461,13 +461,11 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
         return bloom.error();
     }
     const auto [bloom_target, levels] = bloom.value();
-    // The sRGB curve into a destination that stores sRGB is the GL's, applied as it writes
-    // (GL_FRAMEBUFFER_SRGB): llvmpipe's encoding costs 2 ms less at 720p than pow() per pixel.
-    const bool hardware_srgb = s.gamma == 0.0f && render::stores_srgb(destination);
+    const render::DisplayEncoding encoding = render::display_encoding(s.gamma, destination);
     const Result<const Program*> chosen = p.composite(bloom_target == nullptr ? 0
                                                       : levels > 0            ? 2
                                                                               : 1,
-                                                      s, hardware_srgb);
+                                                      s, encoding.shader);
     if (!chosen) {
         return chosen.error();
     }
@@ -489,14 +487,14 @@ Status Pipeline::resolve(const RenderTarget& scene, unsigned destination, int wi
                                  ? inverse_size(bloom_target->width(), bloom_target->height()) / f
                                  : inverse_size(p.width, p.height));
     program.set("u_Exposure", s.exposure);
-    if (s.gamma != 0.0f && s.gamma != 1.0f) {
+    if (encoding.shader == 2) {
         program.set("u_InvGamma", 1.0f / s.gamma);
     }
-    if (hardware_srgb) {
+    if (encoding.hardware_srgb) {
         glEnable(GL_FRAMEBUFFER_SRGB);
     }
     draw_fullscreen(p.vao.id());
-    if (hardware_srgb) {
+    if (encoding.hardware_srgb) {
         glDisable(GL_FRAMEBUFFER_SRGB);
     }
     p.time_end(render::Pass::Composite);

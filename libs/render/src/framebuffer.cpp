@@ -143,6 +143,14 @@ bool stores_srgb(unsigned framebuffer) {
     return encoding == GL_SRGB;
 }
 
+DisplayEncoding display_encoding(float gamma, unsigned destination) {
+    if (gamma <= 0.0f) {
+        const bool hardware = stores_srgb(destination);
+        return {hardware ? 1 : 0, hardware};
+    }
+    return {gamma == 1.0f ? 1 : 2, false};
+}
+
 void RenderTarget::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glViewport(0, 0, width_, height_);

@@ -40,9 +40,7 @@ Result<SrgbResolve> SrgbResolve::create(float gamma) {
     auto impl = std::make_unique<Impl>();
     impl->gamma = gamma;
     // The variant for a linear destination, compiled now so that a shader error shows here.
-    if (Result<const Program*> program = impl->program(gamma <= 0.0f   ? 0
-                                                       : gamma == 1.0f ? 1
-                                                                       : 2);
+    if (Result<const Program*> program = impl->program(display_encoding(gamma, 0).shader);
         !program) {
         return program.error();
     }
@@ -64,26 +62,22 @@ Status SrgbResolve::resolve(const RenderTarget& scene, unsigned destination, int
     glDisable(GL_BLEND);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glBindTextureUnit(0, scene.color_texture(0));
-    // The exact sRGB curve into a destination that stores sRGB: the GL encodes on write
-    // (GL_FRAMEBUFFER_SRGB), the shader writes linear values; llvmpipe's encoding takes 2 ms
-    // less at 720p than the shader's pow().
-    const bool hardware = impl_->gamma <= 0.0f && stores_srgb(destination);
-    const int encoding = hardware ? 1 : impl_->gamma <= 0.0f ? 0 : impl_->gamma == 1.0f ? 1 : 2;
-    const Result<const Program*> program = impl_->program(encoding);
+    const DisplayEncoding encoding = display_encoding(impl_->gamma, destination);
+    const Result<const Program*> program = impl_->program(encoding.shader);
     if (!program) {
         return program.error();
     }
     (*program)->use();
-    if (encoding == 2) {
+    if (encoding.shader == 2) {
         (*program)->set("u_Gamma", impl_->gamma);
     }
-    if (hardware) {
+    if (encoding.hardware_srgb) {
         glEnable(GL_FRAMEBUFFER_SRGB);
     }
     glBindVertexArray(impl_->empty_vao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
-    if (hardware) {
+    if (encoding.hardware_srgb) {
         glDisable(GL_FRAMEBUFFER_SRGB);
     }
     return Ok{};

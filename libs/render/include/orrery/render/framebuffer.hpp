@@ -78,6 +78,18 @@ private:
 /// the linear values written there, which the resolve passes then need not do.
 [[nodiscard]] bool stores_srgb(unsigned framebuffer);
 
+/// How a pass writing display colour into `destination` encodes it, for the ENCODING of
+/// render's resolve.frag and postfx's composite.frag: `shader` 0 the exact sRGB curve, 1 none
+/// (a gamma of 1, or the sRGB curve applied by the GL as it writes: `hardware_srgb`, a
+/// destination that stores_srgb(), to be drawn with GL_FRAMEBUFFER_SRGB on; llvmpipe's encoding
+/// takes 2 ms less at 720p than pow() per pixel), 2 value^(1 / gamma). `gamma` <= 0 asks for the
+/// sRGB curve.
+struct DisplayEncoding {
+    int shader = 0;
+    bool hardware_srgb = false;
+};
+[[nodiscard]] DisplayEncoding display_encoding(float gamma, unsigned destination);
+
 /// Binds the default framebuffer (0) as GL_FRAMEBUFFER with a width x height viewport.
 void bind_default_framebuffer(int width, int height);
 
