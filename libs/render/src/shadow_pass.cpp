@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -97,9 +98,6 @@ Result<ShadowPass> ShadowPass::create(const RendererOptions& options) {
     pass.depth_ = std::move(*depth);
     pass.linear_depth_ = std::move(*linear);
     pass.linear_points_ = std::move(*points);
-    pass.framebuffer_ = GlFramebuffer::create("shadow maps");
-    glNamedFramebufferDrawBuffer(pass.framebuffer_.id(), GL_NONE);
-    glNamedFramebufferReadBuffer(pass.framebuffer_.id(), GL_NONE);
     pass.block_ = Buffer::create("shadow block");
     ShadowBlock empty{};
     for (glm::ivec4& slot : empty.slots) {
@@ -133,10 +131,30 @@ void ShadowPass::count(const FrameInput& frame, const ViewOptions& view, int& ma
     }
 }
 
+namespace {
+
+// A depth-only framebuffer on each of `layers` layers of `texture`.
+std::vector<GlFramebuffer> layer_framebuffers(const GlTexture& texture, int layers,
+                                              std::string_view label) {
+    std::vector<GlFramebuffer> framebuffers;
+    framebuffers.reserve(static_cast<std::size_t>(layers));
+    for (int layer = 0; layer < layers; ++layer) {
+        GlFramebuffer& framebuffer = framebuffers.emplace_back(GlFramebuffer::create(label));
+        glNamedFramebufferDrawBuffer(framebuffer.id(), GL_NONE);
+        glNamedFramebufferReadBuffer(framebuffer.id(), GL_NONE);
+        glNamedFramebufferTextureLayer(framebuffer.id(), GL_DEPTH_ATTACHMENT, texture.id(), 0,
+                                       layer);
+    }
+    return framebuffers;
+}
+
+} // namespace
+
 void ShadowPass::ensure_capacity(int maps_2d, int maps_cube) {
     if (maps_2d > capacity_2d_) {
         maps_2d_ = depth_array(GL_TEXTURE_2D_ARRAY, options_.shadow_map_size, maps_2d,
                                "shadow maps (directional, spot)");
+        framebuffers_2d_ = layer_framebuffers(maps_2d_, maps_2d, "shadow map (directional, spot)");
         capacity_2d_ = maps_2d;
         dirty_2d_.assign(static_cast<std::size_t>(maps_2d),
                          {0, 0, options_.shadow_map_size, options_.shadow_map_size});
@@ -144,6 +162,7 @@ void ShadowPass::ensure_capacity(int maps_2d, int maps_cube) {
     if (maps_cube > capacity_cube_) {
         maps_cube_ = depth_array(GL_TEXTURE_CUBE_MAP_ARRAY, options_.point_shadow_map_size,
                                  6 * maps_cube, "shadow maps (point)");
+        framebuffers_cube_ = layer_framebuffers(maps_cube_, 6 * maps_cube, "shadow map (point)");
         capacity_cube_ = maps_cube;
         dirty_cube_.assign(static_cast<std::size_t>(6 * maps_cube),
                            {0, 0, options_.point_shadow_map_size, options_.point_shadow_map_size});
@@ -280,7 +299,6 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t, Casters)>& dr
             written = now;
             covers_.push_back(now);
         }
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
@@ -298,8 +316,10 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t, Casters)>& dr
             if (now.empty()) {
                 continue;
             }
-            glNamedFramebufferTextureLayer(framebuffer_.id(), GL_DEPTH_ATTACHMENT, map.texture, 0,
-                                           map.layer);
+            const std::vector<GlFramebuffer>& framebuffers =
+                map.texture == maps_cube_.id() ? framebuffers_cube_ : framebuffers_2d_;
+            glBindFramebuffer(GL_FRAMEBUFFER,
+                              framebuffers[static_cast<std::size_t>(map.layer)].id());
             glViewport(0, 0, map.size, map.size);
             glScissor(now.x0, now.y0, now.x1 - now.x0, now.y1 - now.y0);
             // Pixels of the map per clip-space unit, for impostors' points: the projection's y

@@ -107,7 +107,10 @@ private:
 
     RendererOptions options_;
     Program depth_, linear_depth_, linear_points_;
-    GlFramebuffer framebuffer_;
+    // One framebuffer per layer of maps_2d_ and maps_cube_, made with the texture: binding one
+    // costs less under llvmpipe than attaching another layer to one framebuffer every view
+    // (measured: about 0.3 ms of the demo's frame, its four cube faces).
+    std::vector<GlFramebuffer> framebuffers_2d_, framebuffers_cube_;
     GlTexture maps_2d_, maps_cube_;
     int capacity_2d_ = 0, capacity_cube_ = 0;
     Buffer block_;
