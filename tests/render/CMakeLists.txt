@@ -1,6 +1,6 @@
-# Level-of-detail chains and their selection, no GL (label cpu).
+# Level-of-detail chains and their selection, the colour curves, no GL (label cpu).
 orrery_add_test(render_tests
-    SOURCES test_lod.cpp
+    SOURCES test_lod.cpp test_color.cpp
     LIBS orrery::render orrery::geometry
     LABELS cpu)
 # The render library under OSMesa (label gl): context, GPU resources, lighting against the

@@ -1,12 +1,44 @@
 #include <orrery/render/color.hpp>
 
+#include <array>
+#include <cstddef>
+
 #include <algorithm>
 #include <cmath>
 
 namespace orrery::render {
 
-float srgb_to_linear(float encoded) noexcept {
+namespace {
+
+float srgb_curve(float encoded) noexcept {
     return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+}
+
+// The curve at the 256 values k / 255 an 8-bit colour (the XML's R, G, B) becomes: looked up,
+// not recomputed, when the input is exactly one of them (the stage converts every draw's four
+// colours every frame). Same results bit for bit.
+struct ByteCurve {
+    std::array<float, 256> in{}, out{};
+    ByteCurve() noexcept {
+        for (int k = 0; k < 256; ++k) {
+            in[static_cast<std::size_t>(k)] = static_cast<float>(k) / 255.0f;
+            out[static_cast<std::size_t>(k)] = srgb_curve(in[static_cast<std::size_t>(k)]);
+        }
+    }
+};
+
+} // namespace
+
+float srgb_to_linear(float encoded) noexcept {
+    static const ByteCurve table;
+    const float scaled = encoded * 255.0f;
+    if (scaled >= 0.0f && scaled <= 255.0f) {
+        const auto k = static_cast<std::size_t>(scaled + 0.5f);
+        if (table.in[k] == encoded) {
+            return table.out[k];
+        }
+    }
+    return srgb_curve(encoded);
 }
 
 float linear_to_srgb(float linear) noexcept {
