@@ -74,15 +74,6 @@ Frustum::Frustum(const glm::mat4& m) noexcept {
     }
 }
 
-bool Frustum::outside(const BoundingSphere& sphere) const noexcept {
-    for (const glm::vec4& p : planes_) {
-        if (glm::dot(glm::vec3(p), sphere.center) + p.w < -sphere.radius) {
-            return true;
-        }
-    }
-    return false;
-}
-
 void NdcRect::unite(const NdcRect& other) noexcept {
     if (other.empty()) {
         return;

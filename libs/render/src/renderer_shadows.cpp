@@ -21,7 +21,8 @@ using namespace detail; // renderer_impl.hpp's shared types and constants
 bool Renderer::Impl::faces_away(const DrawItem& draw, int level, const BoundingSphere& sphere,
                                 glm::vec3 light) const {
     const BoundingSphere& ball = inner_ball(draw.mesh, level);
-    if (ball.radius <= 0.0f || glm::distance(sphere.center, light) >= sphere.radius) {
+    const glm::vec3 to_light = light - sphere.center;
+    if (ball.radius <= 0.0f || glm::dot(to_light, to_light) >= sphere.radius * sphere.radius) {
         return false; // no inner ball, or the light outside the bounding sphere
     }
     // The passes cull by the winding the world matrix leaves (mirrored draws take clockwise
@@ -46,32 +47,63 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
     shadow_runs.clear();
     view_runs.clear();
     view_covers.clear();
+    // Per draw, once for every map: where it can write (its bounding sphere, or an impostor's
+    // reach) and the rank of its run key (mesh, mirroring, level) among the frame's distinct
+    // keys. A map's casters, found in draw order, are then grouped by a counting sort on the
+    // ranks: the order std::sort would give (key, then draw index), without sorting per map.
+    const std::size_t count = frame.draws.size();
+    caster_reach.resize(count);
+    caster_rank.resize(count);
+    distinct_keys.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+        caster_reach[i] =
+            draw_levels[i] == impostor_level
+                ? transform_sphere(lods[frame.draws[i].mesh].impostor_reach, frame.draws[i].world)
+                : spheres[i];
+        const std::uint64_t key = static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
+                                  (draw_mirrored[i] != 0 ? 8u : 0u) |
+                                  static_cast<std::uint64_t>(draw_levels[i]);
+        if (distinct_keys.empty() || distinct_keys.back() != key) {
+            distinct_keys.push_back(key); // neighbours mostly share one; duplicates go below
+        }
+    }
+    std::sort(distinct_keys.begin(), distinct_keys.end());
+    distinct_keys.erase(std::unique(distinct_keys.begin(), distinct_keys.end()),
+                        distinct_keys.end());
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint64_t key = static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
+                                  (draw_mirrored[i] != 0 ? 8u : 0u) |
+                                  static_cast<std::uint64_t>(draw_levels[i]);
+        caster_rank[i] = static_cast<std::uint32_t>(
+            std::lower_bound(distinct_keys.begin(), distinct_keys.end(), key) -
+            distinct_keys.begin());
+    }
     for (const detail::ShadowPass::View& map : maps) {
         view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
         const Frustum frustum(map.view_projection);
-        caster_keys.clear();
+        caster_found.clear();
+        rank_starts.assign(distinct_keys.size() + 1, 0);
         NdcRect& cover = view_covers.emplace_back();
-        for (std::size_t i = 0; i < frame.draws.size(); ++i) {
+        for (std::size_t i = 0; i < count; ++i) {
             if (!frustum.outside(spheres[i]) &&
                 !(map.linear &&
                   faces_away(frame.draws[i], draw_levels[i], spheres[i], map.light_position))) {
-                caster_keys.emplace_back(static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
-                                             (draw_mirrored[i] != 0 ? 8u : 0u) | draw_levels[i],
-                                         static_cast<std::uint32_t>(i));
-                // Where it can write: its bounding sphere, or an impostor's reach.
-                cover.unite(
-                    projected_rect(draw_levels[i] == impostor_level
-                                       ? transform_sphere(lods[frame.draws[i].mesh].impostor_reach,
-                                                          frame.draws[i].world)
-                                       : spheres[i],
-                                   map.view_projection));
+                caster_found.push_back(static_cast<std::uint32_t>(i));
+                ++rank_starts[caster_rank[i] + 1];
+                cover.unite(projected_rect(caster_reach[i], map.view_projection));
             }
         }
-        std::sort(caster_keys.begin(), caster_keys.end());
-        for (const auto& [mesh_level, index] : caster_keys) {
+        for (std::size_t r = 1; r < rank_starts.size(); ++r) {
+            rank_starts[r] += rank_starts[r - 1];
+        }
+        caster_order.resize(caster_found.size());
+        for (const std::uint32_t index : caster_found) {
+            caster_order[rank_starts[caster_rank[index]]++] = index;
+        }
+        for (const std::uint32_t index : caster_order) {
             const DrawItem& draw = frame.draws[index];
             const int level = draw_levels[index];
-            const bool mirrored = (mesh_level & 8u) != 0;
+            const bool mirrored = draw_mirrored[index] != 0;
             const auto slot = static_cast<std::uint32_t>(shadow_instance_data.size());
             if (shadow_runs.size() == view_runs.back() || shadow_runs.back().mesh != draw.mesh ||
                 shadow_runs.back().level != level || shadow_runs.back().mirrored != mirrored) {

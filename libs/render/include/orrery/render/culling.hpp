@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -42,8 +43,16 @@ class Frustum {
 public:
     /// Gribb and Hartmann's planes of `clip_from_world` (projection * view), normalised.
     explicit Frustum(const glm::mat4& clip_from_world) noexcept;
-    /// True when the sphere is wholly outside one of the planes (it cannot be seen).
-    [[nodiscard]] bool outside(const BoundingSphere& sphere) const noexcept;
+    /// True when the sphere is wholly outside one of the planes (it cannot be seen). Inline: the
+    /// renderer tests every draw against every map's frustum each frame.
+    [[nodiscard]] bool outside(const BoundingSphere& sphere) const noexcept {
+        for (const glm::vec4& p : planes_) {
+            if (glm::dot(glm::vec3(p), sphere.center) + p.w < -sphere.radius) {
+                return true;
+            }
+        }
+        return false;
+    }
 
 private:
     std::array<glm::vec4, 6> planes_{}; // xyz: inward unit normal, w: offset
