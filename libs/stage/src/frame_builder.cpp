@@ -90,17 +90,6 @@ void build(const scene::Frame& frame, const std::span<const LoadedModel>* models
     const auto layer = [&](std::optional<std::uint32_t> texture) {
         return switches.textures && texture ? texture_layers.at(*texture) : -1;
     };
-    // Neighbouring draws mostly share their XML material (a belt of rocks, a model's parts):
-    // each distinct one in a row is converted once (12 sRGB curves), not once per draw.
-    const scene::Material* last_scene = nullptr;
-    render::Material last_converted;
-    const auto converted = [&](const scene::Material& m) {
-        if (last_scene == nullptr || !(*last_scene == m)) {
-            last_converted = xml_material(m, look);
-            last_scene = &m;
-        }
-        return last_converted;
-    };
     if (models == nullptr) {
         out.draws.resize(frame.draws.size());
         for (std::size_t i = 0; i < frame.draws.size(); ++i) {
@@ -108,7 +97,7 @@ void build(const scene::Frame& frame, const std::span<const LoadedModel>* models
             render::DrawItem& item = out.draws[i];
             item.mesh = d.model;
             item.world = d.world;
-            item.material = converted(d.material);
+            item.material = xml_material(d.material, look);
             item.material.texture_layer = layer(d.texture);
         }
     } else {
@@ -122,8 +111,8 @@ void build(const scene::Frame& frame, const std::span<const LoadedModel>* models
                 // Every part of one model is one object for picking: Frame::draws index + 1.
                 item.id = static_cast<std::uint32_t>(i + 1);
                 const bool own_material = !d.color_given && part.material.defined;
-                item.material =
-                    own_material ? file_material(part.material, look) : converted(d.material);
+                item.material = own_material ? file_material(part.material, look)
+                                             : xml_material(d.material, look);
                 item.material.texture_layer = layer(d.texture ? d.texture : part.texture);
                 item.material.emissive_layer = own_material ? layer(part.emissive_texture) : -1;
             }
