@@ -327,18 +327,23 @@ void ShadowPass::draw(const std::function<std::size_t(std::size_t, Casters)>& dr
             const glm::mat4& vp = map.view_projection;
             const float point_scale = 0.5f * static_cast<float>(map.size) *
                                       glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1]));
-            // The meshes, then the impostors: into a distance map with a program of their own.
+            // The meshes, then the impostors: into a distance map with a program of their own
+            // (a depth map draws both with one, bound and set once).
+            const Program* bound = nullptr;
             for (const Casters casters : {Casters::Meshes, Casters::Impostors}) {
                 const Program& program = !map.linear                  ? depth_
                                          : casters == Casters::Meshes ? linear_depth_
                                                                       : linear_points_;
-                program.use();
-                if (map.linear) {
-                    program.set("u_LightPosition", map.light_position);
-                    program.set("u_InverseFar", map.inverse_far);
+                if (&program != bound) {
+                    program.use();
+                    if (map.linear) {
+                        program.set("u_LightPosition", map.light_position);
+                        program.set("u_InverseFar", map.inverse_far);
+                    }
+                    program.set("u_LightViewProjection", vp);
+                    program.set("u_PointScale", point_scale);
+                    bound = &program;
                 }
-                program.set("u_LightViewProjection", vp);
-                program.set("u_PointScale", point_scale);
                 stats.shadow_draw_calls += draw_view(v, casters);
             }
         }
