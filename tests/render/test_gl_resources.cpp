@@ -16,6 +16,7 @@
 #include <orrery/render/gl_object.hpp>
 #include <orrery/render/headless_context.hpp>
 #include <orrery/render/mesh.hpp>
+#include <orrery/render/pass_timer.hpp>
 #include <orrery/render/shader.hpp>
 #include <orrery/render/texture_array.hpp>
 
@@ -301,4 +302,38 @@ TEST_CASE("upload_mesh rejects a broken mesh with the broken invariant") {
     CHECK(glIsVertexArray(gpu.vertex_array()) == GL_TRUE);
     mesh.indices = {0, 1, 3};
     CHECK_THROWS_AS((void)upload_mesh(mesh, "broken"), PreconditionError);
+}
+
+TEST_CASE("PassTimer times one frame in `every`: the others run untimed and latest() stays") {
+    auto ctx = context();
+    CHECK_THROWS_AS((void)PassTimer::create(3, PassClock::Gpu, 0), PreconditionError);
+    for (const PassClock clock : {PassClock::Gpu, PassClock::Wall}) {
+        CAPTURE(static_cast<int>(clock));
+        PassTimer timer = PassTimer::create(2, clock, 3);
+        CHECK_FALSE(timer.timing()); // no frame begun yet
+        for (int frame = 0; frame < 7; ++frame) {
+            CAPTURE(frame);
+            const PassTimes before = timer.latest();
+            timer.begin_frame();
+            CHECK(timer.timing() == (frame % 3 == 0));
+            timer.begin(Pass::Scene);
+            glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            timer.end(Pass::Scene);
+            glFinish();
+            const PassTimes& after = timer.wait_frame();
+            if (frame % 3 == 0) {
+                CHECK(after[Pass::Scene] >= 0.0); // measured (a clear may take 0 ms)
+                CHECK(after[Pass::Shadow] < 0.0); // not run
+            } else {
+                CHECK(after.ms == before.ms); // an untimed frame leaves the last figures
+            }
+        }
+    }
+    // every = 1 (the default): every frame is timed.
+    PassTimer each = PassTimer::create();
+    for (int frame = 0; frame < 3; ++frame) {
+        each.begin_frame();
+        CHECK(each.timing());
+    }
 }

@@ -26,13 +26,18 @@ std::string_view to_string(Pass pass) noexcept {
     return "scene";
 }
 
-PassTimer PassTimer::create(int frames, PassClock clock) {
+PassTimer PassTimer::create(int frames, PassClock clock, int every) {
     if (frames < 1) {
         throw PreconditionError(
             fmt::format("render::PassTimer::create(): expected frames >= 1, got {}", frames));
     }
+    if (every < 1) {
+        throw PreconditionError(
+            fmt::format("render::PassTimer::create(): expected every >= 1, got {}", every));
+    }
     PassTimer timer;
     timer.clock_ = clock;
+    timer.every_ = every;
     timer.frames_.resize(static_cast<std::size_t>(frames));
     for (Frame& frame : timer.frames_) {
         for (std::size_t p = 0; p < pass_count; ++p) {
@@ -65,6 +70,12 @@ void PassTimer::begin_frame() {
     if (!enabled()) {
         return;
     }
+    ++frame_;
+    timing_ = frame_ % every_ == 0;
+    if (!timing_) {
+        started_ = true;
+        return;
+    }
     if (started_) {
         current_ = (current_ + 1) % frames_.size();
     }
@@ -76,7 +87,7 @@ void PassTimer::begin_frame() {
 }
 
 void PassTimer::begin(Pass pass) {
-    if (!enabled() || !started_) {
+    if (!timing()) {
         return;
     }
     const auto p = static_cast<std::size_t>(pass);
@@ -92,7 +103,7 @@ void PassTimer::begin(Pass pass) {
 }
 
 void PassTimer::end(Pass pass) {
-    if (!enabled() || !started_ || !frames_[current_].used[static_cast<std::size_t>(pass)]) {
+    if (!timing() || !frames_[current_].used[static_cast<std::size_t>(pass)]) {
         return;
     }
     if (clock_ == PassClock::Wall) {
@@ -107,7 +118,7 @@ void PassTimer::end(Pass pass) {
 }
 
 const PassTimes& PassTimer::wait_frame() {
-    if (enabled() && started_) {
+    if (timing()) {
         collect(frames_[current_]);
     }
     return latest_;

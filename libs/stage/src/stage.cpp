@@ -64,7 +64,7 @@ Result<Stage> Stage::create(const LoadedScene& scene, int width, int height,
                                        render::PixelProbe::create("pick probe"),
                                        {}});
     if (options.pass_timing) {
-        impl->timer = render::PassTimer::create(3, options.pass_clock);
+        impl->timer = render::PassTimer::create(3, options.pass_clock, options.pass_timing_every);
         impl->presenter.set_pass_timer(&impl->timer); // the Impl stays where it is
         impl->renderer.set_pass_timer(&impl->timer);
     }

@@ -313,8 +313,11 @@ void draw_menu(MenuState& state, CameraRig& rig, const MenuContext& context) {
                 context.stats.triangles_culled);
     ImGui::Text("LOD: %zu objects (%zu impostors), %zu triangles saved", context.stats.lod_objects,
                 context.stats.impostors, context.stats.lod_triangles_saved);
-    // GPU milliseconds per pass (timer queries); a pass this frame did not run is left out.
-    std::string passes = "GPU ms:";
+    // GPU milliseconds per pass (timer queries) of a recent timed frame; a pass it did not run
+    // is left out.
+    std::string passes = context.passes_every > 1
+                             ? fmt::format("GPU ms (one frame in {}):", context.passes_every)
+                             : std::string("GPU ms:");
     for (std::size_t p = 0; p < render::pass_count; ++p) {
         if (context.passes.ms[p] >= 0.0) {
             passes += fmt::format(" {} {:.2f}", render::to_string(static_cast<render::Pass>(p)),

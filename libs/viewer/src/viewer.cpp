@@ -26,6 +26,11 @@ namespace orrery::viewer {
 
 namespace {
 
+// The window's stage times its passes for the menu, one frame in eight: the menu's figures
+// refresh a few times a second, and the other frames skip the timer queries (which cost llvmpipe
+// about 3 % of the demo's frame: 27.7 against 28.5 frames/s in a window under Xvfb).
+const stage::StageOptions menu_stage_options{.pass_timing = true, .pass_timing_every = 8};
+
 // Keys that act once per press, collected by the GLFW key callback (which ImGui's backend chains
 // to), and the wheel.
 struct Events {
@@ -266,8 +271,7 @@ Result<Viewer> Viewer::open(const std::filesystem::path& scene_path, const Viewe
     impl->gl_info = impl->window.renderer_string();
 
     const glm::ivec2 size = glm::max(impl->window.framebuffer_size(), glm::ivec2(1));
-    auto created =
-        stage::Stage::create(impl->loaded.value(), size.x, size.y, {.pass_timing = true});
+    auto created = stage::Stage::create(impl->loaded.value(), size.x, size.y, menu_stage_options);
     if (!created) {
         return created.error();
     }
@@ -297,7 +301,7 @@ void Viewer::Impl::reload() {
     std::unique_ptr<stage::Stage> next;
     const bool replaced = loaded.reload([&](const stage::LoadedScene& candidate) -> Status {
         auto created =
-            stage::Stage::create(candidate, stage->width(), stage->height(), {.pass_timing = true});
+            stage::Stage::create(candidate, stage->width(), stage->height(), menu_stage_options);
         if (!created) {
             return created.error();
         }
@@ -422,6 +426,7 @@ Result<bool> Viewer::step(render::Image* capture) {
                               .frame = v.stage->frame(),
                               .stats = v.stage->stats(),
                               .passes = v.stage->pass_timer().latest(),
+                              .passes_every = menu_stage_options.pass_timing_every,
                               .frame_ms = v.smoothed_ms,
                               .fps = v.smoothed_ms > 0.0f ? 1000.0f / v.smoothed_ms : 0.0f,
                               .reload_error = v.loaded.error(),

@@ -42,20 +42,25 @@ class PassTimer {
 public:
     /// A timer that records nothing (begin() and end() do nothing; latest() stays empty).
     PassTimer() = default;
-    /// `frames` sets of queries in flight (>= 1), measuring by `clock`. Needs a current GL
-    /// context.
-    [[nodiscard]] static PassTimer create(int frames = 3, PassClock clock = PassClock::Gpu);
+    /// `frames` sets of queries in flight (>= 1), measuring by `clock`, one frame in `every`
+    /// (>= 1; the others run untimed: a timer query costs llvmpipe about 3 % of the demo's
+    /// frame, so a display that only shows the times measures every few frames). Needs a
+    /// current GL context.
+    [[nodiscard]] static PassTimer create(int frames = 3, PassClock clock = PassClock::Gpu,
+                                          int every = 1);
 
     [[nodiscard]] bool enabled() const noexcept { return !frames_.empty(); }
-    /// Starts a frame: reuses the oldest set of queries, reading its results first (waiting for
-    /// them only if the GL has not finished that frame yet).
+    /// Starts a frame: when it is one to time, reuses the oldest set of queries, reading its
+    /// results first (waiting for them only if the GL has not finished that frame yet).
     void begin_frame();
+    /// Whether the frame begun last is timed (begin() and end() measure it).
+    [[nodiscard]] bool timing() const noexcept { return enabled() && started_ && timing_; }
     void begin(Pass pass);
     void end(Pass pass);
     /// The times of the newest frame whose results have been read.
     [[nodiscard]] const PassTimes& latest() const noexcept { return latest_; }
     /// Waits for the frame begun last and returns its times (use after a readback, when the GL
-    /// has finished anyway).
+    /// has finished anyway); latest() when that frame was not timed.
     [[nodiscard]] const PassTimes& wait_frame();
 
 private:
@@ -69,6 +74,10 @@ private:
     std::vector<Frame> frames_;
     std::size_t current_ = 0;
     bool started_ = false;
+    bool timing_ = false;  // the frame begun last is timed
+    int every_ = 1;        // create()'s
+    long long frame_ = -1; // frames begun
+
     PassTimes latest_;
     PassClock clock_ = PassClock::Gpu;
     std::chrono::steady_clock::time_point wall_start_;

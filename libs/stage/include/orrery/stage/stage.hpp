@@ -45,6 +45,9 @@ struct StageOptions {
     bool pass_timing = false;
     /// How: GL timer queries, or the wall clock around glFinish() (render::PassClock).
     render::PassClock pass_clock = render::PassClock::Gpu;
+    /// Time one draw() in this many (>= 1; render::PassTimer::create()'s `every`): the window's
+    /// menu shows times refreshed a few times a second without paying for queries every frame.
+    int pass_timing_every = 1;
 };
 
 class Stage {

@@ -68,6 +68,7 @@ struct MenuContext {
     const render::RenderStats& stats;
     /// GPU time per pass of a recent frame (the stage's timer lags a few frames).
     const render::PassTimes& passes;
+    int passes_every = 1;  ///< the stage times one frame in this many
     float frame_ms = 0.0f; ///< smoothed CPU time between frames
     float fps = 0.0f;
     const std::optional<Error>& reload_error;
