@@ -39,9 +39,12 @@ constexpr unsigned unit_materials = 1;
 constexpr unsigned unit_textures = 2;
 constexpr unsigned unit_emissive_textures = 6; // mesh.frag's u_EmissiveTextures
 constexpr unsigned binding_lights = 0;
-// A run key holds two texture-array groups (base colour, emissive) of 14 bits each.
+// A run key holds two texture-array groups (base colour, emissive) of 14 bits each: enough, as
+// a renderer holds at most max_texture_layers textures, so as many groups at the most.
 constexpr unsigned texture_group_bits = 14;
 constexpr int texture_group_mask = (1 << texture_group_bits) - 1;
+static_assert(max_texture_layers <= texture_group_mask + 1,
+              "a texture group index must fit a run key's texture_group_bits");
 
 constexpr std::size_t material_texels = 5; // mesh.frag's layout
 
@@ -449,15 +452,8 @@ void Renderer::Impl::pack_objects(const FrameInput& frame, const ViewOptions& vi
     }
 }
 
-// The blended draws, the tail of `order` (run key bit 63), back to front: by the view-space depth
-// of their bounding sphere's centre, farthest first (stable: equal depths keep the submission
-// order), so that source-over composes them as they are seen. Neighbours with equal run keys
-// still share one instanced draw, which draws its instances in order.
-// The texture arrays a draw samples, as a run key's low 32 bits: the diffuse texture's group in
-// bits 0-15, the emissive texture's in bits 16-31 (0 without one; groups < max_texture_layers
-// < 2^16).
 // The run key's texture part: the base colour's array (in the look's encoding) in bits 0-13, the
-// emissive texture's (always sRGB) in bits 14-27 (texture_group_bits).
+// emissive texture's (always sRGB) in bits 14-27 (texture_group_bits; 0 without a texture).
 std::uint32_t Renderer::Impl::texture_groups(const Material& m, TexelEncoding encoding) const {
     const auto group = [&](int layer, TexelEncoding e) {
         return layer >= 0 ? static_cast<std::uint32_t>(textures.slot(layer, e).group) : 0u;
@@ -466,6 +462,10 @@ std::uint32_t Renderer::Impl::texture_groups(const Material& m, TexelEncoding en
                                                   << texture_group_bits;
 }
 
+// The blended draws, the tail of `order` (run key bit 63), back to front: by the view-space depth
+// of their bounding sphere's centre, farthest first (stable: equal depths keep the submission
+// order), so that source-over composes them as they are seen. Neighbours with equal run keys
+// still share one instanced draw, which draws its instances in order.
 void Renderer::Impl::sort_blended(const FrameInput& frame) {
     const auto first = std::partition_point(
         order.begin(), order.end(), [&](std::uint32_t i) { return (run_keys[i] >> 63) == 0; });
