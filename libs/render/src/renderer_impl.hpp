@@ -168,7 +168,8 @@ struct Renderer::Impl {
     std::vector<detail::Instance> shadow_instance_data, previous_shadow_instance_data;
     std::vector<ShadowRun> shadow_runs, previous_shadow_runs;
     std::vector<std::uint32_t> view_runs; // per map: its first run; one past the last at the end
-    std::vector<NdcRect> view_covers;     // per map: where its casters' bounding spheres land
+    std::vector<std::uint32_t> view_impostor_runs; // per map: its first impostor run (or its end)
+    std::vector<NdcRect> view_covers; // per map: where its casters' bounding spheres land
     std::vector<detail::ShadowPass::View> previous_shadow_views;
     // One map's casters: (mesh << 3 | LOD level, draw index).
     // pack_shadow_casters()'s: per draw, its reach and its run key's rank among the frame's

@@ -46,12 +46,19 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
     shadow_instance_data.clear();
     shadow_runs.clear();
     view_runs.clear();
+    view_impostor_runs.clear();
     view_covers.clear();
     // Per draw, once for every map: where it can write (its bounding sphere, or an impostor's
     // reach) and the rank of its run key (mesh, mirroring, level) among the frame's distinct
     // keys. A map's casters, found in draw order, are then grouped by a counting sort on the
     // ranks: the order std::sort would give (key, then draw index), without sorting per map.
     const std::size_t count = frame.draws.size();
+    // Impostors last (bit 63), so that each map's runs are its meshes' and then its impostors'.
+    const auto run_key = [&](std::size_t i) {
+        return (draw_levels[i] == impostor_level ? std::uint64_t{1} << 63 : 0u) |
+               static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
+               (draw_mirrored[i] != 0 ? 8u : 0u) | static_cast<std::uint64_t>(draw_levels[i]);
+    };
     caster_reach.resize(count);
     caster_rank.resize(count);
     distinct_keys.clear();
@@ -60,9 +67,7 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
             draw_levels[i] == impostor_level
                 ? transform_sphere(lods[frame.draws[i].mesh].impostor_reach, frame.draws[i].world)
                 : spheres[i];
-        const std::uint64_t key = static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
-                                  (draw_mirrored[i] != 0 ? 8u : 0u) |
-                                  static_cast<std::uint64_t>(draw_levels[i]);
+        const std::uint64_t key = run_key(i);
         if (distinct_keys.empty() || distinct_keys.back() != key) {
             distinct_keys.push_back(key); // neighbours mostly share one; duplicates go below
         }
@@ -71,9 +76,7 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
     distinct_keys.erase(std::unique(distinct_keys.begin(), distinct_keys.end()),
                         distinct_keys.end());
     for (std::size_t i = 0; i < count; ++i) {
-        const std::uint64_t key = static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
-                                  (draw_mirrored[i] != 0 ? 8u : 0u) |
-                                  static_cast<std::uint64_t>(draw_levels[i]);
+        const std::uint64_t key = run_key(i);
         caster_rank[i] = static_cast<std::uint32_t>(
             std::lower_bound(distinct_keys.begin(), distinct_keys.end(), key) -
             distinct_keys.begin());
@@ -119,6 +122,12 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
             }
             instance.object = 0;
         }
+        std::uint32_t first_impostor = view_runs.back();
+        while (first_impostor < shadow_runs.size() &&
+               shadow_runs[first_impostor].level != impostor_level) {
+            ++first_impostor;
+        }
+        view_impostor_runs.push_back(first_impostor);
     }
     view_runs.push_back(static_cast<std::uint32_t>(shadow_runs.size()));
 }
@@ -168,13 +177,13 @@ void Renderer::Impl::draw_shadow_maps(const FrameInput& frame, const ViewOptions
     shadows.draw(
         [&](std::size_t map, detail::ShadowPass::Casters kind) {
             // The bound depth program gets the world matrices as the instance attributes.
+            // A map's runs are its meshes', then its impostors' (pack_shadow_casters()).
+            const bool impostor = kind == detail::ShadowPass::Casters::Impostors;
+            const std::uint32_t begin = impostor ? view_impostor_runs[map] : view_runs[map];
+            const std::uint32_t end = impostor ? view_runs[map + 1] : view_impostor_runs[map];
             std::size_t calls = 0;
-            for (std::uint32_t r = view_runs[map]; r < view_runs[map + 1]; ++r) {
+            for (std::uint32_t r = begin; r < end; ++r) {
                 const ShadowRun& run = runs[r];
-                const bool impostor = run.level == impostor_level;
-                if (impostor != (kind == detail::ShadowPass::Casters::Impostors)) {
-                    continue;
-                }
                 const GpuMesh& mesh = level_mesh(run.mesh, run.level);
                 glVertexArrayVertexBuffer(mesh.vertex_array(), instance_binding,
                                           shadow_instances.id(), 0, sizeof(Instance));
