@@ -44,6 +44,7 @@ orrery_add_library(render SOURCES
     src/pixel_probe.cpp
     src/renderer.cpp
     src/renderer_levels.cpp
+    src/renderer_programs.cpp
     src/renderer_shadows.cpp
     src/shader.cpp
     src/shadow_pass.cpp

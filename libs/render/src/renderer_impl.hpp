@@ -100,6 +100,20 @@ enum class ProgramKind {
     Count
 };
 
+// The lit mesh program's features, compiled in as variants (mesh.frag's defines) rather than
+// branched on: llvmpipe runs both sides of an `if` under a mask, so an untaken shadow lookup
+// still costs its taps (the demo's frame without shadows: 26 ms with the lookups' code in
+// the shader, 21 ms without). Each variant is compiled at its first use.
+enum LitFeature : int {
+    lit_shadows = 1,           // SHADOWS: the frame has shadow maps (shadows.frag linked)
+    lit_impostor = 2,          // IMPOSTOR: sphere impostors (points)
+    lit_emissive_textures = 4, // EMISSIVE_TEXTURES: some drawn material has an emissive texture
+};
+
+inline ProgramKind lit_kind(int features) {
+    return static_cast<ProgramKind>(static_cast<int>(ProgramKind::Lit) + features);
+}
+
 // Whether `world` mirrors (a negative determinant: an odd number of negative scales), which
 // reverses the winding of every triangle it draws.
 inline bool mirrors(const glm::mat4& world) {
