@@ -87,6 +87,17 @@ inline Camera top_down_camera(float h = 3.0f) {
     return camera;
 }
 
+/// A frame of one draw of `mesh` (identity world matrix) seen by top_down_camera(), under a
+/// global ambient light `ambient` and no other light.
+inline FrameInput plane_frame(MeshId mesh, const Material& material,
+                              glm::vec3 ambient = glm::vec3(1.0f)) {
+    FrameInput frame;
+    frame.camera = top_down_camera();
+    frame.ambient_light = ambient;
+    frame.draws.push_back({mesh, glm::mat4(1.0f), material});
+    return frame;
+}
+
 /// World position of the centre of pixel (x, y) of a size x size image seen by top_down_camera.
 inline glm::vec3 pixel_on_plane(int x, int y, int size) {
     const float fx = (static_cast<float>(x) + 0.5f) / static_cast<float>(size);

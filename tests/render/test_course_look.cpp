@@ -78,14 +78,6 @@ glm::vec3 gouraud(const Fixed& fixed, int n, glm::vec3 q) {
     return (1.0f - fv) * vertex(i, j) + fu * vertex(i + 1, j + 1) + (fv - fu) * vertex(i, j + 1);
 }
 
-FrameInput plane_frame(MeshId mesh, const Material& material) {
-    FrameInput frame;
-    frame.camera = top_down_camera();
-    frame.ambient_light = glm::vec3(0.2f);
-    frame.draws.push_back({mesh, glm::mat4(1.0f), material});
-    return frame;
-}
-
 } // namespace
 
 TEST_CASE("course look: a point light is lit per vertex and interpolated (Gouraud)") {
@@ -97,7 +89,7 @@ TEST_CASE("course look: a point light is lit per vertex and interpolated (Gourau
     material.specular = {0.3f, 0.3f, 0.3f};
     material.emissive = {0.05f, 0.0f, 0.0f};
     material.shininess = 20.0f;
-    FrameInput frame = plane_frame(plane, material);
+    FrameInput frame = plane_frame(plane, material, glm::vec3(0.2f));
     PointLight light;
     light.position = {0.4f, 0.6f, 0.2f};
     light.colors.ambient = glm::vec3(0.1f);
@@ -123,7 +115,7 @@ TEST_CASE("course look: a hard-cutoff spot lights only the vertices inside its c
     Material material;
     material.diffuse = {0.8f, 0.6f, 0.4f};
     material.ambient = {0.5f, 0.5f, 0.5f};
-    FrameInput frame = plane_frame(plane, material);
+    FrameInput frame = plane_frame(plane, material, glm::vec3(0.2f));
     frame.ambient_light = glm::vec3(0.0f);
     SpotLight spot;
     spot.position = {0.0f, 1.0f, 0.0f};
@@ -161,7 +153,7 @@ TEST_CASE("course look: directional light unattenuated, display colours, texture
     material.diffuse = {0.5f, 0.5f, 0.5f};
     material.ambient = {0.0f, 0.0f, 0.0f};
     material.texture_layer = layer;
-    FrameInput frame = plane_frame(plane, material);
+    FrameInput frame = plane_frame(plane, material, glm::vec3(0.2f));
     frame.ambient_light = glm::vec3(0.0f);
     // cos 60° = 0.5, far away or near makes no difference to a directional light.
     frame.directional_lights.push_back(
@@ -195,7 +187,7 @@ TEST_CASE("course look: textures are sampled from level 0 with GL_LINEAR, no mip
     Material material;
     material.emissive = glm::vec3(1.0f); // lit colour 1: the fragment is the texel
     material.texture_layer = gl.renderer.add_texture(checker, "checker");
-    const FrameInput frame = plane_frame(plane, material);
+    const FrameInput frame = plane_frame(plane, material, glm::vec3(0.2f));
     const auto spread = [&](const ViewOptions& view) {
         const auto pixels = gl.render_hdr(frame, view);
         float lo = 1.0f, hi = 0.0f;

@@ -58,10 +58,7 @@ TEST_CASE("an emissive texture: lit * diffuse texture + emissive factor * emissi
     material.emissive = {0.5f, 0.25f, 1.0f};
     material.texture_layer = gl.renderer.add_texture(flat(4, base_texel), "base");
     material.emissive_layer = gl.renderer.add_texture(flat(8, emissive_texel), "emissive");
-    FrameInput frame;
-    frame.camera = top_down_camera();
-    frame.ambient_light = glm::vec3(1.0f);
-    frame.draws.push_back({plane, glm::mat4(1.0f), material});
+    FrameInput frame = plane_frame(plane, material);
     const auto pixels = gl.render_hdr(frame);
     const glm::vec3 expected =
         material.ambient * linear(base_texel) + material.emissive * linear(emissive_texel);
@@ -159,10 +156,7 @@ TEST_CASE("a blended draw over the sky: drawn after it, not covered by it") {
     m.emissive = {1.0f, 0.5f, 0.0f};
     m.alpha_mode = AlphaMode::Blend;
     m.opacity = 0.4f;
-    FrameInput frame;
-    frame.camera = top_down_camera();
-    frame.ambient_light = glm::vec3(0.0f);
-    frame.draws.push_back({plane, glm::mat4(1.0f), m});
+    FrameInput frame = plane_frame(plane, m, glm::vec3(0.0f));
     const auto pixels = gl.render_hdr(frame);
     // The square covers the whole view and leaves the depth at the far plane.
     check_rgb(gl.hdr_at(pixels, 16, 16), 0.4f * m.emissive + 0.6f * linear(sky_texel),

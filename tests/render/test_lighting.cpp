@@ -11,18 +11,6 @@
 using namespace orrery::render;
 using namespace orrery::render::testing;
 
-namespace {
-
-FrameInput plane_frame(MeshId mesh, const Material& material) {
-    FrameInput frame;
-    frame.camera = top_down_camera();
-    frame.ambient_light = glm::vec3(1.0f);
-    frame.draws.push_back({mesh, glm::mat4(1.0f), material});
-    return frame;
-}
-
-} // namespace
-
 TEST_CASE("a directional light on a plane gives ambient + diffuse * cos(theta)") {
     GlFixture gl(32);
     const MeshId plane = gl.renderer.add_mesh(xz_plane(), "plane");
