@@ -1,10 +1,9 @@
 #include <orrery/render/color.hpp>
 
-#include <array>
-#include <cstddef>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 namespace orrery::render {
 
