@@ -330,6 +330,24 @@ TEST_CASE("PassTimer times one frame in `every`: the others run untimed and late
             }
         }
     }
+    // Without wait_frame(), latest() shows a timed frame once it is `frames` frames back: with
+    // every = 3 and 2 sets, frame 0's times at frame 3 (the next timed one), not only after the
+    // sets have gone round.
+    for (const int every : {1, 3}) {
+        CAPTURE(every);
+        PassTimer timer = PassTimer::create(2, PassClock::Wall, every);
+        for (int frame = 0; frame < 7; ++frame) {
+            CAPTURE(frame);
+            timer.begin_frame();
+            timer.begin(Pass::Scene);
+            glClear(GL_COLOR_BUFFER_BIT);
+            timer.end(Pass::Scene);
+            glFinish();
+            // The first frame at least 2 frames after frame 0 that begin_frame() reads at.
+            const int first_read = every == 1 ? 2 : every;
+            CHECK((timer.latest()[Pass::Scene] >= 0.0) == (frame >= first_read));
+        }
+    }
     // every = 1 (the default): every frame is timed.
     PassTimer each = PassTimer::create();
     for (int frame = 0; frame < 3; ++frame) {

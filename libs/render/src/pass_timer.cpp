@@ -76,14 +76,24 @@ void PassTimer::begin_frame() {
         started_ = true;
         return;
     }
+    // Read every set timed at least frames_.size() frames ago (long finished unless the GL runs
+    // that far behind), oldest first, so that latest() holds the newest of them: with every > 1
+    // that is the last timed frame, not the one frames_.size() timed frames back. The oldest
+    // set, reused below, is always among them.
+    const std::size_t sets = frames_.size();
+    for (std::size_t k = 1; k <= sets; ++k) {
+        Frame& old = frames_[(current_ + k) % sets];
+        if (old.pending && old.frame <= frame_ - static_cast<long long>(sets)) {
+            collect(old);
+        }
+    }
     if (started_) {
-        current_ = (current_ + 1) % frames_.size();
+        current_ = (current_ + 1) % sets;
     }
     started_ = true;
-    // The oldest frame: long finished unless the GL runs frames_.size() frames behind.
     Frame& frame = frames_[current_];
-    collect(frame);
     frame.used.fill(false);
+    frame.frame = frame_;
 }
 
 void PassTimer::begin(Pass pass) {

@@ -50,8 +50,9 @@ public:
                                           int every = 1);
 
     [[nodiscard]] bool enabled() const noexcept { return !frames_.empty(); }
-    /// Starts a frame: when it is one to time, reuses the oldest set of queries, reading its
-    /// results first (waiting for them only if the GL has not finished that frame yet).
+    /// Starts a frame: when it is one to time, reads the results of every timed frame at least
+    /// `frames` frames back (latest() then holds the newest of them; waiting only if the GL has
+    /// not finished those yet) and reuses the oldest set of queries.
     void begin_frame();
     /// Whether the frame begun last is timed (begin() and end() measure it).
     [[nodiscard]] bool timing() const noexcept { return enabled() && started_ && timing_; }
@@ -69,6 +70,7 @@ private:
         std::array<bool, pass_count> used{};
         std::array<double, pass_count> wall_ms{}; // PassClock::Wall
         bool pending = false;
+        long long frame = 0; // the frame (begin_frame() count) it timed
     };
     void collect(Frame& frame);
     std::vector<Frame> frames_;
