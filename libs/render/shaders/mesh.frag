@@ -88,8 +88,10 @@ layout(std140, binding = 0) uniform Lights {
 };
 
 // The number of lights of each kind: compiled in by the renderer's lit variants (POINT_LIGHTS,
-// DIRECTIONAL_LIGHTS, SPOT_LIGHTS: the frame's), so that the loops below unroll and the empty ones
-// vanish; else (the explode variant) read from the block.
+// DIRECTIONAL_LIGHTS, SPOT_LIGHTS: the frame's), so that the loops below unroll; else (the explode
+// variant) read from the block. A kind with none is left out by the preprocessor: a loop of no
+// iterations stays in llvmpipe's code (Mesa 22.3), and the empty directional and spot loops made
+// the demo's scene pass 1.8 ms slower (its 4 800 impostors, docs/PERFORMANCE.md).
 #ifdef POINT_LIGHTS
 #define POINT_COUNT POINT_LIGHTS
 #define DIRECTIONAL_COUNT DIRECTIONAL_LIGHTS
@@ -168,6 +170,7 @@ void main() {
     vec3 v = normalize(-position);
     vec3 color = u_GlobalAmbient.rgb * m.ambient;
 
+#if !defined(POINT_LIGHTS) || POINT_LIGHTS > 0
     for (int i = 0; i < POINT_COUNT; ++i) {
         PointLight light = u_PointLights[i];
         vec3 to_light = light.position.xyz - position;
@@ -178,6 +181,8 @@ void main() {
                       shadow_point(i, position, n)) *
                  attenuation(light.attenuation, d);
     }
+#endif
+#if !defined(DIRECTIONAL_LIGHTS) || DIRECTIONAL_LIGHTS > 0
     for (int i = 0; i < DIRECTIONAL_COUNT; ++i) {
         DirectionalLight light = u_DirectionalLights[i];
         color += light.ambient.rgb * m.ambient +
@@ -185,6 +190,8 @@ void main() {
                                   light.specular.rgb, m) *
                      shadow_directional(i, position, n);
     }
+#endif
+#if !defined(SPOT_LIGHTS) || SPOT_LIGHTS > 0
     for (int i = 0; i < SPOT_COUNT; ++i) {
         SpotLight light = u_SpotLights[i];
         vec3 to_light = light.position.xyz - position;
@@ -202,6 +209,7 @@ void main() {
                       diffuse_specular(n, l, v, light.diffuse.rgb, light.specular.rgb, m)) *
                  attenuation(light.attenuation, d);
     }
+#endif
 
     // The emission: without an emissive texture the factor, added before the texture modulation
     // (which dims it too: the fixed-function rule); with one, the factor times it, added after.
