@@ -101,3 +101,34 @@ TEST_CASE("the chain thresholds pixels, not 2x2 averages") {
         CHECK(p == dark_scene.at(0, 0));
     }
 }
+
+TEST_CASE("the chain's first pass follows the soft knee, with and without the Karis average") {
+    // Uniform regions whose luminance lies inside the knee: the chain averages equal pixels, so
+    // its bloom there is the one pixel's weighted colour. A first pass with the hard threshold
+    // (the variant without KNEE) would give 0 or the whole colour instead.
+    PostfxFixture gl(64);
+    const glm::vec3 hue{0.9f, 0.6f, 0.3f};
+    for (const bool karis : {false, true}) {
+        for (const float l : {0.8f, 1.1f, 1.3f}) {
+            CAPTURE(karis);
+            CAPTURE(l);
+            const glm::vec3 c = hue * (l / luminance(hue));
+            const Hdr scene = gl.upload(Hdr(64, 64, c));
+            Settings s = linear_settings(BloomMode::Chain);
+            s.threshold = 1.0f;
+            s.knee = 0.5f;
+            s.karis_average = karis;
+            s.chain_levels = 2;
+            const glm::vec3 expected = bright_pass(c, s.threshold, s.knee);
+            REQUIRE(expected.g > 0.01f);
+            REQUIRE(expected.g < 0.99f * c.g); // inside the knee: part of the colour
+            const Hdr bloom = difference(gl.apply(s), scene);
+            // The middle, away from the clamped borders; stored in half at every level.
+            const glm::vec3 got = bloom.at(32, 32);
+            for (int i = 0; i < 3; ++i) {
+                INFO("channel " << i << ": got " << got[i] << ", expected " << expected[i]);
+                CHECK(std::abs(got[i] - expected[i]) <= 4.0f * half_store * expected[i] + 1e-5f);
+            }
+        }
+    }
+}

@@ -97,11 +97,15 @@ struct Pipeline::Impl {
 
     Program copy;
     Program copy_mrt;
+    // The bright passes, each with the hard threshold and with the soft knee (KNEE).
     Program bright;
+    Program bright_knee;
     Program blur9;
     Program blur5;
     Program prefilter;
+    Program prefilter_knee;
     Program prefilter_karis;
+    Program prefilter_karis_knee;
     Program down;
     Program up;
     // The composite, one variant per bloom source (0 none, 1 full size, 2 chain), tone curve and
@@ -127,6 +131,16 @@ struct Pipeline::Impl {
     Result<std::pair<const RenderTarget*, int>> bloom(const Settings& s, const RenderTarget& scene);
     void blur_pass(const Settings& s, const RenderTarget& source, const RenderTarget& target,
                    bool horizontal);
+    // The bright pass and the chain's first pass for `s` (knee or not, Karis or not).
+    static Program Impl::*bright_program(const Settings& s) {
+        return s.knee > 0.0f ? &Impl::bright_knee : &Impl::bright;
+    }
+    static Program Impl::*prefilter_program(const Settings& s) {
+        if (s.karis_average) {
+            return s.knee > 0.0f ? &Impl::prefilter_karis_knee : &Impl::prefilter_karis;
+        }
+        return s.knee > 0.0f ? &Impl::prefilter_knee : &Impl::prefilter;
+    }
     // Scene -> ping: threshold, knee, scrub, per pixel.
     void bright_pass(const Settings& s, const RenderTarget& scene);
     // Scene -> chain[0]: the bright pass per pixel fused with a 4x4 average (Karis when enabled).
@@ -171,10 +185,13 @@ const std::vector<ProgramSpec>& program_specs() {
         {&I::copy, "copy.frag", {}},
         {&I::copy_mrt, "copy.frag", {"BRIGHT_OUTPUT"}},
         {&I::bright, "bright.frag", {}},
+        {&I::bright_knee, "bright.frag", {"KNEE"}},
         {&I::blur9, "blur.frag", {}},
         {&I::blur5, "blur.frag", {"LINEAR_TAPS"}},
         {&I::prefilter, "prefilter.frag", {}},
+        {&I::prefilter_knee, "prefilter.frag", {"KNEE"}},
         {&I::prefilter_karis, "prefilter.frag", {"KARIS"}},
+        {&I::prefilter_karis_knee, "prefilter.frag", {"KARIS", "KNEE"}},
         {&I::down, "downsample.frag", {}},
         {&I::up, "upsample.frag", {}},
     };
@@ -237,14 +254,12 @@ Status Pipeline::Impl::require_for(const Settings& s) {
         return composite_ready(0);
     }
     if (s.bloom == BloomMode::PingPong) {
-        if (Status ready = require({&Impl::bright, &Impl::blur5, &Impl::blur9}); !ready) {
+        if (Status ready = require({bright_program(s), &Impl::blur5, &Impl::blur9}); !ready) {
             return ready;
         }
         return composite_ready(1);
     }
-    if (Status ready = require(
-            {s.karis_average ? &Impl::prefilter_karis : &Impl::prefilter, &Impl::down, &Impl::up});
-        !ready) {
+    if (Status ready = require({prefilter_program(s), &Impl::down, &Impl::up}); !ready) {
         return ready;
     }
     return composite_ready(2);
@@ -350,21 +365,22 @@ void Pipeline::Impl::blur_pass(const Settings& s, const RenderTarget& source,
 }
 
 void Pipeline::Impl::bright_pass(const Settings& s, const RenderTarget& scene) {
+    const Program& program = this->*bright_program(s);
     bind_target(*ping);
     glBindTextureUnit(0, scene.color_texture());
-    bright.use();
-    bright.set("u_Threshold", s.threshold);
-    bright.set("u_Knee", s.knee);
+    program.use();
+    program.set("u_Threshold", s.threshold);
+    program.set("u_Knee", s.knee); // KNEE only (a location of -1 is ignored)
     draw_fullscreen(vao.id());
 }
 
 void Pipeline::Impl::first_downsample(const Settings& s, const RenderTarget& scene) {
-    const Program& program = s.karis_average ? prefilter_karis : prefilter;
+    const Program& program = this->*prefilter_program(s);
     bind_target(chain[0]);
     glBindTextureUnit(0, scene.color_texture());
     program.use();
     program.set("u_Threshold", s.threshold);
-    program.set("u_Knee", s.knee);
+    program.set("u_Knee", s.knee); // KNEE only
     draw_fullscreen(vao.id());
 }
 
@@ -516,8 +532,8 @@ void run_pass(Pipeline& pipeline, Pass pass, const Settings& s, const RenderTarg
     };
     check(p.ensure_pingpong());
     using I = Pipeline::Impl;
-    check(p.require({&I::copy, &I::copy_mrt, &I::bright, &I::blur9, &I::blur5, &I::prefilter,
-                     &I::prefilter_karis}));
+    check(p.require({&I::copy, &I::copy_mrt, I::bright_program(s), &I::blur9, &I::blur5,
+                     I::prefilter_program(s)}));
     switch (pass) {
     case Pass::Copy:
         bind_target(*p.ping);
