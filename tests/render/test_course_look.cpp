@@ -232,3 +232,33 @@ TEST_CASE("course look: wireframes, axes and the explode view draw as in the mod
     CHECK(course_exploded == modern_exploded);
     CHECK(course_exploded != coverage(gl.render_image(frame, course_view)));
 }
+
+TEST_CASE("explode moves a mirrored draw's triangles outwards, as an unmirrored one's") {
+    // The cube is symmetric under x -> -x: drawn through scale(-1, 1, 1) it is the same
+    // triangles wound clockwise, so its exploded faces must cover the same pixels. Before the
+    // geometry stage took the mirroring into account they moved inwards (a smaller picture).
+    GlFixture gl(48);
+    const MeshId box = gl.renderer.add_mesh(cube(), "cube");
+    FrameInput frame;
+    frame.camera.view = glm::lookAt(glm::vec3(3, 2.5f, 4), glm::vec3(0), glm::vec3(0, 1, 0));
+    frame.camera.projection = glm::perspective(glm::radians(60.0f), 1.0f, 0.5f, 20.0f);
+    frame.directional_lights.push_back({{0.3f, 1.0f, 0.5f}, {}});
+    frame.draws.push_back({box, glm::mat4(1.0f), Material{}});
+    const auto coverage = [](const Image& image) {
+        std::vector<bool> mask;
+        for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+            mask.push_back(image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2] > 0);
+        }
+        return mask;
+    };
+    for (const Look look : {Look::Modern, Look::Course}) {
+        CAPTURE(static_cast<int>(look));
+        const ViewOptions exploded{.look = look, .explode = 0.4f};
+        frame.draws[0].world = glm::mat4(1.0f);
+        const auto plain = coverage(gl.render_image(frame, exploded));
+        frame.draws[0].world = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+        const auto mirrored = coverage(gl.render_image(frame, exploded));
+        CHECK(std::count(plain.begin(), plain.end(), true) > 100);
+        CHECK(mirrored == plain);
+    }
+}

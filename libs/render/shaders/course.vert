@@ -68,6 +68,9 @@ layout(location = 1) out vec4 v_Color;    // lit, clamped, display values
 layout(location = 2) out vec2 v_TexCoord;
 layout(location = 3) flat out float v_Layer;
 layout(location = 4) flat out uint v_Id; // the object id for picking (mesh.frag)
+// For course.geom: -1 where the world matrix mirrors (its triangles turn clockwise), else 1. The
+// linker drops it from the programs without the explode stage.
+layout(location = 5) flat out float v_Facing;
 
 vec3 m_diffuse, m_ambient, m_specular;
 float m_shininess;
@@ -134,4 +137,5 @@ void main() {
     v_Layer = t1.w;
     v_Id = uint(texelFetch(u_Materials, mbase + 4).x);
     gl_Position = u_Projection * eye;
+    v_Facing = determinant(mat3(a_World)) < 0.0 ? -1.0 : 1.0;
 }

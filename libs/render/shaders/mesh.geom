@@ -11,6 +11,7 @@ layout(location = 1) in vec3 v_Normal[];
 layout(location = 2) in vec2 v_TexCoord[];
 layout(location = 3) flat in int v_Object[];
 layout(location = 4) flat in vec2 v_Impostor[]; // (0, 0): impostors are never exploded
+layout(location = 5) flat in float v_Facing[]; // -1: a mirroring world matrix (the .vert)
 
 layout(location = 0) out vec3 g_Position;
 layout(location = 1) out vec3 g_Normal;
@@ -22,10 +23,11 @@ uniform mat4 u_Projection;
 uniform float u_Explode;
 
 void main() {
-    // Counter-clockwise triangles: (b - a) x (c - a) points out of the front face.
+    // Counter-clockwise triangles: (b - a) x (c - a) points out of the front face; a mirroring
+    // world matrix turns them clockwise, and the cross product inwards (v_Facing -1).
     vec3 face = cross(v_Position[1] - v_Position[0], v_Position[2] - v_Position[0]);
     float len = length(face);
-    vec3 offset = len > 0.0 ? face * (u_Explode / len) : vec3(0.0);
+    vec3 offset = len > 0.0 ? face * (v_Facing[0] * u_Explode / len) : vec3(0.0);
     for (int i = 0; i < 3; ++i) {
         g_Position = v_Position[i] + offset;
         g_Normal = v_Normal[i];

@@ -28,6 +28,9 @@ layout(location = 3) flat out int v_Object;
 // Impostors: the sphere's radius in view units, and the point's size over the sphere's diameter
 // (above 1 for a sphere under a pixel, drawn on a point of one pixel).
 layout(location = 4) flat out vec2 v_Impostor;
+// For mesh.geom: -1 where the world matrix mirrors (its triangles turn clockwise), else 1. The
+// linker drops it from the programs without the explode stage.
+layout(location = 5) flat out float v_Facing;
 
 void main() {
     vec4 view_position = u_View * (a_World * vec4(a_Position, 1.0));
@@ -36,6 +39,7 @@ void main() {
     v_TexCoord = a_TexCoord;
     v_Object = a_Object;
     gl_Position = u_Projection * view_position;
+    v_Facing = determinant(mat3(a_World)) < 0.0 ? -1.0 : 1.0;
 #ifdef IMPOSTOR
     vec3 point = impostor_point(a_TexCoord.x, a_World, u_PointScale, gl_Position.w);
     gl_PointSize = point.y;
