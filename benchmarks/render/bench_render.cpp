@@ -131,8 +131,10 @@ void BM_FramePerObject(benchmark::State& state) {
 
 // Instanced against one draw per object, paired: each iteration renders the same n-object frame
 // both ways back to back (glFinish after each), so machine load and the order of cases (the first
-// case of a process measured slower here) hit both alike. Counters: the mean ms of each way and
-// instanced_over_per_object (< 1: instancing pays). Culling is off, so both draw everything.
+// case of a process measured slower here) hit both alike; the order alternates between
+// iterations, so that neither way always runs second (on caches the first warmed). Counters: the
+// mean ms of each way and instanced_over_per_object (< 1: instancing pays). Culling is off, so both
+// draw everything.
 void BM_InstancingRatio(benchmark::State& state) {
     Gl& g = gl();
     const int objects = static_cast<int>(state.range(0));
@@ -151,16 +153,22 @@ void BM_InstancingRatio(benchmark::State& state) {
     using clock = std::chrono::steady_clock;
     double instanced_s = 0.0;
     double per_object_s = 0.0;
+    const auto timed = [&](const ViewOptions& view) {
+        const auto start = clock::now();
+        benchmark::DoNotOptimize(g.renderer.render(frame, view, g.hdr).ok());
+        glFinish();
+        return std::chrono::duration<double>(clock::now() - start).count();
+    };
+    bool instanced_first = true;
     for (auto _ : state) {
-        const auto t0 = clock::now();
-        benchmark::DoNotOptimize(g.renderer.render(frame, instanced, g.hdr).ok());
-        glFinish();
-        const auto t1 = clock::now();
-        benchmark::DoNotOptimize(g.renderer.render(frame, per_object, g.hdr).ok());
-        glFinish();
-        const auto t2 = clock::now();
-        instanced_s += std::chrono::duration<double>(t1 - t0).count();
-        per_object_s += std::chrono::duration<double>(t2 - t1).count();
+        if (instanced_first) {
+            instanced_s += timed(instanced);
+            per_object_s += timed(per_object);
+        } else {
+            per_object_s += timed(per_object);
+            instanced_s += timed(instanced);
+        }
+        instanced_first = !instanced_first;
     }
     const auto n = static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
     state.counters["instanced_ms"] = 1e3 * instanced_s / n;
