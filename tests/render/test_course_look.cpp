@@ -78,6 +78,24 @@ glm::vec3 gouraud(const Fixed& fixed, int n, glm::vec3 q) {
     return (1.0f - fv) * vertex(i, j) + fu * vertex(i + 1, j + 1) + (fv - fu) * vertex(i, j + 1);
 }
 
+// A unit cube at the origin seen from (3, 2.5, 4), 60 degrees, one plain draw.
+FrameInput cube_frame(MeshId box) {
+    FrameInput frame;
+    frame.camera.view = glm::lookAt(glm::vec3(3, 2.5f, 4), glm::vec3(0), glm::vec3(0, 1, 0));
+    frame.camera.projection = glm::perspective(glm::radians(60.0f), 1.0f, 0.5f, 20.0f);
+    frame.draws.push_back({box, glm::mat4(1.0f), Material{}});
+    return frame;
+}
+
+// The pixels that are not black.
+std::vector<bool> coverage(const Image& image) {
+    std::vector<bool> mask;
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+        mask.push_back(image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2] > 0);
+    }
+    return mask;
+}
+
 } // namespace
 
 TEST_CASE("course look: a point light is lit per vertex and interpolated (Gouraud)") {
@@ -205,11 +223,7 @@ TEST_CASE("course look: textures are sampled from level 0 with GL_LINEAR, no mip
 
 TEST_CASE("course look: wireframes, axes and the explode view draw as in the modern look") {
     GlFixture gl(48);
-    const MeshId box = gl.renderer.add_mesh(cube(), "cube");
-    FrameInput frame;
-    frame.camera.view = glm::lookAt(glm::vec3(3, 2.5f, 4), glm::vec3(0), glm::vec3(0, 1, 0));
-    frame.camera.projection = glm::perspective(glm::radians(60.0f), 1.0f, 0.5f, 20.0f);
-    frame.draws.push_back({box, glm::mat4(1.0f), Material{}});
+    FrameInput frame = cube_frame(gl.renderer.add_mesh(cube(), "cube"));
     ViewOptions wire{.wireframe = true, .axes = true};
     const Image modern = gl.render_image(frame, wire);
     wire.look = Look::Course;
@@ -218,13 +232,6 @@ TEST_CASE("course look: wireframes, axes and the explode view draw as in the mod
     // Exploded, the course look covers exactly the pixels the modern look covers (the same
     // geometry stage), and not those of the unexploded cube.
     frame.directional_lights.push_back({{0.3f, 1.0f, 0.5f}, {}});
-    const auto coverage = [](const Image& image) {
-        std::vector<bool> mask;
-        for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-            mask.push_back(image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2] > 0);
-        }
-        return mask;
-    };
     ViewOptions exploded{.explode = 0.4f};
     const auto modern_exploded = coverage(gl.render_image(frame, exploded));
     exploded.look = Look::Course;
@@ -238,19 +245,8 @@ TEST_CASE("explode moves a mirrored draw's triangles outwards, as an unmirrored 
     // triangles wound clockwise, so its exploded faces must cover the same pixels. Before the
     // geometry stage took the mirroring into account they moved inwards (a smaller picture).
     GlFixture gl(48);
-    const MeshId box = gl.renderer.add_mesh(cube(), "cube");
-    FrameInput frame;
-    frame.camera.view = glm::lookAt(glm::vec3(3, 2.5f, 4), glm::vec3(0), glm::vec3(0, 1, 0));
-    frame.camera.projection = glm::perspective(glm::radians(60.0f), 1.0f, 0.5f, 20.0f);
+    FrameInput frame = cube_frame(gl.renderer.add_mesh(cube(), "cube"));
     frame.directional_lights.push_back({{0.3f, 1.0f, 0.5f}, {}});
-    frame.draws.push_back({box, glm::mat4(1.0f), Material{}});
-    const auto coverage = [](const Image& image) {
-        std::vector<bool> mask;
-        for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-            mask.push_back(image.rgba[i] + image.rgba[i + 1] + image.rgba[i + 2] > 0);
-        }
-        return mask;
-    };
     for (const Look look : {Look::Modern, Look::Course}) {
         CAPTURE(static_cast<int>(look));
         const ViewOptions exploded{.look = look, .explode = 0.4f};
