@@ -13,6 +13,15 @@ uniform float u_Exposure;
 uniform float u_InvGamma;   // ENCODING 2: 1 / gamma
 uniform vec2 u_InvSize;     // BLOOM_CHAIN: level-0 texture coordinates per output pixel
 
+// Always defined by the pipeline (composite()); the defaults keep the file compilable alone, since
+// GLSL's #if may not name an undefined macro.
+#ifndef TONE_MAPPER
+#define TONE_MAPPER 1
+#endif
+#ifndef ENCODING
+#define ENCODING 2
+#endif
+
 vec3 scrub(vec3 c) {
     uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;
     if (any(equal(exponent, uvec3(0x7f800000u)))) {

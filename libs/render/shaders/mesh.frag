@@ -92,14 +92,21 @@ layout(std140, binding = 0) uniform Lights {
 // variant) read from the block. A kind with none is left out by the preprocessor: a loop of no
 // iterations stays in llvmpipe's code (Mesa 22.3), and the empty directional and spot loops made
 // the demo's scene pass 1.8 ms slower (its 4 800 impostors, docs/PERFORMANCE.md).
+// (HAS_*: whether a kind's loop is there; GLSL's #if may not name an undefined macro.)
 #ifdef POINT_LIGHTS
 #define POINT_COUNT POINT_LIGHTS
 #define DIRECTIONAL_COUNT DIRECTIONAL_LIGHTS
 #define SPOT_COUNT SPOT_LIGHTS
+#define HAS_POINT_LIGHTS (POINT_LIGHTS > 0)
+#define HAS_DIRECTIONAL_LIGHTS (DIRECTIONAL_LIGHTS > 0)
+#define HAS_SPOT_LIGHTS (SPOT_LIGHTS > 0)
 #else
 #define POINT_COUNT u_LightCounts.x
 #define DIRECTIONAL_COUNT u_LightCounts.y
 #define SPOT_COUNT u_LightCounts.z
+#define HAS_POINT_LIGHTS 1
+#define HAS_DIRECTIONAL_LIGHTS 1
+#define HAS_SPOT_LIGHTS 1
 #endif
 
 struct Material {
@@ -170,7 +177,7 @@ void main() {
     vec3 v = normalize(-position);
     vec3 color = u_GlobalAmbient.rgb * m.ambient;
 
-#if !defined(POINT_LIGHTS) || POINT_LIGHTS > 0
+#if HAS_POINT_LIGHTS
     for (int i = 0; i < POINT_COUNT; ++i) {
         PointLight light = u_PointLights[i];
         vec3 to_light = light.position.xyz - position;
@@ -182,7 +189,7 @@ void main() {
                  attenuation(light.attenuation, d);
     }
 #endif
-#if !defined(DIRECTIONAL_LIGHTS) || DIRECTIONAL_LIGHTS > 0
+#if HAS_DIRECTIONAL_LIGHTS
     for (int i = 0; i < DIRECTIONAL_COUNT; ++i) {
         DirectionalLight light = u_DirectionalLights[i];
         color += light.ambient.rgb * m.ambient +
@@ -191,7 +198,7 @@ void main() {
                      shadow_directional(i, position, n);
     }
 #endif
-#if !defined(SPOT_LIGHTS) || SPOT_LIGHTS > 0
+#if HAS_SPOT_LIGHTS
     for (int i = 0; i < SPOT_COUNT; ++i) {
         SpotLight light = u_SpotLights[i];
         vec3 to_light = light.position.xyz - position;
