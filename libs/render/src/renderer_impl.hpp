@@ -185,12 +185,11 @@ struct Renderer::Impl {
     std::vector<std::uint32_t> view_impostor_runs; // per map: its first impostor run (or its end)
     std::vector<NdcRect> view_covers; // per map: where its casters' bounding spheres land
     std::vector<detail::ShadowPass::View> previous_shadow_views;
-    // One map's casters: (mesh << 3 | LOD level, draw index).
-    // pack_shadow_casters()'s: per draw, its reach and its run key's rank among the frame's
-    // distinct keys; per map, the casters found and their order grouped by key.
+    // pack_shadow_casters()'s: per draw, its reach, its run key and that key's rank among the
+    // frame's distinct keys; per map, the casters found and their order grouped by key.
     std::vector<BoundingSphere> caster_reach;
     std::vector<std::uint32_t> caster_rank, caster_found, caster_order, rank_starts;
-    std::vector<std::uint64_t> distinct_keys;
+    std::vector<std::uint64_t> caster_keys, distinct_keys;
     RenderStats stats;
     PassTimer* timer = nullptr;
     float point_scale = 0.0f;       // the target's pixels per clip-space unit (select_levels())

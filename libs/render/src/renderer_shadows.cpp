@@ -53,21 +53,22 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
     // keys. A map's casters, found in draw order, are then grouped by a counting sort on the
     // ranks: the order std::sort would give (key, then draw index), without sorting per map.
     const std::size_t count = frame.draws.size();
-    // Impostors last (bit 63), so that each map's runs are its meshes' and then its impostors'.
-    const auto run_key = [&](std::size_t i) {
-        return (draw_levels[i] == impostor_level ? std::uint64_t{1} << 63 : 0u) |
-               static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
-               (draw_mirrored[i] != 0 ? 8u : 0u) | static_cast<std::uint64_t>(draw_levels[i]);
-    };
     caster_reach.resize(count);
+    caster_keys.resize(count);
     caster_rank.resize(count);
     distinct_keys.clear();
     for (std::size_t i = 0; i < count; ++i) {
-        caster_reach[i] =
-            draw_levels[i] == impostor_level
-                ? transform_sphere(lods[frame.draws[i].mesh].impostor_reach, frame.draws[i].world)
-                : spheres[i];
-        const std::uint64_t key = run_key(i);
+        const bool impostor = draw_levels[i] == impostor_level;
+        caster_reach[i] = impostor ? transform_sphere(lods[frame.draws[i].mesh].impostor_reach,
+                                                      frame.draws[i].world)
+                                   : spheres[i];
+        // Impostors last (bit 63), so that each map's runs are its meshes' and then its
+        // impostors'.
+        const std::uint64_t key = (impostor ? std::uint64_t{1} << 63 : 0u) |
+                                  static_cast<std::uint64_t>(frame.draws[i].mesh) << 4 |
+                                  (draw_mirrored[i] != 0 ? 8u : 0u) |
+                                  static_cast<std::uint64_t>(draw_levels[i]);
+        caster_keys[i] = key;
         if (distinct_keys.empty() || distinct_keys.back() != key) {
             distinct_keys.push_back(key); // neighbours mostly share one; duplicates go below
         }
@@ -76,9 +77,8 @@ void Renderer::Impl::pack_shadow_casters(const FrameInput& frame,
     distinct_keys.erase(std::unique(distinct_keys.begin(), distinct_keys.end()),
                         distinct_keys.end());
     for (std::size_t i = 0; i < count; ++i) {
-        const std::uint64_t key = run_key(i);
         caster_rank[i] = static_cast<std::uint32_t>(
-            std::lower_bound(distinct_keys.begin(), distinct_keys.end(), key) -
+            std::lower_bound(distinct_keys.begin(), distinct_keys.end(), caster_keys[i]) -
             distinct_keys.begin());
     }
     for (const detail::ShadowPass::View& map : maps) {
