@@ -17,6 +17,6 @@ orrery_embed_shaders(TARGET orrery_postfx
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
     FILES copy.frag bright.frag blur.frag prefilter.frag downsample.frag upsample.frag
           composite.frag
-    VARIANTS "LINEAR_TAPS;KARIS;BLOOM_FULL;BLOOM_CHAIN;BRIGHT_OUTPUT"
+    VARIANTS "LINEAR_TAPS;KARIS;KNEE;KARIS+KNEE;BLOOM_FULL;BLOOM_CHAIN;BRIGHT_OUTPUT"
              "BLOOM_CHAIN+TONE_MAPPER=1+ENCODING=0" "TONE_MAPPER=2+ENCODING=1"
              "BLOOM_FULL+TONE_MAPPER=3+ENCODING=2")
