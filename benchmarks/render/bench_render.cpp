@@ -12,9 +12,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -37,6 +40,7 @@ struct Gl {
     Renderer renderer;
     RenderTarget hdr;
     MeshId sphere = 0;
+    MeshId small_sphere = 0;
 };
 
 Gl& gl() {
@@ -57,13 +61,50 @@ Gl& gl() {
             std::fprintf(stderr, "renderer setup failed\n");
             std::exit(2);
         }
-        instance.emplace(
-            Gl{std::move(context).value(), std::move(renderer).value(), std::move(hdr).value(), 0});
+        instance.emplace(Gl{std::move(context).value(), std::move(renderer).value(),
+                            std::move(hdr).value(), 0, 0});
         // 16 x 12 sphere: 219 vertices, 352 triangles (an asteroid-sized mesh).
         instance->sphere = instance->renderer.add_mesh(geometry::sphere(1.0f, 16, 12), "sphere");
+        // 6 x 4 sphere: 35 vertices, 40 triangles (a pebble: the draw's own cost shows).
+        instance->small_sphere =
+            instance->renderer.add_mesh(geometry::sphere(1.0f, 6, 4), "small sphere");
     }
     return *instance;
 }
+
+// Mean and 95 % confidence interval of a sample (Welford's running mean and variance).
+class RunningMean {
+public:
+    void add(double x) {
+        ++count_;
+        const double delta = x - mean_;
+        mean_ += delta / static_cast<double>(count_);
+        m2_ += delta * (x - mean_);
+    }
+    [[nodiscard]] std::int64_t count() const { return count_; }
+    [[nodiscard]] double mean() const { return mean_; }
+    // Half the width of the two-sided 95 % interval of the mean (Student's t with count - 1
+    // degrees of freedom); NaN under two samples.
+    [[nodiscard]] double ci95_half_width() const {
+        if (count_ < 2) {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+        // t(0.975, df) for df = 1..30; above 30 the normal's 1.96 is within 4 %.
+        static constexpr std::array<double, 30> t = {
+            12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+            2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+            2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+        const auto df = static_cast<std::size_t>(count_ - 1);
+        const double quantile = df <= t.size() ? t[df - 1] : 1.96;
+        const double variance = m2_ / static_cast<double>(count_ - 1);
+        return quantile * std::sqrt(variance / static_cast<double>(count_));
+    }
+
+private:
+    std::int64_t count_ = 0;
+    double mean_ = 0.0;
+    double m2_ = 0.0;
+};
 
 std::string threads_label() {
     const char* threads = std::getenv("LP_NUM_THREADS");
@@ -132,13 +173,17 @@ void BM_FramePerObject(benchmark::State& state) {
 // Instanced against one draw per object, paired: each iteration renders the same n-object frame
 // both ways back to back (glFinish after each), so machine load and the order of cases (the first
 // case of a process measured slower here) hit both alike; the order alternates between
-// iterations, so that neither way always runs second (on caches the first warmed). Counters: the
-// mean ms of each way and instanced_over_per_object (< 1: instancing pays). Culling is off, so both
-// draw everything.
+// iterations, so that neither way always runs second (on caches the first warmed). Culling is off,
+// so both draw everything. Counters: the mean ms of each way; instanced_over_per_object, the
+// ratio of their sums (< 1: instancing pays); and its spread: each pair of iterations (one in
+// each order) gives one ratio, and ratio_ci95_low / ratio_ci95_high bound the mean of those with
+// 95 % confidence (Student's t over the pairs), ratio_pairs counting them. Equal ways give a
+// range around 1, narrowing with the run's length (--benchmark_min_time).
 void BM_InstancingRatio(benchmark::State& state) {
     Gl& g = gl();
     const int objects = static_cast<int>(state.range(0));
-    const FrameInput frame = grid_frame(g.sphere, objects);
+    const MeshId mesh = state.range(1) != 0 ? g.small_sphere : g.sphere;
+    const FrameInput frame = grid_frame(mesh, objects);
     ViewOptions instanced;
     instanced.culling = false;
     ViewOptions per_object = instanced;
@@ -151,22 +196,36 @@ void BM_InstancingRatio(benchmark::State& state) {
     }
     glFinish();
     using clock = std::chrono::steady_clock;
-    double instanced_s = 0.0;
-    double per_object_s = 0.0;
     const auto timed = [&](const ViewOptions& view) {
         const auto start = clock::now();
         benchmark::DoNotOptimize(g.renderer.render(frame, view, g.hdr).ok());
         glFinish();
         return std::chrono::duration<double>(clock::now() - start).count();
     };
+    double instanced_s = 0.0;
+    double per_object_s = 0.0;
+    double pair_instanced_s = 0.0;
+    double pair_per_object_s = 0.0;
+    RunningMean pair_ratios;
     bool instanced_first = true;
     for (auto _ : state) {
+        double a = 0.0;
+        double b = 0.0;
         if (instanced_first) {
-            instanced_s += timed(instanced);
-            per_object_s += timed(per_object);
+            a = timed(instanced);
+            b = timed(per_object);
         } else {
-            per_object_s += timed(per_object);
-            instanced_s += timed(instanced);
+            b = timed(per_object);
+            a = timed(instanced);
+        }
+        instanced_s += a;
+        per_object_s += b;
+        pair_instanced_s += a;
+        pair_per_object_s += b;
+        if (!instanced_first) { // a pair complete: one iteration in each order
+            pair_ratios.add(pair_instanced_s / pair_per_object_s);
+            pair_instanced_s = 0.0;
+            pair_per_object_s = 0.0;
         }
         instanced_first = !instanced_first;
     }
@@ -175,6 +234,10 @@ void BM_InstancingRatio(benchmark::State& state) {
     state.counters["per_object_ms"] = 1e3 * per_object_s / n;
     state.counters["instanced_over_per_object"] =
         per_object_s > 0.0 ? instanced_s / per_object_s : 0.0;
+    const double half = pair_ratios.ci95_half_width();
+    state.counters["ratio_pairs"] = static_cast<double>(pair_ratios.count());
+    state.counters["ratio_ci95_low"] = pair_ratios.mean() - half;
+    state.counters["ratio_ci95_high"] = pair_ratios.mean() + half;
     state.SetLabel(threads_label());
 }
 
@@ -281,10 +344,8 @@ BENCHMARK(BM_FramePerObject)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_InstancingRatio)
-    ->Arg(1)
-    ->Arg(100)
-    ->Arg(1000)
-    ->Arg(10000)
+    ->ArgsProduct({{1, 100, 1000, 10000}, {0, 1}})
+    ->ArgNames({"", "small"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_FrameLod)
