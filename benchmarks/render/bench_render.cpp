@@ -1,13 +1,18 @@
 // Renderer frame time under OSMesa (llvmpipe) at 1280x720, and mesh upload throughput.
 // Baseline: BM_Clear (an empty frame: clear + no draws) is what every frame pays anyway.
-// Each case renders one untimed warm-up frame first (llvmpipe compiles shaders at first draw),
-// and calls glFinish() inside the timed loop so GPU work is counted. Targets, renderer and input
-// are built once and reused (no per-iteration allocation). The label records LP_NUM_THREADS.
-// Real (wall) time: llvmpipe rasterises on its own threads, so CPU time of this thread says little.
+// Each case renders an untimed warm-up frame first (warm_up()), and calls glFinish() inside the
+// timed loop so GPU work is counted. main() fixes glibc's mmap threshold (see there). Targets,
+// renderer and input are built once and reused (no per-iteration allocation). The label records
+// LP_NUM_THREADS. Real (wall) time: llvmpipe rasterises on its own threads, so CPU time of this
+// thread says little.
 
 #include <benchmark/benchmark.h>
 
 #include <glad/gl.h>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -106,6 +111,17 @@ private:
     double m2_ = 0.0;
 };
 
+// The untimed frame before a case's timed loop: llvmpipe compiles a shader at its first draw, and
+// the renderer grows its buffers to the frame. False (the case skipped) if the frame failed.
+bool warm_up(benchmark::State& state, const FrameInput& frame, const ViewOptions& view) {
+    if (!gl().renderer.render(frame, view, gl().hdr).ok()) {
+        state.SkipWithError("render failed");
+        return false;
+    }
+    glFinish();
+    return true;
+}
+
 std::string threads_label() {
     const char* threads = std::getenv("LP_NUM_THREADS");
     return std::string("LP_NUM_THREADS=") + (threads ? threads : "unset");
@@ -143,11 +159,9 @@ void render_frames(benchmark::State& state, int objects, bool instancing) {
     const FrameInput frame = grid_frame(g.sphere, objects);
     ViewOptions view;
     view.instancing = instancing;
-    if (!g.renderer.render(frame, view, g.hdr).ok()) { // warm-up
-        state.SkipWithError("render failed");
+    if (!warm_up(state, frame, view)) {
         return;
     }
-    glFinish();
     for (auto _ : state) {
         const Status status = g.renderer.render(frame, view, g.hdr);
         benchmark::DoNotOptimize(status.ok());
@@ -188,13 +202,9 @@ void BM_InstancingRatio(benchmark::State& state) {
     instanced.culling = false;
     ViewOptions per_object = instanced;
     per_object.instancing = false;
-    for (const ViewOptions* view : {&instanced, &per_object}) { // warm-up
-        if (!g.renderer.render(frame, *view, g.hdr).ok()) {
-            state.SkipWithError("render failed");
-            return;
-        }
+    if (!warm_up(state, frame, instanced) || !warm_up(state, frame, per_object)) {
+        return;
     }
-    glFinish();
     using clock = std::chrono::steady_clock;
     const auto timed = [&](const ViewOptions& view) {
         const auto start = clock::now();
@@ -252,11 +262,9 @@ void BM_FrameLod(benchmark::State& state) {
     const FrameInput frame = grid_frame(g.sphere, objects);
     ViewOptions view;
     view.lod = true;
-    if (!g.renderer.render(frame, view, g.hdr).ok()) { // warm-up
-        state.SkipWithError("render failed");
+    if (!warm_up(state, frame, view)) {
         return;
     }
-    glFinish();
     for (auto _ : state) {
         const Status status = g.renderer.render(frame, view, g.hdr);
         benchmark::DoNotOptimize(status.ok());
@@ -293,11 +301,9 @@ void BM_FrameShadows(benchmark::State& state) {
     } else if (kind == 3) {
         frame.point_lights[0].shadows = true;
     }
-    if (!g.renderer.render(frame, {}, g.hdr).ok()) { // warm-up
-        state.SkipWithError("render failed");
+    if (!warm_up(state, frame, {})) {
         return;
     }
-    glFinish();
     for (auto _ : state) {
         const Status status = g.renderer.render(frame, {}, g.hdr);
         benchmark::DoNotOptimize(status.ok());
@@ -358,4 +364,25 @@ BENCHMARK(BM_FrameLod)
 BENCHMARK(BM_FrameShadows)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_UploadMesh)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-BENCHMARK_MAIN();
+// glibc serves a block above its mmap threshold with mmap() and unmaps it at free(), and raises
+// the threshold to the size of the largest such block freed (up to 32 MiB). llvmpipe allocates
+// and frees large blocks in every frame of a big scene, so until something has raised the
+// threshold, each of those frames faults its memory in afresh: the 10 000-sphere frame took
+// 770 ms against 216 ms (perf: a third of the samples in the kernel's page faults) in the first
+// case of a process, and in every later case only because the first case's frees had raised it.
+// A long-running engine has raised it while loading (the same frame measures the same there
+// with this setting or without); fixing it here makes every case measure that steady state,
+// whatever ran before it.
+int main(int argc, char** argv) {
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+#endif
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+        return 1;
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
