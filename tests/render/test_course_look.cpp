@@ -240,6 +240,24 @@ TEST_CASE("course look: wireframes, axes and the explode view draw as in the mod
     CHECK(course_exploded != coverage(gl.render_image(frame, course_view)));
 }
 
+TEST_CASE("course look: no shadow pass, whatever the lights ask (fixed-function GL had none)") {
+    GlFixture gl(32);
+    FrameInput frame = cube_frame(gl.renderer.add_mesh(cube(), "cube"));
+    frame.point_lights.push_back({{2.0f, 3.0f, 1.0f}, {}, {1, 0, 0}});
+    frame.directional_lights.push_back({{0.3f, 1.0f, 0.5f}, {}});
+    FrameInput shadowed = frame;
+    shadowed.point_lights[0].shadows = true;
+    shadowed.directional_lights[0].shadows = true;
+    // The modern look draws the maps these lights ask for: a cube of six faces and one map.
+    (void)gl.render_image(shadowed, {});
+    REQUIRE(gl.renderer.stats().shadow_maps == 7);
+    // The course look samples none, so it draws none, and its picture is the unshadowed one.
+    const Image unshadowed = gl.render_image(frame, course_view);
+    CHECK(gl.render_image(shadowed, course_view) == unshadowed);
+    CHECK(gl.renderer.stats().shadow_maps == 0);
+    CHECK(gl.renderer.stats().shadow_triangles == 0);
+}
+
 TEST_CASE("explode moves a mirrored draw's triangles outwards, as an unmirrored one's") {
     // The cube is symmetric under x -> -x: drawn through scale(-1, 1, 1) it is the same
     // triangles wound clockwise, so its exploded faces must cover the same pixels. Before the

@@ -648,8 +648,10 @@ Status Renderer::render(const FrameInput& frame, const ViewOptions& view,
         r.textures.build(TexelEncoding::Raw); // the course look samples the file's values
     }
     r.stats = RenderStats{.objects = frame.draws.size()};
+    // Wireframes are unlit, and the course look lights as fixed-function GL did, without
+    // shadows: neither samples a shadow map, so neither draws one.
     ViewOptions shadow_view = view;
-    shadow_view.shadows = view.shadows && !view.wireframe;
+    shadow_view.shadows = view.shadows && !view.wireframe && view.look != Look::Course;
     r.compute_spheres(frame);
     r.select_levels(frame, view, target.width(), target.height());
     // The camera's pass culls against the camera's frustum, the shadow pass against each map's
