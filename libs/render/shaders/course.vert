@@ -60,6 +60,25 @@ layout(std140, binding = 0) uniform Lights {
     SpotLight u_SpotLights[MAX_LIGHTS];
 };
 
+// The number of lights of each kind, compiled in by the renderer (POINT_LIGHTS, DIRECTIONAL_LIGHTS,
+// SPOT_LIGHTS: the frame's), as in mesh.frag: the loops unroll, and a kind with none is left out
+// (a loop of no iterations stays in llvmpipe's code). Without them, read from the block.
+#ifdef POINT_LIGHTS
+#define POINT_COUNT POINT_LIGHTS
+#define DIRECTIONAL_COUNT DIRECTIONAL_LIGHTS
+#define SPOT_COUNT SPOT_LIGHTS
+#define HAS_POINT_LIGHTS (POINT_LIGHTS > 0)
+#define HAS_DIRECTIONAL_LIGHTS (DIRECTIONAL_LIGHTS > 0)
+#define HAS_SPOT_LIGHTS (SPOT_LIGHTS > 0)
+#else
+#define POINT_COUNT u_LightCounts.x
+#define DIRECTIONAL_COUNT u_LightCounts.y
+#define SPOT_COUNT u_LightCounts.z
+#define HAS_POINT_LIGHTS 1
+#define HAS_DIRECTIONAL_LIGHTS 1
+#define HAS_SPOT_LIGHTS 1
+#endif
+
 uniform mat4 u_View;
 uniform mat4 u_Projection;
 
@@ -109,19 +128,24 @@ void main() {
     n = len > 0.0 ? n / len : n;
 
     vec3 c = emissive + u_GlobalAmbient.rgb * m_ambient;
-    for (int i = 0; i < u_LightCounts.x; ++i) {
+#if HAS_POINT_LIGHTS
+    for (int i = 0; i < POINT_COUNT; ++i) {
         PointLight light = u_PointLights[i];
         vec3 to_light = light.position.xyz - p;
         float d = length(to_light);
         c += attenuation(light.attenuation, d) *
              light_terms(n, to_light / d, light.ambient.rgb, light.diffuse.rgb, light.specular.rgb);
     }
-    for (int i = 0; i < u_LightCounts.y; ++i) {
+#endif
+#if HAS_DIRECTIONAL_LIGHTS
+    for (int i = 0; i < DIRECTIONAL_COUNT; ++i) {
         DirectionalLight light = u_DirectionalLights[i];
         c += light_terms(n, light.direction.xyz, light.ambient.rgb, light.diffuse.rgb,
                          light.specular.rgb);
     }
-    for (int i = 0; i < u_LightCounts.z; ++i) {
+#endif
+#if HAS_SPOT_LIGHTS
+    for (int i = 0; i < SPOT_COUNT; ++i) {
         SpotLight light = u_SpotLights[i];
         vec3 to_light = light.position.xyz - p;
         float d = length(to_light);
@@ -130,6 +154,7 @@ void main() {
         c += attenuation(light.attenuation, d) * spot *
              light_terms(n, l, light.ambient.rgb, light.diffuse.rgb, light.specular.rgb);
     }
+#endif
 
     v_Position = p;
     v_Color = vec4(clamp(c, 0.0, 1.0), 1.0);

@@ -145,11 +145,12 @@ struct Renderer::Impl {
     detail::TextureSet textures;
 
     Program programs[static_cast<int>(detail::ProgramKind::Count)];
-    // The lit variants (ProgramKind::Lit + LitFeature bits) per number of point, directional
-    // and spot lights, compiled in so that mesh.frag's light loops unroll: the demo's scene pass
-    // takes 19 ms with its one point light compiled in, 24 ms with the count read from the
-    // block. Keyed as program() computes it.
-    std::map<std::uint32_t, Program> lit_programs;
+    // The programs that light (the lit variants, ProgramKind::Lit + LitFeature bits, and
+    // LitExplode, Course, CourseExplode) per number of point, directional and spot lights,
+    // compiled in so that their light loops unroll and a kind with none is left out: the demo's
+    // scene pass takes 19 ms with its one point light compiled in, 24 ms with the count read
+    // from the block (in the course look 21 against 28 ms). Keyed as program() computes it.
+    std::map<std::uint32_t, Program> counted_programs;
     TextureBuffer materials;
     Buffer instances;
     Buffer lights;
