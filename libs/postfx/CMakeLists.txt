@@ -16,7 +16,7 @@ orrery_embed_shaders(TARGET orrery_postfx
     NAMESPACE orrery::postfx::detail FUNCTION postfx_shader_library LIBRARY_NAME postfx
     DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
     FILES copy.frag bright.frag blur.frag prefilter.frag downsample.frag upsample.frag
-          composite.frag
+          composite.frag bright_weight.frag
     VARIANTS "LINEAR_TAPS;KARIS;KNEE;KARIS+KNEE;BLOOM_FULL;BLOOM_CHAIN;BRIGHT_OUTPUT"
              "BLOOM_CHAIN+TONE_MAPPER=1+ENCODING=0" "TONE_MAPPER=2+ENCODING=1"
              "BLOOM_FULL+TONE_MAPPER=3+ENCODING=2")

@@ -22,13 +22,8 @@ uniform vec2 u_InvSize;     // BLOOM_CHAIN: level-0 texture coordinates per outp
 #define ENCODING 2
 #endif
 
-vec3 scrub(vec3 c) {
-    uvec3 exponent = floatBitsToUint(c) & 0x7f800000u;
-    if (any(equal(exponent, uvec3(0x7f800000u)))) {
-        return vec3(0.0);
-    }
-    return max(c, vec3(0.0));
-}
+// links: bright_weight.frag
+vec3 scrub(vec3 c);
 
 vec3 bloom() {
 #if defined(BLOOM_FULL)

@@ -25,7 +25,32 @@ using render::RenderTarget;
 
 namespace {
 
-// Compiles render's full-screen triangle with one of our fragment shaders.
+// The fragment libraries a shader names on its `// links:` lines (file names separated by spaces,
+// as bright.frag names bright_weight.frag): linked into its program next to it. The shader
+// validator (cmake/OrreryShadersValidate.cmake) reads the same lines.
+std::vector<std::string_view> linked_libraries(std::string_view text) {
+    constexpr std::string_view marker = "// links:";
+    std::vector<std::string_view> names;
+    for (std::size_t at = text.find(marker); at != std::string_view::npos;
+         at = text.find(marker, at + marker.size())) {
+        std::string_view line = text.substr(at + marker.size());
+        line = line.substr(0, line.find('\n'));
+        while (!line.empty()) {
+            const std::size_t start = line.find_first_not_of(' ');
+            if (start == std::string_view::npos) {
+                break;
+            }
+            line.remove_prefix(start);
+            const std::size_t end = std::min(line.find(' '), line.size());
+            names.push_back(line.substr(0, end));
+            line.remove_prefix(end);
+        }
+    }
+    return names;
+}
+
+// Compiles render's full-screen triangle with one of our fragment shaders and the libraries it
+// links.
 Result<Program> fullscreen_program(std::string_view fragment,
                                    const std::vector<std::string>& defines) {
     const render::ShaderSource* vertex = render::render_shaders().find("fullscreen.vert");
@@ -34,16 +59,26 @@ Result<Program> fullscreen_program(std::string_view fragment,
         throw PreconditionError("postfx::Pipeline: missing embedded shader " +
                                 std::string(fragment));
     }
-    const std::string frag_name = "postfx/" + std::string(fragment);
-    const std::array<render::ShaderSource, 2> stages{
-        render::ShaderSource{"render/fullscreen.vert", vertex->text},
-        render::ShaderSource{frag_name, frag->text}};
-    const std::vector<std::string>& define_list = defines;
+    std::vector<std::string> names{"render/fullscreen.vert", "postfx/" + std::string(fragment)};
+    std::vector<std::string_view> texts{vertex->text, frag->text};
+    for (const std::string_view library : linked_libraries(frag->text)) {
+        const render::ShaderSource* linked = detail::postfx_shader_library().find(library);
+        if (linked == nullptr) {
+            throw PreconditionError(fmt::format(
+                "postfx::Pipeline: {} links {}, which is not embedded", fragment, library));
+        }
+        names.push_back("postfx/" + std::string(library));
+        texts.push_back(linked->text);
+    }
+    std::vector<render::ShaderSource> stages;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        stages.push_back(render::ShaderSource{names[i], texts[i]});
+    }
     std::string label = std::string(fragment);
-    for (const std::string& define : define_list) {
+    for (const std::string& define : defines) {
         label += " " + define;
     }
-    return Program::from_sources(stages, define_list, label);
+    return Program::from_sources(stages, defines, label);
 }
 
 Result<RenderTarget> color_target(int width, int height, std::string label,
