@@ -232,10 +232,42 @@ TEST_CASE("OBJ from a web tool: spaces in file and material names, texture optio
     CHECK(sign.diffuse_texture.scale == glm::vec2(2.0f, 2.0f));
     CHECK(sign.diffuse_texture.offset == glm::vec2(0.5f, 0.0f));
     CHECK(sign.emissive_texture.path == (data / "web" / "glow.png").lexically_normal());
-    REQUIRE(m.warnings.size() == 1);
-    CHECK(m.warnings[0].line == 10);
-    CHECK(m.warnings[0].message == "unknown MTL statement 'foo' ignored");
+    // map_Ke has no -s / -o of its own, but is drawn with map_Kd's: said at its line, in order.
+    REQUIRE(m.warnings.size() == 2);
+    CHECK(m.warnings[0].line == 7);
+    CHECK(m.warnings[0].message.find("map_Ke's -s / -o differ from map_Kd's") == 0);
+    CHECK(m.warnings[1].line == 10);
+    CHECK(m.warnings[1].message == "unknown MTL statement 'foo' ignored");
     CHECK(m.mesh.triangle_count() == 2);
+}
+
+TEST_CASE("MTL: a map_Ke whose -s / -o are not map_Kd's is a warning at the later of the two") {
+    const auto warnings = [](std::string_view text) {
+        const auto r = geo::parse_mtl(text, "m.mtl", "folder");
+        REQUIRE(r);
+        return r->warnings;
+    };
+    // The same transform, in either order, or none at all: nothing to say.
+    CHECK(warnings("newmtl a\nmap_Ke -s 2 2 glow.png\nmap_Kd -s 2 2 tex.png\n").empty());
+    CHECK(warnings("newmtl a\nmap_Kd -o 0.5 0 tex.png\nmap_Ke -o 0.5 0 glow.png\n").empty());
+    CHECK(warnings("newmtl a\nmap_Kd tex.png\nmap_Ke glow.png\n").empty());
+    CHECK(warnings("newmtl a\nmap_Kd -s 3 3 tex.png\n").empty()); // no map_Ke
+    // map_Ke's own scale without a map_Kd: at map_Ke's line.
+    auto w = warnings("newmtl a\nKd 1 1 1\nmap_Ke -s 2 2 glow.png\nKe 1 1 1\n");
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].line == 3);
+    // map_Ke first, map_Kd later with another offset: at map_Kd's line, before the next
+    // material's warning (file order).
+    w = warnings("newmtl a\nmap_Ke glow.png\nmap_Kd -o 0.5 0 tex.png\nnewmtl b\nbogus 1\n");
+    REQUIRE(w.size() == 2);
+    CHECK(w[0].line == 3);
+    CHECK(w[0].message.find("map_Ke's -s / -o") == 0);
+    CHECK(w[1].line == 5);
+    // The warning of a material that ends at the end of the file comes after an earlier one.
+    w = warnings("newmtl a\nbogus 1\nmap_Kd -s 2 2 tex.png\nmap_Ke glow.png\n");
+    REQUIRE(w.size() == 2);
+    CHECK(w[0].line == 2);
+    CHECK(w[1].line == 4);
 }
 
 TEST_CASE("OBJ materials: groups follow first use, unused usemtl names are dropped") {

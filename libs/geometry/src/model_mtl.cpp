@@ -138,6 +138,35 @@ Result<MaterialLibrary> parse_mtl(std::string_view content, const std::string& f
     auto warn = [&](std::string message) {
         detail::add_warning(library.warnings, Error{file, lines.line(), std::move(message)});
     };
+    // The current material's map_Kd and map_Ke lines (0: none yet).
+    int kd_line = 0;
+    int ke_line = 0;
+    // At the end of a material: the renderer has one texture-coordinate transform per part,
+    // map_Kd's (the part's coordinates carry it), so a map_Ke with other -s / -o is drawn with
+    // map_Kd's. Said at the later of the two statements, in file order among the warnings.
+    auto end_material = [&] {
+        if (current != nullptr && ke_line > 0) {
+            const TextureRef& kd = current->diffuse_texture;
+            const TextureRef& ke = current->emissive_texture;
+            if (ke.scale != kd.scale || ke.offset != kd.offset) {
+                const int line = std::max(kd_line, ke_line);
+                const std::size_t before = library.warnings.size();
+                detail::add_warning(library.warnings,
+                                    Error{file, line,
+                                          "map_Ke's -s / -o differ from map_Kd's and are not "
+                                          "applied: both textures use map_Kd's texture "
+                                          "coordinates"});
+                if (library.warnings.size() > before && library.warnings.back().line == line) {
+                    const auto at =
+                        std::upper_bound(library.warnings.begin(), library.warnings.end() - 1, line,
+                                         [](int l, const Error& e) { return l < e.line; });
+                    std::rotate(at, library.warnings.end() - 1, library.warnings.end());
+                }
+            }
+        }
+        kd_line = 0;
+        ke_line = 0;
+    };
     while (const auto raw = lines.next()) {
         std::string_view rest = *raw;
         if (const auto hash = rest.find('#'); hash != std::string_view::npos) {
@@ -153,6 +182,7 @@ Result<MaterialLibrary> parse_mtl(std::string_view content, const std::string& f
             if (name.empty()) {
                 return fail("'newmtl' needs a material name");
             }
+            end_material();
             Material m;
             m.name = std::string(name);
             m.defined = true;
@@ -247,7 +277,9 @@ Result<MaterialLibrary> parse_mtl(std::string_view content, const std::string& f
             }
         }
         (tag == "map_kd" ? current->diffuse_texture : current->emissive_texture) = texture;
+        (tag == "map_kd" ? kd_line : ke_line) = lines.line();
     }
+    end_material();
     for (Material& m : library.materials) {
         m.alpha_mode = m.opacity < 1.0f ? AlphaMode::Blend : AlphaMode::Opaque;
     }
