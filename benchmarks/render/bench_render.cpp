@@ -154,22 +154,29 @@ FrameInput grid_frame(MeshId mesh, int n) {
     return frame;
 }
 
-void render_frames(benchmark::State& state, int objects, bool instancing) {
+// The timed loop every frame case shares: a warm-up frame, then render() + glFinish() per
+// iteration; items = objects drawn. False if the case was skipped (a frame failed).
+bool time_frames(benchmark::State& state, const FrameInput& frame, const ViewOptions& view) {
     Gl& g = gl();
-    const FrameInput frame = grid_frame(g.sphere, objects);
-    ViewOptions view;
-    view.instancing = instancing;
     if (!warm_up(state, frame, view)) {
-        return;
+        return false;
     }
     for (auto _ : state) {
         const Status status = g.renderer.render(frame, view, g.hdr);
         benchmark::DoNotOptimize(status.ok());
         glFinish();
     }
-    state.SetItemsProcessed(state.iterations() * objects);
-    state.counters["draw_calls"] = double(g.renderer.stats().mesh_draw_calls);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(frame.draws.size()));
     state.SetLabel(threads_label());
+    return true;
+}
+
+void render_frames(benchmark::State& state, int objects, bool instancing) {
+    ViewOptions view;
+    view.instancing = instancing;
+    if (time_frames(state, grid_frame(gl().sphere, objects), view)) {
+        state.counters["draw_calls"] = double(gl().renderer.stats().mesh_draw_calls);
+    }
 }
 
 void BM_Clear(benchmark::State& state) {
@@ -252,31 +259,21 @@ void BM_InstancingRatio(benchmark::State& state) {
 }
 
 // The grid as the engine draws it: instanced, with level of detail on (ViewOptions::lod, on in
-// stage::default_view()): at 10 000 objects a sphere is about 12 pixels across at 720p and draws
-// a coarser level (RendererOptions' chain of the 16 x 12 sphere: 176, 88, ... triangles), at 1
-// object the full mesh. Counters: triangles drawn, lod_objects, lod_triangles_saved. Compare
-// with BM_FrameInstanced/N (the same frame with full meshes).
+// stage::default_view()): at 10 000 objects a sphere is about 12 pixels across at 720p and is
+// drawn as a sphere impostor (one point), at 1 to 1 000 objects as the full mesh. Counters:
+// triangles drawn, lod_objects, lod_triangles_saved, impostors. Compare with
+// BM_FrameInstanced/N (the same frame with full meshes).
 void BM_FrameLod(benchmark::State& state) {
-    Gl& g = gl();
-    const int objects = static_cast<int>(state.range(0));
-    const FrameInput frame = grid_frame(g.sphere, objects);
     ViewOptions view;
     view.lod = true;
-    if (!warm_up(state, frame, view)) {
+    if (!time_frames(state, grid_frame(gl().sphere, static_cast<int>(state.range(0))), view)) {
         return;
     }
-    for (auto _ : state) {
-        const Status status = g.renderer.render(frame, view, g.hdr);
-        benchmark::DoNotOptimize(status.ok());
-        glFinish();
-    }
-    state.SetItemsProcessed(state.iterations() * objects);
-    const RenderStats& stats = g.renderer.stats();
+    const RenderStats& stats = gl().renderer.stats();
     state.counters["triangles"] = double(stats.triangles);
     state.counters["lod_objects"] = double(stats.lod_objects);
     state.counters["lod_triangles_saved"] = double(stats.lod_triangles_saved);
     state.counters["impostors"] = double(stats.impostors);
-    state.SetLabel(threads_label());
 }
 
 // The cost of one shadow-casting light: the 1 000-sphere grid with its two lights unshadowed
@@ -301,17 +298,9 @@ void BM_FrameShadows(benchmark::State& state) {
     } else if (kind == 3) {
         frame.point_lights[0].shadows = true;
     }
-    if (!warm_up(state, frame, {})) {
-        return;
+    if (time_frames(state, frame, {})) {
+        state.counters["shadow_maps"] = double(g.renderer.stats().shadow_maps);
     }
-    for (auto _ : state) {
-        const Status status = g.renderer.render(frame, {}, g.hdr);
-        benchmark::DoNotOptimize(status.ok());
-        glFinish();
-    }
-    state.SetItemsProcessed(state.iterations() * 1000);
-    state.counters["shadow_maps"] = double(g.renderer.stats().shadow_maps);
-    state.SetLabel(threads_label());
 }
 
 // Mesh upload: an N x N sphere (N = 16, 64, 256: 287, 4 223, 66 047 vertices) per iteration; the
