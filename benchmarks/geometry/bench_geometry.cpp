@@ -231,9 +231,9 @@ void BM_read_model_3d(benchmark::State& state) { // whole file read + parse
     set_file_counters(state, file_text().size());
 }
 
-void BM_plain_file_read(benchmark::State& state) { // baseline: fread of the same file
-    const auto& path = written_file();
-    const std::size_t size = file_text().size();
+// A plain fread of `size` bytes of `path` into one buffer reused across iterations: the
+// baseline of a reader of that file.
+void plain_read(benchmark::State& state, const std::filesystem::path& path, std::size_t size) {
     std::string buffer(size, '\0'); // reused
     for (auto _ : state) {
         std::FILE* f = std::fopen(path.string().c_str(), "rb");
@@ -245,6 +245,10 @@ void BM_plain_file_read(benchmark::State& state) { // baseline: fread of the sam
         benchmark::DoNotOptimize(buffer.data());
     }
     set_file_counters(state, size);
+}
+
+void BM_plain_file_read(benchmark::State& state) { // baseline: fread of the same file
+    plain_read(state, written_file(), file_text().size());
 }
 
 void BM_plain_file_write(benchmark::State& state) { // baseline: fwrite of the same bytes
@@ -310,18 +314,7 @@ void BM_read_gltf_glb_tinygltf(benchmark::State& state) { // tinygltf + checks +
 
 void BM_plain_file_read_glb(benchmark::State& state) { // baseline: fread of the same .glb
     const auto& path = written_glb();
-    const auto size = static_cast<std::size_t>(std::filesystem::file_size(path));
-    std::string buffer(size, '\0'); // reused
-    for (auto _ : state) {
-        std::FILE* f = std::fopen(path.string().c_str(), "rb");
-        const std::size_t n = f != nullptr ? std::fread(buffer.data(), 1, size, f) : 0;
-        if (f != nullptr) {
-            std::fclose(f);
-        }
-        benchmark::DoNotOptimize(n);
-        benchmark::DoNotOptimize(buffer.data());
-    }
-    set_file_counters(state, size);
+    plain_read(state, path, static_cast<std::size_t>(std::filesystem::file_size(path)));
 }
 
 BENCHMARK(BM_format_3d)->Unit(benchmark::kMillisecond);
