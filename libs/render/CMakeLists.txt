@@ -45,6 +45,7 @@ orrery_add_library(render SOURCES
     src/renderer.cpp
     src/renderer_levels.cpp
     src/renderer_programs.cpp
+    src/renderer_pack.cpp
     src/renderer_shadows.cpp
     src/shader.cpp
     src/shadow_pass.cpp

@@ -1,8 +1,9 @@
 #pragma once
 // Renderer's private state (Renderer::Impl) and the types and constants its parts share:
-// renderer.cpp (creation, meshes and textures, the frame's packing, the mesh and line passes),
-// renderer_levels.cpp (bounding spheres, levels of detail and impostors) and
-// renderer_shadows.cpp (the shadow pass's casters).
+// renderer.cpp (creation, meshes and textures, the mesh and line passes), renderer_pack.cpp (the
+// camera pass's objects, materials and lights), renderer_levels.cpp (bounding spheres, levels of
+// detail and impostors), renderer_programs.cpp (the shader programs) and renderer_shadows.cpp
+// (the shadow pass's casters).
 
 #include <glad/gl.h>
 
@@ -39,6 +40,24 @@ namespace detail {
 // location) is 1.
 inline constexpr int impostor_level = 7;
 inline constexpr int impostor_uniform = 20;
+
+// A run key holds two texture-array groups (base colour, emissive) of 14 bits each: enough, as
+// a renderer holds at most max_texture_layers textures, so as many groups at the most.
+inline constexpr unsigned texture_group_bits = 14;
+inline constexpr int texture_group_mask = (1 << texture_group_bits) - 1;
+static_assert(max_texture_layers <= texture_group_mask + 1,
+              "a texture group index must fit a run key's texture_group_bits");
+
+inline constexpr std::size_t material_texels = 5; // mesh.frag's layout
+
+inline bool blended(const DrawItem& draw) {
+    return draw.material.alpha_mode == AlphaMode::Blend;
+}
+
+// A colour as a vec4 for the GPU's std140 blocks and texel buffers, `w` in its fourth component.
+inline glm::vec4 rgb(glm::vec3 c, float w = 0.0f) {
+    return {c, w};
+}
 
 // Per-instance vertex attributes (mesh.vert, normals.vert), one Instance per drawn object in
 // slot order, read through vertex-buffer binding 1 with divisor 1: a draw of objects
