@@ -3,7 +3,6 @@
 // any shape, smoothing groups and angle-weighted normals, and malformed OBJ and MTL input.
 #include <doctest/doctest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -365,9 +364,10 @@ TEST_CASE("OBJ polygons: convex fans, concave ears, self-crossing faces warned")
           "(partly a fan)");
 }
 
-TEST_CASE("OBJ polygons: a hostile 30 000-corner concave face finishes quickly") {
+TEST_CASE("OBJ polygons: a hostile 30 000-corner concave face stops clipping ears at its budget") {
     // A zigzag: every other corner reflex. Ear clipping is budgeted; past the budget the rest is
-    // a fan, with a warning.
+    // a fan, with a warning. (Unbudgeted, clipping this face would take hours: the test's
+    // timeout would end it.)
     std::string text;
     const int n = 15000;
     for (int k = 0; k < n; ++k) {
@@ -381,14 +381,10 @@ TEST_CASE("OBJ polygons: a hostile 30 000-corner concave face finishes quickly")
         text += " " + std::to_string(k);
     }
     text += "\n";
-    const auto start = std::chrono::steady_clock::now();
     const geo::ModelData m = must_parse(text);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(m.mesh.triangle_count() == static_cast<std::size_t>(2 * n - 2));
     REQUIRE(m.warnings.size() == 1);
     CHECK(m.warnings[0].message.find("face of 30000 corners") == 0);
-    CHECK(seconds < 20.0); // a debug build on a loaded machine; unbudgeted it would take hours
 }
 
 TEST_CASE("OBJ text variants: CRLF, tabs, trailing blanks, continuation lines, comments") {

@@ -362,11 +362,7 @@ TEST_CASE("bad scenes: each is rejected with its message at its line") {
         const std::string name = b.name;
         CAPTURE(name);
         CAPTURE(b.xml);
-        const auto t0 = std::chrono::steady_clock::now();
         const LoadReport report = parse_scene(b.xml, dir / "bad.xml");
-        MESSAGE(
-            name << " "
-                 << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         REQUIRE_FALSE(report.ok());
         CHECK_FALSE(report.scene.has_value());
         const orrery::Error& first = report.errors.front();

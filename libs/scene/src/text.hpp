@@ -23,12 +23,7 @@ namespace orrery::scene::detail {
     return geometry::quoted(s);
 }
 [[nodiscard]] inline std::string tag(std::string_view s) {
-    // Appended, not "<" + printable(s) + ">": GCC 12 at -O3 warns on that form (-Wrestrict, a
-    // known false positive of std::operator+(const char*, std::string&&)).
-    std::string out = "<";
-    out += geometry::printable(s);
-    out += '>';
-    return out;
+    return "<" + geometry::printable(s) + ">";
 }
 /// A file name or path from the input, for messages (longer than a token, both ends kept).
 [[nodiscard]] inline std::string quote_path(std::string_view s) {
