@@ -168,9 +168,9 @@ def main():
         all(e <= t for e, t in zip(evaluation, (0.25, 0.5, 2.0))))
 
     teapot = benchmark(bench / "bench_geometry", "BM_teapot/1000000", short)
-    rate = next(iter(teapot.values()))["items_per_second"] / 1e6
-    row("teapot tessellation, 1e6 vertices (`BM_teapot/1000000`)", f"{rate:.0f} M vertices/s",
-        "≥ 150 M vertices/s", rate >= 150)
+    vertices = next(iter(teapot.values()))["items_per_second"] / 1e6
+    row("teapot tessellation, 1e6 vertices (`BM_teapot/1000000`)", f"{vertices:.0f} M vertices/s",
+        "≥ 150 M vertices/s", vertices >= 150)
 
     cpu = next((line.split(":", 1)[1].strip()
                 for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines()

@@ -192,14 +192,13 @@ void BM_FramePerObject(benchmark::State& state) {
 }
 
 // Instanced against one draw per object, paired: each iteration renders the same n-object frame
-// both ways back to back (glFinish after each), so machine load and the order of cases (the first
-// case of a process measured slower here) hit both alike; the order alternates between
-// iterations, so that neither way always runs second (on caches the first warmed). Culling is off,
-// so both draw everything. Counters: the mean ms of each way; instanced_over_per_object, the
-// ratio of their sums (< 1: instancing pays); and its spread: each pair of iterations (one in
-// each order) gives one ratio, and ratio_ci95_low / ratio_ci95_high bound the mean of those with
-// 95 % confidence (Student's t over the pairs), ratio_pairs counting them. Equal ways give a
-// range around 1, narrowing with the run's length (--benchmark_min_time).
+// both ways back to back (glFinish after each), so that machine load hits both alike; the order
+// alternates between iterations, so that neither way always runs second (on caches the first
+// warmed). Culling is off, so both draw everything. Counters: the mean ms of each way;
+// instanced_over_per_object, the ratio of their sums (< 1: instancing pays); and its spread: each
+// pair of iterations (one in each order) gives one ratio, and ratio_ci95_low / ratio_ci95_high
+// bound the mean of those with 95 % confidence (Student's t over the pairs), ratio_pairs counting
+// them. Equal ways give a range around 1, narrowing with the run's length (--benchmark_min_time).
 void BM_InstancingRatio(benchmark::State& state) {
     Gl& g = gl();
     const int objects = static_cast<int>(state.range(0));

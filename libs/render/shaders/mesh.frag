@@ -88,8 +88,9 @@ layout(std140, binding = 0) uniform Lights {
 };
 
 // The number of lights of each kind: compiled in by the renderer's lit variants (POINT_LIGHTS,
-// DIRECTIONAL_LIGHTS, SPOT_LIGHTS: the frame's), so that the loops below unroll; else (the explode
-// variant) read from the block. A kind with none is left out by the preprocessor: a loop of no
+// DIRECTIONAL_LIGHTS, SPOT_LIGHTS: the frame's; also into its explode variant), so that the loops
+// below unroll; without them (the file compiled alone, as the shader validator's plain run does)
+// read from the block. A kind with none is left out by the preprocessor: a loop of no
 // iterations stays in llvmpipe's code (Mesa 22.3), and the empty directional and spot loops made
 // the demo's scene pass 1.8 ms slower (its 4 800 impostors, docs/PERFORMANCE.md).
 // (HAS_*: whether a kind's loop is there; GLSL's #if may not name an undefined macro.)
